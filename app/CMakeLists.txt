@@ -1,0 +1,1 @@
+# app: the bench (scenarios, world, simulation, controllers, judges, reports, CLI).

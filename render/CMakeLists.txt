@@ -1,0 +1,1 @@
+# render: off-screen OSMesa rendering and ffmpeg video encoding.
