@@ -1,4 +1,10 @@
 # lag: the Local Axis Gait algorithm. Eigen only: no MuJoCo, no file I/O.
-add_library(lag INTERFACE)
-target_include_directories(lag INTERFACE ${CMAKE_SOURCE_DIR})
-target_link_libraries(lag INTERFACE Eigen3::Eigen)
+add_library(lag STATIC
+  foot_pose.cpp
+  footsteps.cpp
+  quintic.cpp
+  step_queue.cpp
+  swing_trajectory.cpp
+)
+target_include_directories(lag PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(lag PUBLIC Eigen3::Eigen)

@@ -1,0 +1,39 @@
+// Swing foot motion over one single-support phase (paper §II-B, eqs. 3-13).
+#pragma once
+
+#include <array>
+
+#include "lag/foot_pose.hpp"
+#include "lag/quintic.hpp"
+
+namespace lag {
+
+// The swing foot goes from `start` (where it lifts) to `goal` (where it lands) in duration_s,
+// the single-support time T. Each of x, y, z, roll, pitch, yaw is a TwoZoneQuintic that leaves
+// and lands with zero velocity and acceleration. The state at T/2:
+//   x, y, roll, pitch, yaw: halfway, at velocity 15/8·(goal − start)/T and zero acceleration,
+//     which is the mid state of the single minimum-jerk quintic over T: the two zones then join
+//     into one smooth bell-shaped velocity profile instead of stopping or surging at T/2;
+//   z: the apex, swing_height above the higher of start and goal, with zero vertical velocity
+//     and acceleration, so the foot clears a stair edge before it moves down.
+// Yaw goes the short way round: the difference is wrapped to (−π, π].
+class SwingTrajectory {
+ public:
+  SwingTrajectory(const FootPose& start, const FootPose& goal, double duration_s,
+                  double swing_height_m);
+
+  double duration() const { return axes_[0].duration(); }
+  double apexHeight() const { return apex_z_m_; }  // [m] world z of the sole centre at T/2
+
+  // t_s local to the single support, clamped to [0, T]
+  FootState evaluate(double t_s) const;
+
+  // axis 0..5 = x, y, z, roll, pitch, yaw
+  const TwoZoneQuintic& axis(int i) const { return axes_[i]; }
+
+ private:
+  double apex_z_m_;
+  std::array<TwoZoneQuintic, 6> axes_;
+};
+
+}  // namespace lag
