@@ -2,7 +2,9 @@
 add_library(lag STATIC
   foot_pose.cpp
   footsteps.cpp
+  preview_control.cpp
   quintic.cpp
+  riccati.cpp
   step_queue.cpp
   swing_trajectory.cpp
 )

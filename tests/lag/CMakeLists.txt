@@ -1,6 +1,7 @@
 # tests of lag/
 add_executable(lag_tests
   footsteps_test.cpp
+  preview_control_test.cpp
   quintic_test.cpp
   step_queue_test.cpp
   swing_trajectory_test.cpp
