@@ -1,12 +1,17 @@
 # lag: the Local Axis Gait algorithm. Eigen only: no MuJoCo, no file I/O.
 add_library(lag STATIC
+  com_height.cpp
   foot_pose.cpp
   footsteps.cpp
+  gait_planner.cpp
+  gait_schedule.cpp
   preview_control.cpp
+  preview_window.cpp
   quintic.cpp
   riccati.cpp
   step_queue.cpp
   swing_trajectory.cpp
+  zmp_reference.cpp
 )
 target_include_directories(lag PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lag PUBLIC Eigen3::Eigen)

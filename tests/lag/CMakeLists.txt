@@ -1,10 +1,16 @@
 # tests of lag/
 add_executable(lag_tests
   footsteps_test.cpp
+  gait_planner_test.cpp
   preview_control_test.cpp
   quintic_test.cpp
   step_queue_test.cpp
   swing_trajectory_test.cpp
+  zmp_reference_test.cpp
 )
 target_link_libraries(lag_tests PRIVATE lag GTest::gtest_main)
 gtest_discover_tests(lag_tests)
+
+# per-tick cost of the planner; run by hand, not by ctest
+add_executable(lag_benchmark lag_benchmark.cpp)
+target_link_libraries(lag_benchmark PRIVATE lag benchmark::benchmark)

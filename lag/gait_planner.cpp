@@ -1,0 +1,172 @@
+#include "lag/gait_planner.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace lag {
+namespace {
+
+// "at rest" for finished(): well inside the bench's 1 mm / 1 mm/s final checks
+constexpr double kRestPosition_m = 1e-4;
+constexpr double kRestVelocity_mps = 1e-4;
+constexpr double kRestAcceleration_mps2 = 1e-3;
+
+const GaitParams& validated(const GaitParams& p) {
+  if (!(p.dt_s > 0.0)) throw std::invalid_argument("gait: dt must be > 0");
+  if (!(p.double_support_s > 0.0)) throw std::invalid_argument("gait: double_support must be > 0");
+  if (!(p.step_time_s > p.double_support_s + p.dt_s)) {
+    throw std::invalid_argument("gait: step_time must exceed double_support by at least a tick");
+  }
+  if (!(p.com_height_m > 0.0)) throw std::invalid_argument("gait: com_height must be > 0");
+  if (!(p.swing_height_m >= 0.0)) throw std::invalid_argument("gait: swing_height must be >= 0");
+  if (!(p.preview_s >= p.dt_s)) throw std::invalid_argument("gait: preview must be >= dt");
+  if (!(p.gravity_mps2 > 0.0)) throw std::invalid_argument("gait: gravity must be > 0");
+  return p;
+}
+
+int previewSamples(const GaitParams& p) {
+  return static_cast<int>(std::lround(p.preview_s / p.dt_s));
+}
+
+PreviewGains gainsFor(const GaitParams& p) {
+  const CartTable model{p.dt_s, p.com_height_m, p.gravity_mps2};
+  const PreviewWeights weights{p.zmp_error_weight,
+                               p.jerk_rate_weight.value_or(defaultJerkRateWeight(p.dt_s))};
+  return computePreviewGains(model, weights, previewSamples(p));
+}
+
+FootState standing(const FootPose& pose) {
+  FootState state;
+  state.pose = pose;
+  return state;
+}
+
+}  // namespace
+
+double defaultJerkRateWeight(double dt_s) {
+  constexpr double kKajitaR = 1e-6;    // Kajita 2003, with Qe = 1
+  constexpr double kKajitaT_s = 5e-3;  // [s]
+  return kKajitaR * (kKajitaT_s / dt_s) * (kKajitaT_s / dt_s);
+}
+
+GaitPlanner::GaitPlanner(const GaitParams& params, const WalkRequest& walk)
+    : params_(validated(params)),
+      p_W_com0_(walk.p_W_com0),
+      queue_(walk.left0, walk.right0, walk.first_swing, walk.steps),
+      schedule_(params.step_time_s, params.double_support_s, queue_.numSteps()),
+      zmp_(queue_.footsteps(), schedule_, p_W_com0_.head<2>()),
+      com_z_(queue_.footsteps(), schedule_, p_W_com0_.z(), params.com_height_m),
+      gains_(gainsFor(params)),
+      controller_(CartTable{params.dt_s, params.com_height_m, params.gravity_mps2}, gains_),
+      window_(previewSamples(params) + 1) {
+  controller_.reset(p_W_com0_.head<2>());
+  rebuild();
+}
+
+void GaitPlanner::rebuild() {
+  // the schedule, references and preview window all follow from the footsteps
+  schedule_ = GaitSchedule(params_.step_time_s, params_.double_support_s, queue_.numSteps());
+  zmp_ = ZmpReference(queue_.footsteps(), schedule_, p_W_com0_.head<2>());
+  com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m);
+  for (int j = 0; j < window_.size(); ++j) {
+    window_.set(j, zmp_.at(static_cast<double>(tick_ + j) * params_.dt_s));
+  }
+}
+
+void GaitPlanner::replaceFutureSteps(const StepCommand& command) {
+  queue_.apply(command);
+  rebuild();
+}
+
+void GaitPlanner::replaceFutureSteps(std::vector<StepParams> steps) {
+  // once the final double support has begun the ZMP is heading for the final midpoint
+  const bool closing =
+      started_ &&
+      (last_phase_.kind == PhaseKind::kEnd ||
+       (last_phase_.kind == PhaseKind::kDouble && last_phase_.step == schedule_.numSteps()));
+  if (closing && !steps.empty()) {
+    throw std::logic_error("replaceFutureSteps: the walk is already closing, cannot add steps");
+  }
+  queue_.replaceFuture(std::move(steps));
+  rebuild();
+}
+
+FootState GaitPlanner::swingFoot(int step, double t_s) {
+  // one trajectory per step, built when it lifts; its end points never change afterwards
+  if (!swing_ || swing_step_ != step) {
+    const std::vector<Footstep>& feet = queue_.footsteps();
+    swing_.emplace(feet[step - 1].pose, feet[step + 1].pose, schedule_.singleSupportTime(),
+                   params_.swing_height_m);
+    swing_step_ = step;
+  }
+  return swing_->evaluate(t_s);
+}
+
+GaitSample GaitPlanner::step() {
+  const double t = time();
+  const Phase phase = schedule_.at(t);
+  const std::vector<Footstep>& feet = queue_.footsteps();
+
+  // a step is fixed from the tick its swing foot lifts
+  if (phase.kind != PhaseKind::kStart) queue_.markStarted(phase.step);
+  last_phase_ = phase;
+  started_ = true;
+
+  GaitSample sample;
+  sample.t_s = t;
+  sample.phase = phase;
+
+  // the feet: which one stands where, and the swing foot's state
+  const int n = phase.step;
+  const int first = phase.kind == PhaseKind::kStart ? 0 : n;  // the pair of feet in use
+  FootState a = standing(feet[first].pose);
+  FootState b = standing(feet[first + 1].pose);
+  Side a_side = feet[first].side;
+  if (phase.kind == PhaseKind::kSingle) {
+    b = swingFoot(n, phase.t_s);
+    sample.support = a_side == Side::kLeft ? SupportPhase::kLeft : SupportPhase::kRight;
+  }
+  sample.left = a_side == Side::kLeft ? a : b;
+  sample.right = a_side == Side::kLeft ? b : a;
+
+  // the COM: x, y from the preview controller, z following the support
+  const QuinticState z = com_z_.at(t);
+  sample.zmp_ref_W = window_.front();
+  sample.p_W_com << controller_.position(), z.pos;
+  sample.v_W_com << controller_.velocity(), z.vel;
+  sample.a_W_com << controller_.acceleration(), z.acc;
+
+  // advance the controller and slide the window one tick on
+  controller_.update(window_.xs(), window_.ys());
+  ++tick_;
+  window_.push(zmp_.at(static_cast<double>(tick_ + window_.size() - 1) * params_.dt_s));
+  return sample;
+}
+
+bool GaitPlanner::finished() const {
+  const double t = time();
+  if (schedule_.at(t).kind != PhaseKind::kEnd) return false;
+  return (controller_.position() - zmp_.finalPoint()).norm() < kRestPosition_m &&
+         controller_.velocity().norm() < kRestVelocity_mps &&
+         controller_.acceleration().norm() < kRestAcceleration_mps2 &&
+         std::abs(com_z_.at(t).vel) < kRestVelocity_mps;
+}
+
+std::vector<GaitSample> planWalk(const GaitParams& params, const WalkRequest& walk,
+                                 double max_settle_s) {
+  GaitPlanner planner(params, walk);
+  std::vector<GaitSample> samples;
+  const double give_up_s = planner.schedule().endBegin() + max_settle_s;
+  samples.reserve(static_cast<std::size_t>(give_up_s / params.dt_s) + 1);
+  while (!planner.finished()) {
+    if (planner.time() > give_up_s) {
+      throw std::runtime_error("planWalk: the COM did not settle after the last step");
+    }
+    samples.push_back(planner.step());
+  }
+  samples.push_back(planner.step());
+  return samples;
+}
+
+}  // namespace lag

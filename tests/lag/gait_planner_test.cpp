@@ -1,0 +1,249 @@
+#include "lag/gait_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace lag {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+FootPose at(double x, double y, double z = 0.0) {
+  FootPose p;
+  p.p_W = {x, y, z};
+  return p;
+}
+
+WalkRequest standingWalk(std::vector<StepParams> steps) {
+  WalkRequest walk;
+  walk.left0 = at(0.0, 0.09);
+  walk.right0 = at(0.0, -0.09);
+  walk.p_W_com0 = {0.0, 0.0, 0.72};
+  walk.steps = std::move(steps);
+  return walk;
+}
+
+// ten steps of 10 cm then a closing step, at the scenario defaults
+std::vector<StepParams> straightSteps() {
+  std::vector<StepParams> steps(10, {0.10, 0.18});
+  steps.push_back({0.0, 0.18});
+  return steps;
+}
+
+Eigen::Vector2d cartTableZmp(const GaitSample& s, const GaitParams& p) {
+  return s.p_W_com.head<2>() - p.com_height_m / p.gravity_mps2 * s.a_W_com.head<2>();
+}
+
+// largest per-tick change of a quantity over the samples
+template <typename F>
+double maxTickChange(const std::vector<GaitSample>& samples, F f) {
+  double worst = 0.0;
+  for (std::size_t k = 1; k < samples.size(); ++k) {
+    worst = std::max(worst, (f(samples[k]) - f(samples[k - 1])).norm());
+  }
+  return worst;
+}
+
+TEST(GaitPlannerTest, CartTableZmpTracksTheReferenceInSteadyWalking) {
+  const GaitParams params;
+  const std::vector<GaitSample> samples = planWalk(params, standingWalk(straightSteps()));
+  const int n = 11;
+  double sum_sq = 0.0, worst = 0.0;
+  int count = 0;
+  for (const GaitSample& s : samples) {
+    // steady walking: leave out the first and the last step
+    const bool steady =
+        (s.phase.kind == PhaseKind::kSingle || s.phase.kind == PhaseKind::kDouble) &&
+        s.phase.step >= 2 && s.phase.step <= n - 1;
+    if (!steady) continue;
+    const double e = (cartTableZmp(s, params) - s.zmp_ref_W).norm();
+    sum_sq += e * e;
+    worst = std::max(worst, e);
+    ++count;
+  }
+  ASSERT_GT(count, 7000);
+  EXPECT_LT(std::sqrt(sum_sq / count), 2e-3);
+  EXPECT_LT(worst, 10e-3);
+}
+
+TEST(GaitPlannerTest, CogComesToRestOverTheFinalZmp) {
+  const GaitParams params;
+  GaitPlanner planner(params, standingWalk(straightSteps()));
+  const Eigen::Vector2d final_zmp = planner.zmpReference().finalPoint();
+  EXPECT_NEAR(final_zmp.x(), 1.0, 1e-12);  // feet side by side at x = 10 · 0.1
+  EXPECT_NEAR(final_zmp.y(), 0.0, 1e-12);
+  GaitSample last;
+  while (!planner.finished()) {
+    ASSERT_LT(planner.time(), planner.schedule().endBegin() + 5.0) << "did not settle";
+    last = planner.step();
+  }
+  EXPECT_LT((last.p_W_com.head<2>() - final_zmp).norm(), 1e-3);
+  EXPECT_LT(last.v_W_com.norm(), 1e-3);
+  EXPECT_NEAR(last.p_W_com.z(), 0.72, 1e-9);
+}
+
+TEST(GaitPlannerTest, FeetAndSupportFollowTheSchedule) {
+  const GaitParams params;
+  GaitPlanner planner(params, standingWalk(straightSteps()));
+  const std::vector<Footstep> feet = planner.footsteps();
+  std::vector<GaitSample> samples;
+  while (!planner.finished()) samples.push_back(planner.step());
+  for (const GaitSample& s : samples) {
+    switch (s.phase.kind) {
+      case PhaseKind::kSingle: {
+        // the support foot stands on its landing; step 1 swings the left foot over the right
+        const Side support = feet[s.phase.step].side;
+        ASSERT_EQ(s.support, support == Side::kLeft ? SupportPhase::kLeft : SupportPhase::kRight);
+        const FootState& stance = support == Side::kLeft ? s.left : s.right;
+        ASSERT_LT((stance.pose.p_W - feet[s.phase.step].pose.p_W).norm(), 1e-12);
+        ASSERT_LT(stance.v_W.norm(), 1e-12);
+        if (s.phase.step == 1) {
+          ASSERT_EQ(s.support, SupportPhase::kRight);
+        }
+        break;
+      }
+      default:
+        ASSERT_EQ(s.support, SupportPhase::kDouble);
+        ASSERT_LT(s.left.v_W.norm() + s.right.v_W.norm(), 1e-12);
+    }
+  }
+  // the feet move smoothly: no jump at lift-off or touchdown
+  const double v_max = 2.0 * 0.2 / params.step_time_s * 15.0 / 8.0;  // [m/s] generous bound
+  EXPECT_LT(maxTickChange(samples, [](const GaitSample& s) { return s.left.pose.p_W; }),
+            v_max * params.dt_s);
+  EXPECT_LT(maxTickChange(samples, [](const GaitSample& s) { return s.right.pose.p_W; }),
+            v_max * params.dt_s);
+  // and end where the plan put them
+  EXPECT_LT((samples.back().left.pose.p_W - Eigen::Vector3d(1.0, 0.09, 0.0)).norm(), 1e-12);
+  EXPECT_LT((samples.back().right.pose.p_W - Eigen::Vector3d(1.0, -0.09, 0.0)).norm(), 1e-12);
+}
+
+TEST(GaitPlannerTest, ReplacingFutureStepsKeepsTheCogContinuous) {
+  const GaitParams params;
+  GaitPlanner planner(params, standingWalk(std::vector<StepParams>(12, {0.10, 0.18})));
+  std::vector<GaitSample> samples;
+  const double t_command = 3.9;  // [s] in the double support of step 4
+  std::size_t k_command = 0;
+  while (!planner.finished()) {
+    if (k_command == 0 && planner.time() >= t_command) {
+      StepCommand command;
+      command.lx = 0.16;
+      command.yaw = 6.0 * kDeg;
+      planner.replaceFutureSteps(command);
+      k_command = samples.size();
+    }
+    samples.push_back(planner.step());
+  }
+  ASSERT_GT(k_command, 0u);
+
+  // per-tick jumps around the command compared with the largest over the walk before it
+  const std::vector<GaitSample> before(samples.begin(), samples.begin() + k_command);
+  const auto p = [](const GaitSample& s) { return s.p_W_com; };
+  const auto v = [](const GaitSample& s) { return s.v_W_com; };
+  const std::vector<GaitSample> around(samples.begin() + k_command - 5,
+                                       samples.begin() + k_command + 5);
+  EXPECT_LT(maxTickChange(around, p), 1.5 * maxTickChange(before, p));
+  EXPECT_LT(maxTickChange(around, v), 1.5 * maxTickChange(before, v));
+
+  // the steps not yet started (5..12) took the new length and heading change
+  const std::vector<StepParams>& steps = planner.steps();
+  for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(steps[i].lx, 0.10);
+  for (int i = 4; i < 12; ++i) {
+    EXPECT_DOUBLE_EQ(steps[i].lx, 0.16);
+    EXPECT_DOUBLE_EQ(steps[i].yaw, 6.0 * kDeg);
+    EXPECT_DOUBLE_EQ(steps[i].ly, 0.18);
+  }
+  // and the feet walked them: the last landing is the last right foot, turned 8·6°
+  const Footstep& last = planner.footsteps().back();
+  EXPECT_NEAR(last.pose.yaw(), 48.0 * kDeg, 1e-12);
+  EXPECT_LT((samples.back().right.pose.p_W - last.pose.p_W).norm(), 1e-12);
+  EXPECT_NEAR(samples.back().right.pose.rpy.z(), 48.0 * kDeg, 1e-12);
+}
+
+TEST(GaitPlannerTest, ReplacingTheListChangesTheNumberOfSteps) {
+  const GaitParams params;
+  GaitPlanner planner(params, standingWalk(std::vector<StepParams>(4, {0.10, 0.18})));
+  while (planner.time() < 2.0) planner.step();  // step 2 in single support
+  planner.replaceFutureSteps({{0.05, 0.18}, {0.05, 0.18}, {0.0, 0.18}});
+  EXPECT_EQ(planner.schedule().numSteps(), 5);
+  GaitSample last;
+  while (!planner.finished()) last = planner.step();
+  // 0.1 + 0.1 + 0.05 + 0.05 + 0: both feet at x = 0.3
+  EXPECT_LT((last.left.pose.p_W - Eigen::Vector3d(0.3, 0.09, 0.0)).norm(), 1e-12);
+  EXPECT_LT((last.right.pose.p_W - Eigen::Vector3d(0.3, -0.09, 0.0)).norm(), 1e-12);
+  EXPECT_NEAR(last.p_W_com.x(), 0.3, 1e-3);
+  // once the last double support has begun no step can be added
+  EXPECT_THROW(planner.replaceFutureSteps({{0.1, 0.18}}), std::logic_error);
+}
+
+TEST(GaitPlannerTest, ThirtySixTurnsOfTenDegreesWalkACircle) {
+  const GaitParams params;
+  const std::vector<GaitSample> samples =
+      planWalk(params, standingWalk(std::vector<StepParams>(36, {0.10, 0.18, 0, 0, 0, 10 * kDeg})));
+  const GaitSample& last = samples.back();
+  EXPECT_NEAR(last.right.pose.rpy.z(), 2 * kPi, 1e-9);
+  EXPECT_NEAR(last.left.pose.rpy.z(), 35 * 10 * kDeg, 1e-9);
+  // the right foot is back where it started
+  EXPECT_LT((last.right.pose.p_W - Eigen::Vector3d(0.0, -0.09, 0.0)).norm(), 1e-9);
+  // halfway round, the walk faces backwards
+  const auto half = std::find_if(samples.begin(), samples.end(), [](const GaitSample& s) {
+    return s.phase.kind == PhaseKind::kDouble && s.phase.step == 18;
+  });
+  ASSERT_NE(half, samples.end());
+  EXPECT_NEAR(half->right.pose.rpy.z(), kPi, 1e-9);
+}
+
+TEST(GaitPlannerTest, CogHeightFollowsTheSupportUpStairs) {
+  GaitParams params;
+  std::vector<StepParams> steps(6, {0.25, 0.18, 0.05});
+  steps.push_back({0.0, 0.18, 0.0});
+  GaitPlanner planner(params, standingWalk(steps));
+  const std::vector<Footstep> feet = planner.footsteps();
+  std::vector<GaitSample> samples;
+  while (!planner.finished()) samples.push_back(planner.step());
+
+  // in mid single support the COM is Zc above the support foot
+  for (const GaitSample& s : samples) {
+    if (s.phase.kind != PhaseKind::kSingle) continue;
+    if (std::abs(s.phase.t_s - 0.5 * s.phase.duration_s) > 0.5 * params.dt_s) continue;
+    EXPECT_NEAR(s.p_W_com.z(), feet[s.phase.step].pose.p_W.z() + params.com_height_m, 1e-6)
+        << "step " << s.phase.step;
+  }
+  // smoothly: vertical acceleration stays well below g and nothing jumps
+  double max_az = 0.0;
+  for (const GaitSample& s : samples) max_az = std::max(max_az, std::abs(s.a_W_com.z()));
+  EXPECT_LT(max_az, 1.0);
+  const auto z = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.p_W_com.z()); };
+  const auto vz = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.v_W_com.z()); };
+  EXPECT_LT(maxTickChange(samples, z), 0.3 * params.dt_s);
+  EXPECT_LT(maxTickChange(samples, vz), 1.0 * params.dt_s);
+  // and the swing foot clears the stair edge: apex over the higher foot
+  EXPECT_NEAR(samples.back().p_W_com.z(), 0.30 + params.com_height_m, 1e-9);
+}
+
+TEST(GaitPlannerTest, WithoutStepsItIsFinishedAtOnce) {
+  GaitPlanner planner(GaitParams{}, standingWalk({}));
+  EXPECT_TRUE(planner.finished());
+  const GaitSample s = planner.step();
+  EXPECT_LT(s.p_W_com.head<2>().norm(), 1e-12);
+  EXPECT_EQ(s.support, SupportPhase::kDouble);
+}
+
+TEST(GaitPlannerTest, RejectsBadParameters) {
+  GaitParams p;
+  p.double_support_s = 0.9;
+  EXPECT_THROW(GaitPlanner(p, standingWalk({})), std::invalid_argument);
+  p = GaitParams{};
+  p.com_height_m = -0.7;
+  EXPECT_THROW(GaitPlanner(p, standingWalk({})), std::invalid_argument);
+  p = GaitParams{};
+  p.dt_s = 0.0;
+  EXPECT_THROW(GaitPlanner(p, standingWalk({})), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lag

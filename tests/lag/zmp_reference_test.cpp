@@ -1,0 +1,85 @@
+#include "lag/zmp_reference.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace lag {
+namespace {
+
+FootPose at(double x, double y) {
+  FootPose p;
+  p.p_W = {x, y, 0.0};
+  return p;
+}
+
+class ZmpReferenceTest : public ::testing::Test {
+ protected:
+  static constexpr double kStep_s = 0.8, kDouble_s = 0.2, kDt_s = 0.001;
+  const double d = 10.0 * kPi / 180.0;
+  const std::vector<StepParams> steps = std::vector<StepParams>(6, {0.1, 0.18, 0, 0, 0, d});
+  const std::vector<Footstep> feet = planFootsteps(at(0, 0.09), at(0, -0.09), Side::kLeft, steps);
+  const GaitSchedule schedule{kStep_s, kDouble_s, 6};
+  const ZmpReference zmp{feet, schedule, Eigen::Vector2d(0.0, 0.0)};
+};
+
+TEST_F(ZmpReferenceTest, SitsOnTheSupportFootInSingleSupport) {
+  for (int n = 1; n <= 6; ++n) {
+    const Eigen::Vector2d support = feet[n].pose.p_W.head<2>();
+    for (double t = schedule.singleSupportBegin(n); t < schedule.doubleSupportBegin(n);
+         t += kDt_s) {
+      ASSERT_LT((zmp.at(t) - support).norm(), 1e-12) << "step " << n << " t " << t;
+    }
+  }
+}
+
+TEST_F(ZmpReferenceTest, IsContinuous) {
+  // the largest jump between ticks: a 0.2 m move spread over 0.2 s is 1 mm per tick
+  double max_jump = 0.0;
+  Eigen::Vector2d previous = zmp.at(0.0);
+  for (double t = kDt_s; t < schedule.endBegin() + 1.0; t += kDt_s) {
+    const Eigen::Vector2d p = zmp.at(t);
+    max_jump = std::max(max_jump, (p - previous).norm());
+    previous = p;
+  }
+  EXPECT_LT(max_jump, 1.1e-3);
+}
+
+TEST_F(ZmpReferenceTest, PassesTheMedianPointAtMidDoubleSupport) {
+  // eq. 15 by hand for step 1: P^0 + Rz(10°)·(0.1, 0.18)/2, P^0 = (0, −0.09)
+  const double t = schedule.doubleSupportBegin(1) + kDouble_s / 2;
+  EXPECT_NEAR(zmp.at(t).x(), 0.033612051661, 1e-9);
+  EXPECT_NEAR(zmp.at(t).y(), 0.007315106654, 1e-9);
+  // and for every other step through the median point as the paper defines it
+  for (int n = 2; n < 6; ++n) {
+    const double heading = feet[n + 1].pose.yaw();
+    const Eigen::Vector3d half(steps[n - 1].lx / 2, (n % 2 == 1 ? 1 : -1) * steps[n - 1].ly / 2, 0);
+    const Eigen::Vector2d median = (feet[n].pose.p_W + rotationZ(heading) * half).head<2>();
+    const double t_mid = schedule.doubleSupportBegin(n) + kDouble_s / 2;
+    EXPECT_LT((zmp.at(t_mid) - median).norm(), 1e-9) << "step " << n;
+    EXPECT_LT((zmp.medianPoint(n) - median).norm(), 1e-9) << "step " << n;
+  }
+}
+
+TEST_F(ZmpReferenceTest, StartsUnderTheCogAndReachesTheFirstSupport) {
+  EXPECT_LT(zmp.at(0.0).norm(), 1e-12);
+  EXPECT_LT(zmp.at(kStep_s - kDouble_s - kDt_s).norm(), 1e-12);
+  EXPECT_LT((zmp.at(kStep_s) - feet[1].pose.p_W.head<2>()).norm(), 1e-12);
+}
+
+TEST_F(ZmpReferenceTest, EndsBetweenTheFinalFeetAndStays) {
+  const Eigen::Vector2d mid = 0.5 * (feet[6].pose.p_W + feet[7].pose.p_W).head<2>();
+  EXPECT_LT((zmp.finalPoint() - mid).norm(), 1e-12);
+  EXPECT_LT((zmp.at(schedule.endBegin()) - mid).norm(), 1e-12);
+  EXPECT_LT((zmp.at(schedule.endBegin() + 100.0) - mid).norm(), 1e-12);
+}
+
+TEST(ZmpReferenceNoStepsTest, StaysWhereTheRobotStands) {
+  const std::vector<Footstep> feet = planFootsteps(at(0, 0.09), at(0, -0.09), Side::kLeft, {});
+  const ZmpReference zmp(feet, GaitSchedule(0.8, 0.2, 0), Eigen::Vector2d(0.01, 0.0));
+  EXPECT_LT((zmp.at(3.0) - Eigen::Vector2d(0.01, 0.0)).norm(), 1e-12);
+}
+
+}  // namespace
+}  // namespace lag
