@@ -1,1 +1,25 @@
 # app: the bench (scenarios, world, simulation, controllers, judges, reports, CLI).
+add_library(rh1_app STATIC
+  atomic_file.cpp
+  joint_gains.cpp
+  judges.cpp
+  model_info.cpp
+  mujoco_handles.cpp
+  report.cpp
+  robot_model.cpp
+  scenario_parser.cpp
+  sensor_reader.cpp
+  simulation.cpp
+  stand_controller.cpp
+  support_polygon.cpp
+  telemetry_writer.cpp
+  terrain_probe.cpp
+  world_builder.cpp
+)
+target_include_directories(rh1_app PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(rh1_app PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
+target_link_libraries(rh1_app PUBLIC lag mujoco::mujoco tinyxml2::tinyxml2
+  nlohmann_json::nlohmann_json Eigen3::Eigen)
+
+add_executable(rh1bench main.cpp)
+target_link_libraries(rh1bench PRIVATE rh1_app CLI11::CLI11)

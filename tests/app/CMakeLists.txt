@@ -1,1 +1,10 @@
-# tests of app/
+# tests of app/ (and of the model in mjcf/)
+add_executable(app_tests
+  model_test.cpp
+  scenario_parser_test.cpp
+  support_polygon_test.cpp
+  stand_test.cpp
+)
+target_link_libraries(app_tests PRIVATE rh1_app GTest::gtest_main)
+target_compile_definitions(app_tests PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
+gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -1,0 +1,43 @@
+// The controller side of a control tick: sensor readings and time in, joint torques out.
+// Controllers see only what the real robot's sensors would give (SensorState); a
+// controller that needs more must say so through its estimator name in the report.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <optional>
+#include <string>
+
+namespace rh1 {
+
+struct SensorState {
+  double t = 0;                             // [s]
+  Eigen::VectorXd q, qd;                    // [rad], [rad/s] joint encoders, rh1JointNames() order
+  Eigen::Quaterniond imu_quat{1, 0, 0, 0};  // torso orientation in the world
+  Eigen::Vector3d imu_gyro = Eigen::Vector3d::Zero();  // [rad/s] torso frame
+  Eigen::Vector3d imu_acc = Eigen::Vector3d::Zero();   // [m/s^2] torso frame, specific force
+  std::array<Eigen::Vector3d, 2> foot_force{}, foot_torque{};  // [N], [N m] left, right; foot frame
+};
+
+// What the controller aims at this tick, for telemetry and the judges.
+struct ControlReference {
+  Eigen::VectorXd q;                      // [rad] joint references
+  std::optional<Eigen::Vector2d> zmp;     // [m] reference ZMP, when the controller has one
+  Eigen::Vector2d planned_base_xy{0, 0};  // [m] where the plan puts the base now
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  virtual std::string name() const = 0;
+  // Which state estimate the controller uses (reported): e.g. "sensors" or "mujoco_truth".
+  virtual std::string estimator() const = 0;
+  // Joint torques [N m] for this tick, rh1JointNames() order. The bench clips them to the
+  // actuators' range.
+  virtual void compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) = 0;
+  virtual const ControlReference& reference() const = 0;
+};
+
+}  // namespace rh1

@@ -1,0 +1,169 @@
+// rh1bench: the command line (DESIGN.md, "Command line").
+// Exit codes: 0 all as expected, 1 a scenario failed its criteria, 2 bad input, 3 internal.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/atomic_file.hpp"
+#include "app/errors.hpp"
+#include "app/model_info.hpp"
+#include "app/mujoco_handles.hpp"
+#include "app/report.hpp"
+#include "app/scenario_parser.hpp"
+#include "app/simulation.hpp"
+#include "app/world_builder.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rh1;
+
+constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kInternal = 3;
+
+void printError(const std::string& where, const std::string& message) {
+  std::cerr << "rh1bench: " << (where.empty() ? "" : where + ": ") << message << std::endl;
+}
+
+int worse(int a, int b) {
+  return std::max(a, b);
+}
+
+struct RunArgs {
+  std::vector<std::string> files;
+  std::string report, telemetry, out_dir;
+  bool quiet = false;
+};
+
+// Runs one file; never throws: every error becomes its exit code, so one bad scenario
+// cannot take the others' results with it.
+int runOne(const std::string& file, const RunArgs& args) {
+  try {
+    const Scenario scenario = parseScenarioFile(file);
+    std::string report = args.report, telemetry = args.telemetry;
+    if (!args.out_dir.empty()) {
+      report = (fs::path(args.out_dir) / (scenario.name + ".json")).string();
+      telemetry = (fs::path(args.out_dir) / (scenario.name + ".csv")).string();
+    }
+    // fail on an unwritable report path now, not after minutes of simulation
+    std::optional<AtomicFile> report_file;
+    if (!report.empty()) report_file.emplace(report);
+
+    RunOptions options;
+    options.telemetry_path = telemetry;
+    options.progress = !args.quiet && ::isatty(STDERR_FILENO);
+    const RunResult result = runScenario(scenario, options);
+    if (report_file) {
+      report_file->stream() << reportJson(scenario, result).dump(2) << '\n';
+      report_file->commit();
+    }
+    if (!args.quiet) std::cout << summaryText(scenario, result) << std::flush;
+    return result.verdict_ok ? kOk : kFailed;
+  } catch (const InputError& e) {
+    printError(e.where(), e.message());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    printError(file, std::string("internal error: ") + e.what());
+    return kInternal;
+  }
+}
+
+int runCommand(const RunArgs& args) {
+  if (args.files.size() > 1 && (!args.report.empty() || !args.telemetry.empty())) {
+    printError("", "--report and --telemetry take one scenario; use --out DIR for several");
+    return kBadInput;
+  }
+  if (!args.out_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(args.out_dir, ec);
+    if (ec) {
+      printError(args.out_dir, "cannot create the output directory: " + ec.message());
+      return kBadInput;
+    }
+  }
+  int code = kOk;
+  for (const auto& f : args.files) code = worse(code, runOne(f, args));
+  return code;
+}
+
+int validateCommand(const std::vector<std::string>& files) {
+  int code = kOk;
+  for (const auto& file : files) {
+    try {
+      const Scenario s = parseScenarioFile(file);
+      ModelPtr m = buildWorld(s);  // terrain and model must build too
+      readRobotModel(m.get(), s.robot_model);
+      std::cout << file << ": ok (" << s.name << ")\n";
+    } catch (const InputError& e) {
+      printError(e.where(), e.message());
+      code = worse(code, kBadInput);
+    } catch (const std::exception& e) {
+      printError(file, std::string("internal error: ") + e.what());
+      code = worse(code, kInternal);
+    }
+  }
+  return code;
+}
+
+int infoCommand(const std::string& model_path, bool json) {
+  try {
+    ModelPtr m = loadModelFile(model_path);
+    const RobotModel robot = readRobotModel(m.get(), model_path);
+    if (json)
+      std::cout << modelInfoJson(m.get(), robot, model_path).dump(2) << '\n';
+    else
+      std::cout << modelInfoText(m.get(), robot, model_path);
+    return kOk;
+  } catch (const InputError& e) {
+    printError(e.where(), e.message());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    printError(model_path, std::string("internal error: ") + e.what());
+    return kInternal;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  installMujocoHandlers();
+  CLI::App app{"rh1bench: MuJoCo test bench for the Local Axis Gait on the Rh-1 humanoid"};
+  app.require_subcommand(1);
+
+  RunArgs run_args;
+  auto* run = app.add_subcommand("run", "simulate scenarios and judge them");
+  run->add_option("FILE", run_args.files, "scenario files")->required()->check(CLI::ExistingFile);
+  run->add_option("--report", run_args.report, "report JSON of the (single) scenario");
+  run->add_option("--telemetry", run_args.telemetry, "telemetry CSV of the (single) scenario");
+  run->add_option("--out", run_args.out_dir, "directory for NAME.json and NAME.csv per scenario");
+  run->add_flag("-q,--quiet", run_args.quiet, "no summary, no progress");
+
+  std::vector<std::string> validate_files;
+  auto* validate = app.add_subcommand("validate", "parse and check scenario files only");
+  validate->add_option("FILE", validate_files, "scenario files")
+      ->required()
+      ->check(CLI::ExistingFile);
+
+  bool info_json = false;
+  std::string model_path = defaultRobotModelPath();
+  auto* info = app.add_subcommand("info", "the model: joints, ranges, limits, masses");
+  info->add_flag("--json", info_json, "as JSON");
+  info->add_option("--model", model_path, "MJCF file")->check(CLI::ExistingFile);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    printError("", e.what());
+    return kBadInput;
+  }
+  if (*run) return runCommand(run_args);
+  if (*validate) return validateCommand(validate_files);
+  if (*info) return infoCommand(model_path, info_json);
+  return kBadInput;
+}

@@ -1,0 +1,127 @@
+// A scenario file (format v1, DESIGN.md) as plain data, after parsing and validation.
+// Every element keeps its source line so later checks (unknown body, impossible step)
+// can still point at the file and line.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rh1 {
+
+using Vec3 = std::array<double, 3>;
+
+struct RampSpec {
+  double x = 0, y = 0, z = 0;  // [m] start of the slope, centre line, start height
+  double length = 0;           // [m] along +x
+  double width = 1.6;          // [m]
+  double angle_deg = 0;        // rise angle; negative goes down
+  int line = 0;
+};
+
+struct StairsSpec {
+  double x = 0, y = 0, z = 0;  // [m] start of the first step, centre line, base height
+  int count = 0;
+  double rise = 0;   // [m] per step; negative goes down
+  double tread = 0;  // [m]
+  double width = 1.6;
+  int line = 0;
+};
+
+struct BoxSpec {
+  Vec3 pos{0, 0, 0};        // [m] MuJoCo pos
+  Vec3 size{0, 0, 0};       // [m] MuJoCo half-sizes
+  Vec3 euler_deg{0, 0, 0};  // MuJoCo xyz Euler angles
+  int line = 0;
+};
+
+struct TerrainSpec {
+  std::vector<RampSpec> ramps;
+  std::vector<StairsSpec> stairs;
+  std::vector<BoxSpec> boxes;
+  bool empty() const { return ramps.empty() && stairs.empty() && boxes.empty(); }
+};
+
+struct GaitSpec {
+  double step_time = 0.8;            // [s] double + single support
+  double double_support = 0.2;       // [s]
+  std::optional<double> com_height;  // [m] above the support; default: the model's home COM
+  double swing_height = 0.04;        // [m] apex above the higher of start and goal
+  double preview = 1.6;              // [s] preview horizon
+  int line = 0;
+};
+
+// One entry of <walk>: the next footstep in the support foot's local axis.
+struct StepSpec {
+  double lx = 0;                    // [m] forward
+  double ly = 0.18;                 // [m] lateral distance between the feet's centres
+  std::optional<double> lz;         // [m] rise; overrides terrain following
+  double yaw_deg = 0;               // heading change relative to the previous foot
+  std::optional<double> roll_deg;   // landing surface roll; overrides terrain following
+  std::optional<double> pitch_deg;  // landing surface pitch; overrides terrain following
+  int repeat = 1;
+  int line = 0;
+};
+
+enum class TerrainMode { kFlat, kFollow };
+enum class Foot { kLeft, kRight };
+
+struct WalkSpec {
+  TerrainMode terrain = TerrainMode::kFlat;
+  Foot first = Foot::kLeft;
+  std::vector<StepSpec> steps;
+  int line = 0;
+};
+
+// Real-time change: replaces the named parameters of every step not yet started.
+struct CommandEvent {
+  double at = 0;  // [s]
+  std::optional<double> lx, ly, lz, yaw_deg, roll_deg, pitch_deg;
+  int line = 0;
+};
+
+// External force on a body's centre of mass, applied by the bench through xfrc_applied.
+struct PushEvent {
+  double at = 0;  // [s]
+  std::string body;
+  Vec3 force{0, 0, 0};  // [N] world frame
+  double duration = 0;  // [s]
+  int line = 0;
+};
+
+enum class Rule { kForbid, kAllow };
+
+struct Criteria {
+  Rule fall = Rule::kForbid;
+  double min_zmp_margin = 0.0;  // [m]
+  bool joint_limits_strict = true;
+  double max_torque_ratio = 1.0;  // peak |tau| / nominal
+  double max_final_error = 0.10;  // [m]
+  Rule self_collision = Rule::kForbid;
+  int line = 0;
+};
+
+struct VideoSpec {
+  int width = 640, height = 480, fps = 30;
+  std::string camera = "follow";
+};
+
+struct Scenario {
+  std::string file;  // as given on the command line
+  std::string name;
+  double duration = 0;  // [s] simulated
+  std::string expect = "pass";
+  std::string expect_reason;  // empty: any failure
+  std::string description;
+  std::string robot_model;  // absolute or relative-to-cwd path of the MJCF
+  TerrainSpec terrain;
+  GaitSpec gait;
+  std::optional<WalkSpec> walk;  // absent: stand still
+  std::vector<CommandEvent> commands;
+  std::vector<PushEvent> pushes;
+  Criteria criteria;
+  VideoSpec video;
+};
+
+}  // namespace rh1

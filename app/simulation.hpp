@@ -1,0 +1,48 @@
+// Runs one scenario: builds the world, steps MuJoCo at a fixed 1 ms timestep with the
+// controller closing the loop every step (1 kHz), applies the scenario's events, samples the
+// judges and writes telemetry.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/controller.hpp"
+#include "app/metrics.hpp"
+#include "app/robot_model.hpp"
+#include "app/scenario.hpp"
+
+#include <mujoco/mujoco.h>
+
+namespace rh1 {
+
+struct RunResult {
+  std::string controller;
+  std::string estimator;
+  Metrics metrics;
+  std::vector<Failure> failures;
+  bool passed = false;
+  bool verdict_ok = false;  // passed == expected, and the expected reason is among failures
+};
+
+using ControllerFactory =
+    std::function<std::unique_ptr<Controller>(const mjModel*, const RobotModel&)>;
+
+struct RunOptions {
+  std::string telemetry_path;  // empty: no telemetry
+  bool progress = false;       // a progress line on stderr
+  // Replaces the scenario's own controller (tests inject faulty ones).
+  ControllerFactory controller_factory;
+  // Called after every physics step (e.g. to capture video frames); never changes physics.
+  std::function<void(const mjModel*, const mjData*)> on_step;
+};
+
+// Throws InputError for a scenario that cannot be built (unknown push body, bad terrain,
+// model errors), std::runtime_error for internal failures (e.g. unwritable telemetry).
+RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+// True when the verdict matches the scenario's expectation (DESIGN.md).
+bool verdictMatches(const Scenario& scenario, bool passed, const std::vector<Failure>& failures);
+
+}  // namespace rh1
