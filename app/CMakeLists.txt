@@ -3,6 +3,7 @@ add_library(rh1_app STATIC
   atomic_file.cpp
   joint_gains.cpp
   judges.cpp
+  lag_model_adapter.cpp
   model_info.cpp
   mujoco_handles.cpp
   report.cpp

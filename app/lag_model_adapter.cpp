@@ -1,0 +1,1 @@
+#include "app/lag_model_adapter.hpp"

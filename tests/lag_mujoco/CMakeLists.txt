@@ -1,0 +1,1 @@
+# lag's kinematics and dynamics checked against MuJoCo
