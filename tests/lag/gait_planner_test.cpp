@@ -70,6 +70,20 @@ TEST(GaitPlannerTest, CartTableZmpTracksTheReferenceInSteadyWalking) {
   EXPECT_LT(worst, 10e-3);
 }
 
+TEST(GaitPlannerTest, CoarserTickTracksToo) {
+  GaitParams params;
+  params.dt_s = 0.005;
+  const std::vector<GaitSample> samples = planWalk(params, standingWalk(straightSteps()));
+  double worst = 0.0;
+  for (const GaitSample& s : samples) {
+    if (s.phase.kind == PhaseKind::kSingle && s.phase.step >= 2 && s.phase.step <= 10) {
+      worst = std::max(worst, (cartTableZmp(s, params) - s.zmp_ref_W).norm());
+    }
+  }
+  EXPECT_LT(worst, 10e-3);
+  EXPECT_NEAR(samples.back().p_W_com.x(), 1.0, 1e-3);
+}
+
 TEST(GaitPlannerTest, CogComesToRestOverTheFinalZmp) {
   const GaitParams params;
   GaitPlanner planner(params, standingWalk(straightSteps()));
@@ -149,6 +163,15 @@ TEST(GaitPlannerTest, ReplacingFutureStepsKeepsTheCogContinuous) {
   EXPECT_LT(maxTickChange(around, p), 1.5 * maxTickChange(before, p));
   EXPECT_LT(maxTickChange(around, v), 1.5 * maxTickChange(before, v));
 
+  // the COM follows the new plan as closely as the old one (the last step aside)
+  double worst = 0.0;
+  for (std::size_t k = k_command; k < samples.size(); ++k) {
+    const GaitSample& s = samples[k];
+    if (s.phase.kind == PhaseKind::kEnd || s.phase.step == 12) break;
+    worst = std::max(worst, (cartTableZmp(s, params) - s.zmp_ref_W).norm());
+  }
+  EXPECT_LT(worst, 10e-3);
+
   // the steps not yet started (5..12) took the new length and heading change
   const std::vector<StepParams>& steps = planner.steps();
   for (int i = 0; i < 4; ++i) EXPECT_DOUBLE_EQ(steps[i].lx, 0.10);
@@ -223,6 +246,18 @@ TEST(GaitPlannerTest, CogHeightFollowsTheSupportUpStairs) {
   EXPECT_LT(maxTickChange(samples, vz), 1.0 * params.dt_s);
   // and the swing foot clears the stair edge: apex over the higher foot
   EXPECT_NEAR(samples.back().p_W_com.z(), 0.30 + params.com_height_m, 1e-9);
+}
+
+TEST(GaitPlannerTest, FirstSwingRightStandsOnTheLeftFoot) {
+  WalkRequest walk = standingWalk(std::vector<StepParams>(2, {0.1, 0.18}));
+  walk.first_swing = Side::kRight;
+  GaitPlanner planner(GaitParams{}, walk);
+  GaitSample s;
+  while (s.phase.kind != PhaseKind::kSingle) s = planner.step();
+  EXPECT_EQ(s.support, SupportPhase::kLeft);
+  while (s.phase.kind != PhaseKind::kEnd) s = planner.step();
+  EXPECT_LT((s.right.pose.p_W - Eigen::Vector3d(0.1, -0.09, 0.0)).norm(), 1e-12);
+  EXPECT_LT((s.left.pose.p_W - Eigen::Vector3d(0.2, 0.09, 0.0)).norm(), 1e-12);
 }
 
 TEST(GaitPlannerTest, WithoutStepsItIsFinishedAtOnce) {

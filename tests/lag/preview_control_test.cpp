@@ -80,6 +80,23 @@ TEST(PreviewGainsTest, ClosedLoopIsStable) {
   EXPECT_LT(std::abs(g.Gp(1599)), 0.02 * g.Gp.cwiseAbs().maxCoeff());
 }
 
+class PreviewGainsSweepTest : public ::testing::TestWithParam<double> {};
+
+TEST_P(PreviewGainsSweepTest, RiccatiConvergesAcrossSampleTimes) {
+  // R rescaled with the sample time as the planner does (R ∝ 1/T²)
+  const double dt = GetParam();
+  const CartTable model{dt, 0.72, 9.81};
+  const double r = 1e-6 * (0.005 / dt) * (0.005 / dt);
+  const int n = static_cast<int>(std::lround(1.6 / dt));
+  const PreviewGains g = computePreviewGains(model, {1.0, r}, n);
+  EXPECT_GT(g.Gi, 0.0);
+  EXPECT_NEAR(g.Gp(0), -g.Gi, 1e-9 * g.Gi);
+  EXPECT_LT(std::abs(g.Gp(n - 1)), 0.05 * g.Gp.cwiseAbs().maxCoeff());
+}
+
+INSTANTIATE_TEST_SUITE_P(SampleTimes, PreviewGainsSweepTest,
+                         ::testing::Values(0.0005, 0.001, 0.002, 0.005, 0.01));
+
 TEST(PreviewControllerTest, StaysAtRestOnAConstantReference) {
   const CartTable model{0.005, 0.814, 9.8};
   PreviewController controller(model, computePreviewGains(model, {1.0, 1e-6}, 320));
