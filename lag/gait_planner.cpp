@@ -82,7 +82,6 @@ void GaitPlanner::replaceFutureSteps(const StepCommand& command) {
 void GaitPlanner::replaceFutureSteps(std::vector<StepParams> steps) {
   // once the final double support has begun the ZMP is heading for the final midpoint
   const bool closing =
-      started_ &&
       (last_phase_.kind == PhaseKind::kEnd ||
        (last_phase_.kind == PhaseKind::kDouble && last_phase_.step == schedule_.numSteps()));
   if (closing && !steps.empty()) {
@@ -111,7 +110,6 @@ GaitSample GaitPlanner::step() {
   // a step is fixed from the tick its swing foot lifts
   if (phase.kind != PhaseKind::kStart) queue_.markStarted(phase.step);
   last_phase_ = phase;
-  started_ = true;
 
   GaitSample sample;
   sample.t_s = t;
@@ -119,16 +117,16 @@ GaitSample GaitPlanner::step() {
 
   // the feet: which one stands where, and the swing foot's state
   const int n = phase.step;
-  const int first = phase.kind == PhaseKind::kStart ? 0 : n;  // the pair of feet in use
-  FootState a = standing(feet[first].pose);
-  FootState b = standing(feet[first + 1].pose);
-  Side a_side = feet[first].side;
+  const int older = phase.kind == PhaseKind::kStart ? 0 : n;  // feet[older], feet[older + 1]
+  const FootState stance = standing(feet[older].pose);
+  FootState other = standing(feet[older + 1].pose);
+  const bool stance_is_left = feet[older].side == Side::kLeft;
   if (phase.kind == PhaseKind::kSingle) {
-    b = swingFoot(n, phase.t_s);
-    sample.support = a_side == Side::kLeft ? SupportPhase::kLeft : SupportPhase::kRight;
+    other = swingFoot(n, phase.t_s);
+    sample.support = stance_is_left ? SupportPhase::kLeft : SupportPhase::kRight;
   }
-  sample.left = a_side == Side::kLeft ? a : b;
-  sample.right = a_side == Side::kLeft ? b : a;
+  sample.left = stance_is_left ? stance : other;
+  sample.right = stance_is_left ? other : stance;
 
   // the COM: x, y from the preview controller, z following the support
   const QuinticState z = com_z_.at(t);
@@ -158,7 +156,9 @@ std::vector<GaitSample> planWalk(const GaitParams& params, const WalkRequest& wa
   GaitPlanner planner(params, walk);
   std::vector<GaitSample> samples;
   const double give_up_s = planner.schedule().endBegin() + max_settle_s;
-  samples.reserve(static_cast<std::size_t>(give_up_s / params.dt_s) + 1);
+  constexpr double kTypicalSettle_s = 3.0;
+  samples.reserve(
+      static_cast<std::size_t>((give_up_s - max_settle_s + kTypicalSettle_s) / params.dt_s));
   while (!planner.finished()) {
     if (planner.time() > give_up_s) {
       throw std::runtime_error("planWalk: the COM did not settle after the last step");

@@ -105,8 +105,7 @@ class GaitPlanner {
   PreviewController controller_;
   PreviewWindow window_;
   long tick_ = 0;
-  Phase last_phase_;
-  bool started_ = false;
+  Phase last_phase_;                      // of the last sample given out (kStart before the first)
   std::optional<SwingTrajectory> swing_;  // of step swing_step_
   int swing_step_ = 0;
 };
