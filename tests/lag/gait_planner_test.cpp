@@ -244,7 +244,7 @@ TEST(GaitPlannerTest, CogHeightFollowsTheSupportUpStairs) {
   const auto vz = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.v_W_com.z()); };
   EXPECT_LT(maxTickChange(samples, z), 0.3 * params.dt_s);
   EXPECT_LT(maxTickChange(samples, vz), 1.0 * params.dt_s);
-  // and the swing foot clears the stair edge: apex over the higher foot
+  // and it ends Zc above the top stair (6 · 5 cm)
   EXPECT_NEAR(samples.back().p_W_com.z(), 0.30 + params.com_height_m, 1e-9);
 }
 
