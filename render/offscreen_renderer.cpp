@@ -82,6 +82,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   if (options.max_geoms <= 0) {
     throw std::invalid_argument("renderer: max_geoms must be positive");
   }
+  if (options.shadow_size < 0) {
+    throw std::invalid_argument("renderer: shadow_size must be >= 0");
+  }
   checkGlForMujoco(width_, height_);
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -91,9 +94,10 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   bottom_up_.resize(frame_bytes);
   frame_.resize(frame_bytes);
 
-  // mjr_makeContext sizes the offscreen buffer from the model's <visual> (offwidth,
-  // offheight, offsamples) and 2.2 cannot resize it afterwards, so hand it a copy of the
-  // model asking for exactly our frame; the context keeps no pointer into the model
+  // mjr_makeContext sizes the offscreen buffer and the shadow map from the model's <visual>
+  // (offwidth, offheight, offsamples, shadowsize) and 2.2 cannot resize them afterwards, so
+  // hand it a copy of the model asking for what we need; the context keeps no pointer into
+  // the model
   std::unique_ptr<mjModel, decltype(&mj_deleteModel)> sized(mj_copyModel(nullptr, model_),
                                                             mj_deleteModel);
   if (!sized) {
@@ -103,6 +107,9 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   sized->vis.global.offheight = height_;
   sized->vis.quality.offsamples =
       std::clamp(options.multisamples, 0, static_cast<int>(max_samples));
+  if (options.shadow_size > 0) {
+    sized->vis.quality.shadowsize = options.shadow_size;
+  }
 
   // visualisation state: defaults, then the options that matter for the bench
   mjv_defaultOption(&options_);

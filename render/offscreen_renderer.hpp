@@ -19,6 +19,8 @@ namespace render {
 struct RenderOptions {
   bool shadows = true;   // shadow mapping: about 3x slower on llvmpipe, see the benchmark
   int multisamples = 4;  // MSAA samples of the offscreen buffer; 0 disables, clamped to GL's
+  int shadow_size = 0;   // [px] side of the shadow map; 0 keeps the model's <quality shadowsize>
+                         // (4096 by default: 2-3x slower than 1024 on llvmpipe)
   int font_scale = mjFONTSCALE_100;  // for 2D overlays (mjr_overlay, mjr_figure)
   int max_geoms = 5000;              // capacity of the scene, model geoms and user markers together
 };
@@ -55,6 +57,7 @@ class OffscreenRenderer {
   int height() const { return height_; }
   int multisamples() const { return context_.offSamples; }  // after clamping to GL's limit
   bool shadows() const { return scene_.flags[mjRND_SHADOW] != 0; }
+  int shadowSize() const { return context_.shadowSize; }  // [px]
 
   // what to draw (frames, contact points, ...): the caller may change these between frames
   mjvOption& visualOptions() { return options_; }

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "render/scene_markers.hpp"
@@ -154,6 +155,13 @@ TEST_F(OffscreenRendererTest, ShadowsOptionCastsTheBoxsShadowOnTheFloor) {
   EXPECT_EQ(testing::countPixels({without, kWidth, kHeight}, first_row, kHeight, isDark), 0);
 }
 
+TEST_F(OffscreenRendererTest, ShadowSizeComesFromTheModelUnlessTheOptionsSetIt) {
+  EXPECT_EQ(OffscreenRenderer(box_.get(), kWidth, kHeight).shadowSize(), 1024);
+  RenderOptions small;
+  small.shadow_size = 256;
+  EXPECT_EQ(OffscreenRenderer(box_.get(), kWidth, kHeight, small).shadowSize(), 256);
+}
+
 TEST_F(OffscreenRendererTest, MultisamplingSmoothsEdgesAndCanBeTurnedOff) {
   RenderOptions aliased;
   aliased.multisamples = 0;
@@ -168,6 +176,27 @@ TEST_F(OffscreenRendererTest, MultisamplingSmoothsEdgesAndCanBeTurnedOff) {
   const std::vector<std::uint8_t> jagged = aliased_renderer.render(box_data_.get(), camera);
   EXPECT_NE(smooth, jagged);
   EXPECT_EQ(smooth_renderer.render(box_data_.get(), camera), smooth);
+}
+
+TEST_F(OffscreenRendererTest, RenderersOnSeparateThreadsDrawTheSameFrame) {
+  // MuJoCo loads GL entry points once per process; they must follow each thread's context
+  const std::vector<std::uint8_t> reference = renderBox();
+  std::vector<std::uint8_t> frames[2];
+  std::thread threads[2];
+  for (int t = 0; t < 2; ++t) {
+    threads[t] = std::thread([&, t] {
+      // a renderer and an mjData per thread, as the contract asks
+      testing::DataPtr data = testing::makeData(box_.get());
+      OffscreenRenderer renderer(box_.get(), kWidth, kHeight);
+      mjvCamera camera = testing::testCamera();
+      for (int repeat = 0; repeat < 3; ++repeat) {
+        frames[t] = renderer.render(data.get(), camera);
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  EXPECT_EQ(frames[0], reference);
+  EXPECT_EQ(frames[1], reference);
 }
 
 TEST_F(OffscreenRendererTest, RejectsOddOrEmptySizes) {

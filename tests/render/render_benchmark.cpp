@@ -16,6 +16,8 @@ namespace {
 constexpr int kWidth = 640;
 constexpr int kHeight = 480;
 
+// with UseRealTime the rate is per wall-clock second: llvmpipe and x264 draw and encode on
+// threads of their own, which the benchmark thread's CPU time would not count
 void reportFps(benchmark::State& state) {
   state.counters["fps"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -27,11 +29,13 @@ void advance(const mjModel* model, mjData* data) {
   mj_forward(model, data);
 }
 
+// args: shadows on/off, shadow map size [px] (MuJoCo's default is 4096)
 void BM_RenderAndReadPixels(benchmark::State& state) {
   testing::ModelPtr model = testing::loadModel(testing::kBoxSceneXml);
   testing::DataPtr data = testing::makeData(model.get());
   RenderOptions options;
   options.shadows = state.range(0) != 0;
+  options.shadow_size = static_cast<int>(state.range(1));
   OffscreenRenderer renderer(model.get(), kWidth, kHeight, options);
   mjvCamera camera = testing::testCamera();
   for (auto _ : state) {
@@ -41,11 +45,14 @@ void BM_RenderAndReadPixels(benchmark::State& state) {
   reportFps(state);
 }
 BENCHMARK(BM_RenderAndReadPixels)
-    ->ArgName("shadows")
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMillisecond);
+    ->ArgNames({"shadows", "shadowsize"})
+    ->Args({0, 1024})
+    ->Args({1, 1024})
+    ->Args({1, 4096})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
+// shadows on, 1024 px shadow map, 4x MSAA: what a bench video costs per frame
 void BM_RenderAndEncode(benchmark::State& state) {
   testing::ModelPtr model = testing::loadModel(testing::kBoxSceneXml);
   testing::DataPtr data = testing::makeData(model.get());
@@ -60,7 +67,7 @@ void BM_RenderAndEncode(benchmark::State& state) {
   encoder.finish();  // part of the cost: x264 flushes its look-ahead here
   reportFps(state);
 }
-BENCHMARK(BM_RenderAndEncode)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderAndEncode)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace render
