@@ -15,11 +15,12 @@ add_library(rh1_app STATIC
   support_polygon.cpp
   telemetry_writer.cpp
   terrain_probe.cpp
+  video_recorder.cpp
   world_builder.cpp
 )
 target_include_directories(rh1_app PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(rh1_app PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
-target_link_libraries(rh1_app PUBLIC lag mujoco::mujoco tinyxml2::tinyxml2
+target_link_libraries(rh1_app PUBLIC lag rh1_render Threads::Threads mujoco::mujoco tinyxml2::tinyxml2
   nlohmann_json::nlohmann_json Eigen3::Eigen)
 
 add_executable(rh1bench main.cpp)

@@ -9,6 +9,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace rh1 {
 
@@ -26,6 +27,8 @@ struct ControlReference {
   Eigen::VectorXd q;                      // [rad] joint references
   std::optional<Eigen::Vector2d> zmp;     // [m] reference ZMP, when the controller has one
   Eigen::Vector2d planned_base_xy{0, 0};  // [m] where the plan puts the base now
+  // [m, m, m, rad] planned sole centres still to come (x, y, z, yaw), for the video
+  std::vector<Eigen::Vector4d> upcoming_footsteps;
 };
 
 class Controller {

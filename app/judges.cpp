@@ -231,11 +231,11 @@ void Judges::sample(const mjModel* m, const mjData* d) {
   last_.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * robot_.root_body);
   last_.zmp = computeZmp(contacts_);
   last_.zmp_margin = kNaN;
+  points_.clear();
+  for (const auto& c : contacts_) points_.emplace_back(c.p_W.x(), c.p_W.y());
+  last_.support_hull = convexHull(points_);
   if (last_.zmp.valid && last_.zmp.fz > kLoadedFraction * weight_ && d->time >= kSettleTime) {
-    std::vector<Eigen::Vector2d> points;
-    points.reserve(contacts_.size());
-    for (const auto& c : contacts_) points.emplace_back(c.p_W.x(), c.p_W.y());
-    last_.zmp_margin = signedDistance(convexHull(points), last_.zmp.p);
+    last_.zmp_margin = signedDistance(last_.support_hull, last_.zmp.p);
     margins_.push_back(last_.zmp_margin);
     if (!(last_.zmp_margin >= metrics_.min_zmp_margin)) {  // also replaces the initial NaN
       metrics_.min_zmp_margin = last_.zmp_margin;

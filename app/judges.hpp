@@ -22,7 +22,8 @@ namespace rh1 {
 struct TickSample {
   char support = '-';  // L, R, D (both soles loaded) or - (none)
   Zmp zmp;
-  double zmp_margin = 0;  // [m] NaN when not evaluated this tick
+  double zmp_margin = 0;                      // [m] NaN when not evaluated this tick
+  std::vector<Eigen::Vector2d> support_hull;  // [m] convex hull of the ground contacts
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
 };
 
@@ -80,6 +81,7 @@ class Judges {
   std::string self_collision_pair_;
   std::string fall_detail_;
   std::vector<PointContact> contacts_;  // reused per tick
+  std::vector<Eigen::Vector2d> points_;
 };
 
 }  // namespace rh1

@@ -15,6 +15,7 @@
 #include "app/scenario_parser.hpp"
 #include "app/simulation.hpp"
 #include "app/world_builder.hpp"
+#include "render/video_encoder.hpp"
 
 namespace {
 
@@ -33,7 +34,11 @@ int worse(int a, int b) {
 
 struct RunArgs {
   std::vector<std::string> files;
-  std::string report, telemetry, out_dir;
+  std::string report, telemetry, out_dir, video;
+  bool videos = false;  // with --out: NAME.mp4 per scenario
+  std::optional<int> width, height, fps;
+  std::optional<std::string> camera;
+  bool no_shadows = false;
   bool quiet = false;
 };
 
@@ -47,19 +52,45 @@ int runOne(const std::string& file, const RunArgs& args) {
       report = (fs::path(args.out_dir) / (scenario.name + ".json")).string();
       telemetry = (fs::path(args.out_dir) / (scenario.name + ".csv")).string();
     }
-    // fail on an unwritable report path now, not after minutes of simulation
+    std::string video = args.video;
+    if (!args.out_dir.empty() && args.videos)
+      video = (fs::path(args.out_dir) / (scenario.name + ".mp4")).string();
+    // fail on an unwritable output path now, not after minutes of simulation
     std::optional<AtomicFile> report_file;
     if (!report.empty()) report_file.emplace(report);
 
     RunOptions options;
     options.telemetry_path = telemetry;
     options.progress = !args.quiet && ::isatty(STDERR_FILENO);
+    if (!video.empty()) {
+      try {
+        render::VideoEncoder::checkOutputWritable(video);
+      } catch (const std::exception& e) {
+        throw InputError(video, e.what());
+      }
+      VideoSettings v;
+      v.path = video;
+      v.width = args.width.value_or(scenario.video.width);
+      v.height = args.height.value_or(scenario.video.height);
+      v.fps = args.fps.value_or(scenario.video.fps);
+      v.camera = args.camera.value_or(scenario.video.camera);
+      v.shadows = !args.no_shadows;
+      if (v.width % 2 || v.height % 2) throw InputError("", "--width and --height must be even");
+      options.video = v;
+    }
     const RunResult result = runScenario(scenario, options);
     if (report_file) {
       report_file->stream() << reportJson(scenario, result).dump(2) << '\n';
       report_file->commit();
     }
     if (!args.quiet) std::cout << summaryText(scenario, result) << std::flush;
+    if (!result.video_error.empty()) {
+      // the verdict and report stand; the missing video is an environment failure
+      printError(video, "video not written: " + result.video_error);
+      return kInternal;
+    }
+    if (!video.empty() && !args.quiet)
+      std::cout << "  video " << video << " (" << result.video_frames << " frames)\n";
     return result.verdict_ok ? kOk : kFailed;
   } catch (const InputError& e) {
     printError(e.where(), e.message());
@@ -71,8 +102,15 @@ int runOne(const std::string& file, const RunArgs& args) {
 }
 
 int runCommand(const RunArgs& args) {
-  if (args.files.size() > 1 && (!args.report.empty() || !args.telemetry.empty())) {
-    printError("", "--report and --telemetry take one scenario; use --out DIR for several");
+  if (args.files.size() > 1 &&
+      (!args.report.empty() || !args.telemetry.empty() || !args.video.empty())) {
+    printError("",
+               "--report, --telemetry and --video take one scenario; use --out DIR "
+               "(and --videos) for several");
+    return kBadInput;
+  }
+  if (args.videos && args.out_dir.empty()) {
+    printError("", "--videos needs --out DIR");
     return kBadInput;
   }
   if (!args.out_dir.empty()) {
@@ -138,6 +176,14 @@ int main(int argc, char** argv) {
   run->add_option("--report", run_args.report, "report JSON of the (single) scenario");
   run->add_option("--telemetry", run_args.telemetry, "telemetry CSV of the (single) scenario");
   run->add_option("--out", run_args.out_dir, "directory for NAME.json and NAME.csv per scenario");
+  run->add_option("--video", run_args.video, "render the (single) scenario to this MP4");
+  run->add_flag("--videos", run_args.videos, "with --out: NAME.mp4 for every scenario");
+  run->add_option("--width", run_args.width, "video width [px] (scenario's <video> default)");
+  run->add_option("--height", run_args.height, "video height [px]");
+  run->add_option("--fps", run_args.fps, "video frame rate")->check(CLI::Range(1, 240));
+  run->add_option("--camera", run_args.camera, "follow | side | front | fixed")
+      ->check(CLI::IsMember({"follow", "side", "front", "fixed"}));
+  run->add_flag("--no-shadows", run_args.no_shadows, "faster video, no shadow mapping");
   run->add_flag("-q,--quiet", run_args.quiet, "no summary, no progress");
 
   std::vector<std::string> validate_files;

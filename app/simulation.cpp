@@ -15,6 +15,7 @@
 #include "app/stand_controller.hpp"
 #include "app/telemetry_writer.hpp"
 #include "app/terrain_probe.hpp"
+#include "app/video_recorder.hpp"
 #include "app/world_builder.hpp"
 
 namespace rh1 {
@@ -123,6 +124,15 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   SensorState sensors;
   Eigen::VectorXd tau(robot.joints.size());
   Progress progress(options.progress, scenario.name, scenario.duration);
+  std::unique_ptr<VideoRecorder> video;
+  std::string video_error;
+  if (options.video) {
+    try {
+      video = std::make_unique<VideoRecorder>(m, robot, scenario, *options.video);
+    } catch (const std::exception& e) {
+      video_error = e.what();
+    }
+  }
 
   const auto wall_start = std::chrono::steady_clock::now();
   const long steps = std::lround(scenario.duration / m->opt.timestep);
@@ -143,9 +153,21 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
     judges.sample(m, d);
     if (telemetry) telemetry->row(m, d, judges.last(), controller->reference());
-    if (options.on_step) options.on_step(m, d);
+    if (options.on_step || video) {
+      const StepView view{m,       d, judges.last(), controller->reference(), judges.failures(),
+                          start_xy};
+      if (options.on_step) options.on_step(view);
+      if (video) video->onStep(view);
+    }
     progress.update(d->time);
     if (judges.shouldStop(d->time)) break;
+  }
+  if (video) {
+    try {
+      video->finish();
+    } catch (const std::exception& e) {
+      video_error = e.what();
+    }
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -157,6 +179,8 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   result.failures = judges.failures();
   result.passed = result.failures.empty();
   result.verdict_ok = verdictMatches(scenario, result.passed, result.failures);
+  result.video_error = video_error;
+  result.video_frames = video ? video->framesWritten() : 0;
   if (telemetry) telemetry->commit();
   return result;
 }

@@ -5,10 +5,12 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "app/controller.hpp"
+#include "app/judges.hpp"
 #include "app/metrics.hpp"
 #include "app/robot_model.hpp"
 #include "app/scenario.hpp"
@@ -17,6 +19,13 @@
 
 namespace rh1 {
 
+struct VideoSettings {
+  std::string path;
+  int width = 640, height = 480, fps = 30;
+  std::string camera = "follow";
+  bool shadows = true;
+};
+
 struct RunResult {
   std::string controller;
   std::string estimator;
@@ -24,6 +33,18 @@ struct RunResult {
   std::vector<Failure> failures;
   bool passed = false;
   bool verdict_ok = false;  // passed == expected, and the expected reason is among failures
+  std::string video_error;  // non-empty when a requested video could not be made
+  long video_frames = 0;
+};
+
+// What one tick left behind, for observers such as the video recorder (read-only).
+struct StepView {
+  const mjModel* m;
+  const mjData* d;
+  const TickSample& sample;
+  const ControlReference& reference;
+  const std::vector<Failure>& failures;  // so far: a live verdict
+  Eigen::Vector2d start_base_xy;
 };
 
 using ControllerFactory =
@@ -35,7 +56,10 @@ struct RunOptions {
   // Replaces the scenario's own controller (tests inject faulty ones).
   ControllerFactory controller_factory;
   // Called after every physics step (e.g. to capture video frames); never changes physics.
-  std::function<void(const mjModel*, const mjData*)> on_step;
+  std::function<void(const StepView&)> on_step;
+  // Renders the run to an MP4 when set. A failing video never stops the run: its error is
+  // returned in RunResult::video_error with the verdict intact.
+  std::optional<VideoSettings> video;
 };
 
 // Throws InputError for a scenario that cannot be built (unknown push body, bad terrain,

@@ -7,7 +7,7 @@
   <size nuser_actuator="2" nconmax="200" njmax="600"/>
   <visual>
     <global offwidth="1920" offheight="1080"/>
-    <quality shadowsize="4096"/>
+    <quality shadowsize="2048"/>
   </visual>
 
   <default>
