@@ -110,6 +110,14 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width, int height
   if (options.shadow_size > 0) {
     sized->vis.quality.shadowsize = options.shadow_size;
   }
+  GLint max_texture = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
+  if (sized->vis.quality.shadowsize > max_texture) {
+    throw std::runtime_error("renderer: shadow map size " +
+                             std::to_string(sized->vis.quality.shadowsize) +
+                             " exceeds OpenGL's largest texture (" + std::to_string(max_texture) +
+                             "); lower <quality shadowsize> or RenderOptions::shadow_size");
+  }
 
   // visualisation state: defaults, then the options that matter for the bench
   mjv_defaultOption(&options_);

@@ -202,7 +202,8 @@ VideoEncoder::~VideoEncoder() {
 
 void VideoEncoder::writeFrame(const std::uint8_t* rgb) {
   if (finished_) {
-    throw std::logic_error("video: writeFrame called after finish() for '" + path_ + "'");
+    throw std::logic_error("video: writeFrame called after finish() or a failure for '" + path_ +
+                           "'");
   }
   if (!rgb) {
     throw std::invalid_argument("video: frame is null");

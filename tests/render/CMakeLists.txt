@@ -3,6 +3,7 @@ add_executable(render_tests
   camera_test.cpp
   offscreen_renderer_test.cpp
   osmesa_context_test.cpp
+  render_to_video_test.cpp
   scene_markers_test.cpp
   test_support.cpp
   video_encoder_test.cpp

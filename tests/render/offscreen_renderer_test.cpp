@@ -160,6 +160,10 @@ TEST_F(OffscreenRendererTest, ShadowSizeComesFromTheModelUnlessTheOptionsSetIt) 
   RenderOptions small;
   small.shadow_size = 256;
   EXPECT_EQ(OffscreenRenderer(box_.get(), kWidth, kHeight, small).shadowSize(), 256);
+  // more than GL allows: an exception, not MuJoCo exiting the process
+  RenderOptions huge;
+  huge.shadow_size = 1 << 20;
+  EXPECT_THROW(OffscreenRenderer(box_.get(), kWidth, kHeight, huge), std::runtime_error);
 }
 
 TEST_F(OffscreenRendererTest, MultisamplingSmoothsEdgesAndCanBeTurnedOff) {
