@@ -23,5 +23,11 @@ target_compile_definitions(rh1_app PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
 target_link_libraries(rh1_app PUBLIC lag rh1_render Threads::Threads mujoco::mujoco tinyxml2::tinyxml2
   nlohmann_json::nlohmann_json Eigen3::Eigen)
 
+# the suite/merge/sweep subcommands (their own sources, kept apart from the single run)
+add_library(rh1_suite STATIC
+  suite_commands.cpp
+)
+target_link_libraries(rh1_suite PUBLIC rh1_app CLI11::CLI11)
+
 add_executable(rh1bench main.cpp)
-target_link_libraries(rh1bench PRIVATE rh1_app CLI11::CLI11)
+target_link_libraries(rh1bench PRIVATE rh1_suite rh1_app CLI11::CLI11)

@@ -14,6 +14,7 @@
 #include "app/report.hpp"
 #include "app/scenario_parser.hpp"
 #include "app/simulation.hpp"
+#include "app/suite_commands.hpp"
 #include "app/world_builder.hpp"
 #include "render/video_encoder.hpp"
 
@@ -198,6 +199,8 @@ int main(int argc, char** argv) {
   info->add_flag("--json", info_json, "as JSON");
   info->add_option("--model", model_path, "MJCF file")->check(CLI::ExistingFile);
 
+  SuiteCommands suite_commands(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -211,5 +214,6 @@ int main(int argc, char** argv) {
   if (*run) return runCommand(run_args);
   if (*validate) return validateCommand(validate_files);
   if (*info) return infoCommand(model_path, info_json);
+  if (auto code = suite_commands.run()) return *code;
   return kBadInput;
 }

@@ -1,0 +1,1 @@
+# tests of the suite runner (app/suite_*)
