@@ -15,3 +15,11 @@ add_library(lag STATIC
 )
 target_include_directories(lag PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lag PUBLIC Eigen3::Eigen)
+
+# kinematics and dynamics on SE(3): screws, the kinematic tree, Lagrangian dynamics
+target_sources(lag PRIVATE
+  dynamics.cpp
+  kinematic_tree.cpp
+  se3.cpp
+  spatial_inertia.cpp
+)

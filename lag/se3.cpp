@@ -1,0 +1,90 @@
+#include "lag/se3.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace lag {
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
+  Eigen::Matrix3d m;
+  m << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
+  return m;
+}
+
+Eigen::Matrix3d expRotation(const Eigen::Vector3d& w_unit, double theta_rad) {
+  const Eigen::Matrix3d W = skew(w_unit);
+  return Eigen::Matrix3d::Identity() + std::sin(theta_rad) * W +
+         (1.0 - std::cos(theta_rad)) * W * W;
+}
+
+Eigen::Vector3d logRotation(const Eigen::Matrix3d& R) {
+  // through the quaternion: accurate near θ = 0 and near θ = π alike
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+Eigen::Isometry3d expTwist(const Vector6d& S, double theta) {
+  const Eigen::Vector3d w = S.head<3>(), v = S.tail<3>();
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (w.squaredNorm() < 1e-24) {
+    X.translation() = v * theta;
+    return X;
+  }
+  // Modern Robotics eq. 3.88: p = (Iθ + (1 − cos θ)[ω] + (θ − sin θ)[ω]²) v
+  const Eigen::Matrix3d W = skew(w);
+  const Eigen::Matrix3d W2 = W * W;
+  const double s = std::sin(theta), c = std::cos(theta);
+  X.linear() = Eigen::Matrix3d::Identity() + s * W + (1.0 - c) * W2;
+  X.translation() = (theta * Eigen::Matrix3d::Identity() + (1.0 - c) * W + (theta - s) * W2) * v;
+  return X;
+}
+
+Matrix6d adjoint(const Eigen::Isometry3d& X_AB) {
+  const Eigen::Matrix3d R = X_AB.linear();
+  Matrix6d Ad = Matrix6d::Zero();
+  Ad.topLeftCorner<3, 3>() = R;
+  Ad.bottomRightCorner<3, 3>() = R;
+  Ad.bottomLeftCorner<3, 3>() = skew(X_AB.translation()) * R;
+  return Ad;
+}
+
+Vector6d transformTwist(const Eigen::Isometry3d& X_AB, const Vector6d& V_B) {
+  Vector6d V_A;
+  V_A.head<3>() = X_AB.linear() * V_B.head<3>();
+  V_A.tail<3>() = X_AB.linear() * V_B.tail<3>() + X_AB.translation().cross(V_A.head<3>());
+  return V_A;
+}
+
+Vector6d transformWrench(const Eigen::Isometry3d& X_AB, const Vector6d& F_B) {
+  Vector6d F_A;
+  F_A.tail<3>() = X_AB.linear() * F_B.tail<3>();
+  F_A.head<3>() = X_AB.linear() * F_B.head<3>() + X_AB.translation().cross(F_A.tail<3>());
+  return F_A;
+}
+
+Vector6d lieBracket(const Vector6d& V, const Vector6d& W) {
+  // ad_V = [[ω], 0; [v], [ω]]
+  Vector6d out;
+  out.head<3>() = V.head<3>().cross(W.head<3>());
+  out.tail<3>() = V.head<3>().cross(W.tail<3>()) + V.tail<3>().cross(W.head<3>());
+  return out;
+}
+
+Vector6d lieBracketDual(const Vector6d& V, const Vector6d& F) {
+  // ad_V^T = [[−[ω], −[v]]; [0, −[ω]]]
+  Vector6d out;
+  out.head<3>() = -V.head<3>().cross(F.head<3>()) - V.tail<3>().cross(F.tail<3>());
+  out.tail<3>() = -V.head<3>().cross(F.tail<3>());
+  return out;
+}
+
+Eigen::Isometry3d productOfExponentials(const std::vector<Vector6d>& S,
+                                        const Eigen::VectorXd& theta, const Eigen::Isometry3d& M) {
+  if (static_cast<Eigen::Index>(S.size()) != theta.size())
+    throw std::invalid_argument("productOfExponentials: as many screws as angles are needed");
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (size_t i = 0; i < S.size(); ++i) X = X * expTwist(S[i], theta[static_cast<Eigen::Index>(i)]);
+  return X * M;
+}
+
+}  // namespace lag
