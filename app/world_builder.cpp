@@ -132,8 +132,7 @@ void addAssets(XMLDocument& doc, XMLElement* root) {
   add("material", {{"name", "rh1bench_floor"},
                    {"texture", "rh1bench_grid"},
                    {"texrepeat", "4 4"},
-                   {"texuniform", "true"},
-                   {"reflectance", "0.05"}});
+                   {"texuniform", "true"}});
   add("material", {{"name", "rh1bench_terrain"}, {"rgba", "0.55 0.5 0.42 1"}});
 }
 
@@ -158,7 +157,7 @@ std::string composeWorldXml(const Scenario& scenario) {
   XMLElement* floor = doc.NewElement("geom");
   floor->SetAttribute("name", "floor");
   floor->SetAttribute("type", "plane");
-  floor->SetAttribute("size", "0 0 0.05");
+  floor->SetAttribute("size", "20 20 0.05");
   floor->SetAttribute("material", "rh1bench_floor");
   floor->SetAttribute("group", kTerrainGroup);
   floor->SetAttribute("friction", "1 0.02 0.001");
