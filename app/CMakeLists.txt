@@ -16,6 +16,8 @@ add_library(rh1_app STATIC
   telemetry_writer.cpp
   terrain_probe.cpp
   video_recorder.cpp
+  walk_controller.cpp
+  walk_request.cpp
   world_builder.cpp
 )
 target_include_directories(rh1_app PUBLIC ${CMAKE_SOURCE_DIR})
@@ -25,7 +27,18 @@ target_link_libraries(rh1_app PUBLIC lag rh1_render Threads::Threads mujoco::muj
 
 # the suite/merge/sweep subcommands (their own sources, kept apart from the single run)
 add_library(rh1_suite STATIC
+  baseline.cpp
+  junit.cpp
+  shard.cpp
+  suite_command.cpp
   suite_commands.cpp
+  suite_discovery.cpp
+  suite_merge.cpp
+  suite_process.cpp
+  suite_runner.cpp
+  suite_table.cpp
+  sweep.cpp
+  sweep_command.cpp
 )
 target_link_libraries(rh1_suite PUBLIC rh1_app CLI11::CLI11)
 

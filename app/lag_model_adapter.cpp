@@ -134,4 +134,42 @@ void writeQpos(const LagModel& model, const lag::Configuration& config, double* 
     qpos[model.qpos_adr[j]] = config.q[static_cast<Eigen::Index>(j)];
 }
 
+lag::JointLimits lagJointLimits(const LagModel& model, const RobotModel& robot) {
+  const int n = model.tree.numJoints();
+  lag::JointLimits l;
+  l.lo.resize(n);
+  l.hi.resize(n);
+  l.max_speed.resize(n);
+  l.nominal_torque.resize(n);
+  for (int j = 0; j < n; ++j) {
+    const std::string& name = model.tree.joint(j).name;
+    const int r = robot.jointIndex(name);
+    if (r < 0) throw InputError("", "lag joint '" + name + "' is not one of the robot's");
+    const JointInfo& info = robot.joints[static_cast<size_t>(r)];
+    l.names.push_back(name);
+    l.lo[j] = info.range_lo;
+    l.hi[j] = info.range_hi;
+    l.max_speed[j] = info.max_speed;
+    l.nominal_torque[j] = info.nominal_torque;
+  }
+  return l;
+}
+
+lag::SoleRectangle soleRectangle(const mjModel* m, const RobotModel& robot,
+                                 const std::string& file) {
+  const int g = robot.sole_geoms[0], s = robot.sole_sites[0];
+  if (m->geom_type[g] != mjGEOM_BOX || m->geom_bodyid[g] != m->site_bodyid[s])
+    throw InputError(file, "the sole geom must be a box on the sole site's body");
+  const Eigen::Isometry3d X_LS = pose(m->site_pos + 3 * s, m->site_quat + 4 * s);
+  const Eigen::Isometry3d X_LG = pose(m->geom_pos + 3 * g, m->geom_quat + 4 * g);
+  const Eigen::Isometry3d X_SG = X_LS.inverse() * X_LG;
+  if (!X_SG.linear().isIdentity(1e-9))
+    throw InputError(file, "the sole geom's axes must be the sole site's");
+  lag::SoleRectangle r;
+  r.half_length_m = m->geom_size[3 * g];
+  r.half_width_m = m->geom_size[3 * g + 1];
+  r.offset_m = X_SG.translation().head<2>();
+  return r;
+}
+
 }  // namespace rh1

@@ -10,7 +10,9 @@
 
 #include <Eigen/Core>
 
+#include "app/robot_model.hpp"
 #include "lag/kinematic_tree.hpp"
+#include "lag/plan_checks.hpp"
 
 namespace rh1 {
 
@@ -37,5 +39,13 @@ lag::Configuration lagConfiguration(const LagModel& model, const double* qpos);
 Eigen::VectorXd lagVelocity(const LagModel& model, const double* qvel);
 // (X_WB, q) → qpos; entries of other joints are left untouched.
 void writeQpos(const LagModel& model, const lag::Configuration& config, double* qpos);
+
+// The joints' ranges, speed limits and nominal torques in lag joint order, for the plan checks.
+lag::JointLimits lagJointLimits(const LagModel& model, const RobotModel& robot);
+
+// The sole rectangle of the left sole geom in the frame of the left sole site (both soles are
+// alike in the Rh-1). Throws InputError when the geom is not a box aligned with the site.
+lag::SoleRectangle soleRectangle(const mjModel* m, const RobotModel& robot,
+                                 const std::string& model_file);
 
 }  // namespace rh1

@@ -16,6 +16,7 @@
 #include "app/telemetry_writer.hpp"
 #include "app/terrain_probe.hpp"
 #include "app/video_recorder.hpp"
+#include "app/walk_controller.hpp"
 #include "app/world_builder.hpp"
 
 namespace rh1 {
@@ -82,12 +83,8 @@ class Progress {
 };
 
 std::unique_ptr<Controller> makeController(const Scenario& s, const mjModel* m,
-                                           const RobotModel& robot) {
-  if (s.walk) {
-    throw std::runtime_error(
-        "walking scenarios need the LAG walking controller, which is not built yet "
-        "(only standing scenarios can run in this version)");
-  }
+                                           const RobotModel& robot, const mjData* initial) {
+  if (s.walk) return std::make_unique<WalkController>(m, robot, s, initial);
   return std::make_unique<StandController>(m, robot);
 }
 
@@ -117,9 +114,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   const Eigen::Vector2d start_xy(base[0], base[1]);
   const double standing_height = base[2] - terrainHeight(m, d, base[0], base[1]);
 
-  std::unique_ptr<Controller> controller = options.controller_factory
-                                               ? options.controller_factory(m, robot)
-                                               : makeController(scenario, m, robot);
+  std::unique_ptr<Controller> controller =
+      options.controller_factory ? options.controller_factory(m, robot, scenario, d)
+                                 : makeController(scenario, m, robot, d);
   Judges judges(m, robot, scenario.criteria, standing_height, start_xy);
   SensorState sensors;
   Eigen::VectorXd tau(robot.joints.size());

@@ -47,8 +47,11 @@ struct StepView {
   Eigen::Vector2d start_base_xy;
 };
 
-using ControllerFactory =
-    std::function<std::unique_ptr<Controller>(const mjModel*, const RobotModel&)>;
+// Makes the controller for a run. `initial` is the state the robot starts in (placed in
+// `home` on the terrain): the start pose a real robot's odometry would be initialised with.
+// Controllers must not keep it: after construction they see only SensorState.
+using ControllerFactory = std::function<std::unique_ptr<Controller>(
+    const mjModel*, const RobotModel&, const Scenario&, const mjData* initial)>;
 
 struct RunOptions {
   std::string telemetry_path;  // empty: no telemetry

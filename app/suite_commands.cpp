@@ -1,9 +1,68 @@
 #include "app/suite_commands.hpp"
 
+#include "app/suite_process.hpp"
+
 namespace rh1 {
 
-SuiteCommands::SuiteCommands(CLI::App& /*app*/) {}
+SuiteCommands::SuiteCommands(CLI::App& app) {
+  const int cores = availableCpus();
 
-std::optional<int> SuiteCommands::run() { return std::nullopt; }
+  // suite
+  SuiteArgs& s = suite_args_;
+  suite_ = app.add_subcommand("suite", "run every scenario under DIR, each in its own process");
+  suite_->add_option("DIR", s.dir, "directory searched recursively for *.xml scenarios")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  suite_->add_option("-j,--jobs", s.jobs, "scenarios run in parallel")
+      ->default_val(cores)
+      ->check(CLI::Range(1, 1024));
+  suite_->add_option("--junit", s.junit, "write a JUnit XML file (one testcase per scenario)");
+  suite_->add_option("--out", s.out_dir, "directory for NAME.json and NAME.csv per scenario");
+  suite_->add_flag("--video", s.video, "with --out: NAME.mp4 per scenario too");
+  suite_->add_option("--shard", s.shard, "run only shard K of N (1-based), e.g. 2/4");
+  suite_->add_option("--baseline", s.baseline,
+                     "compare the metrics with this baseline (e.g. scenarios/baseline.json)");
+  suite_->add_flag("--update-baseline", s.update_baseline,
+                   "rewrite the --baseline file from this run instead of comparing");
+  suite_->add_option("--timeout", s.timeout_s, "per-scenario limit [s]; the child is killed")
+      ->default_val(s.timeout_s)
+      ->check(CLI::PositiveNumber);
+
+  // merge
+  MergeArgs& m = merge_args_;
+  merge_ = app.add_subcommand("merge", "combine the JUnit files, report directories or sweep "
+                                       "CSVs of shards");
+  merge_->add_option("IN", m.inputs, "JUnit files (*.xml), report directories, sweep CSVs")
+      ->required()
+      ->check(CLI::ExistingPath);
+  merge_->add_option("--junit", m.junit, "merged JUnit file");
+  merge_->add_option("--out", m.out_dir, "directory receiving the reports of every shard");
+  merge_->add_option("--csv", m.csv, "merged sweep CSV");
+
+  // sweep
+  SweepArgs& w = sweep_args_;
+  sweep_ = app.add_subcommand("sweep", "run a grid of variants of one scenario, one CSV row each");
+  sweep_->add_option("FILE", w.file, "the scenario to vary")->required()->check(CLI::ExistingFile);
+  sweep_->add_option("--param", w.params,
+                     "PATH=LO:HI:STEP (inclusive), PATH=V1,V2,... or PATH=V; PATH is "
+                     "element.attribute, e.g. gait.step_time or walk.step.lx (every <step>)")
+      ->required();
+  sweep_->add_option("--csv", w.csv, "one row per variant")->required();
+  sweep_->add_option("--out", w.out_dir, "keep each variant's XML and report JSON here");
+  sweep_->add_option("--shard", w.shard, "run only shard K of N of the grid, e.g. 2/4");
+  sweep_->add_option("-j,--jobs", w.jobs, "variants run in parallel")
+      ->default_val(cores)
+      ->check(CLI::Range(1, 1024));
+  sweep_->add_option("--timeout", w.timeout_s, "per-variant limit [s]; the child is killed")
+      ->default_val(w.timeout_s)
+      ->check(CLI::PositiveNumber);
+}
+
+std::optional<int> SuiteCommands::run() {
+  if (*suite_) return suiteCommand(suite_args_);
+  if (*merge_) return mergeCommand(merge_args_);
+  if (*sweep_) return sweepCommand(sweep_args_);
+  return std::nullopt;
+}
 
 }  // namespace rh1

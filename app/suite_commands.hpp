@@ -4,6 +4,10 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 
+#include "app/suite_command.hpp"
+#include "app/suite_merge.hpp"
+#include "app/sweep_command.hpp"
+
 namespace rh1 {
 
 class SuiteCommands {
@@ -12,6 +16,14 @@ class SuiteCommands {
   explicit SuiteCommands(CLI::App& app);
   // After parsing: the exit code when one of these subcommands was chosen.
   std::optional<int> run();
+
+ private:
+  CLI::App* suite_ = nullptr;
+  CLI::App* merge_ = nullptr;
+  CLI::App* sweep_ = nullptr;
+  SuiteArgs suite_args_;
+  MergeArgs merge_args_;
+  SweepArgs sweep_args_;
 };
 
 }  // namespace rh1

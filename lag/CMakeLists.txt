@@ -1,5 +1,7 @@
 # lag: the Local Axis Gait algorithm. Eigen only: no MuJoCo, no file I/O.
 add_library(lag STATIC
+  base_estimator.cpp
+  dcm_stabilizer.cpp
   com_height.cpp
   foot_pose.cpp
   footsteps.cpp
@@ -16,10 +18,16 @@ add_library(lag STATIC
 target_include_directories(lag PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lag PUBLIC Eigen3::Eigen)
 
-# kinematics and dynamics on SE(3): screws, the kinematic tree, Lagrangian dynamics
+# kinematics and dynamics on SE(3): screws, kinematic tree, Lagrangian dynamics, leg IK,
+# whole-body reference, support torques, plan checks
 target_sources(lag PRIVATE
   dynamics.cpp
   kinematic_tree.cpp
+  leg_ik.cpp
+  motion_rates.cpp
+  plan_checks.cpp
   se3.cpp
   spatial_inertia.cpp
+  support_torques.cpp
+  whole_body_reference.cpp
 )

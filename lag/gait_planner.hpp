@@ -87,6 +87,8 @@ class GaitPlanner {
   const GaitSchedule& schedule() const { return schedule_; }
   const std::vector<Footstep>& footsteps() const { return queue_.footsteps(); }
   const std::vector<StepParams>& steps() const { return queue_.steps(); }
+  // steps whose swing foot has lifted: from then on they can no longer change
+  int numStartedSteps() const { return queue_.numStarted(); }
   const ZmpReference& zmpReference() const { return zmp_; }
   const PreviewGains& gains() const { return gains_; }
   const CartTable& cartTable() const { return controller_.model(); }

@@ -62,7 +62,7 @@
   </asset>
 
   <worldbody>
-    <body name="pelvis" pos="0 0 0.7351" childclass="rh1">
+    <body name="pelvis" pos="0 0 0.7503" childclass="rh1">
       <freejoint name="root"/>
       <inertial pos="0 0 0" mass="2.2" diaginertia="0.0132 0.00733 0.01525"/>
       <geom class="visual" type="box" pos="0 0 0.02" size="0.08 0.12 0.06" material="joint"/>
@@ -255,7 +255,7 @@
   </sensor>
 
   <keyframe>
-    <!-- walking posture: knees bent 40 deg, soles flat, ankles under the hips -->
-    <key name="home" qpos="0 0 0.7351 1 0 0 0  0 0 -0.33650 0.69813 -0.36163 0  0 0 -0.33650 0.69813 -0.36163 0  0  0 -0.08727 -0.34907 0  0 -0.08727 -0.34907 0"/>
+    <!-- walking posture: knees bent 30 deg, soles flat, ankles under the hips -->
+    <key name="home" qpos="0 0 0.7503 1 0 0 0  0 0 -0.25256 0.52360 -0.27104 0  0 0 -0.25256 0.52360 -0.27104 0  0  0 -0.08727 -0.34907 0  0 -0.08727 -0.34907 0"/>
   </keyframe>
 </mujoco>

@@ -83,7 +83,8 @@ class NanController : public Controller {
 TEST_F(StandTest, NonFiniteTorquesAreJudgedFailed) {
   const Scenario s = parseScenarioFile(kScenarios + "stand.xml");
   RunOptions options;
-  options.controller_factory = [](const mjModel*, const RobotModel& robot) {
+  options.controller_factory = [](const mjModel*, const RobotModel& robot, const Scenario&,
+                                  const mjData*) {
     return std::make_unique<NanController>(static_cast<int>(robot.joints.size()));
   };
   const RunResult r = runScenario(s, options);

@@ -1,0 +1,74 @@
+// Closed-loop walking: the LAG plan (footsteps, swing feet, preview-control COM) turned into
+// joint references by the whole-body reference (leg IK with the model's COM on the plan's),
+// tracked by joint PD plus a model-based feed-forward (lag's inverse dynamics on the planned
+// supports) plus a stabilizer on the measured torso attitude.
+//
+// State estimate: joint encoders, the torso IMU and the foot force/torque sensors only; the
+// start pose comes from where the bench placed the robot (as a real robot's odometry would be
+// initialised). MuJoCo's true base state is never read while walking.
+#pragma once
+
+#include <memory>
+
+#include "app/controller.hpp"
+#include "app/joint_gains.hpp"
+#include "app/lag_model_adapter.hpp"
+#include "app/robot_model.hpp"
+#include "app/scenario.hpp"
+#include "app/walk_request.hpp"
+#include "lag/base_estimator.hpp"
+#include "lag/dcm_stabilizer.hpp"
+#include "lag/gait_planner.hpp"
+#include "lag/support_torques.hpp"
+#include "lag/whole_body_reference.hpp"
+
+namespace rh1 {
+
+class WalkController : public Controller {
+ public:
+  // `initial`: the placed start state (read here only). Throws InputError for a walk the
+  // planner refuses, naming the scenario file.
+  WalkController(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+                 const mjData* initial);
+  std::string name() const override { return "lag_walk"; }
+  std::string estimator() const override { return "imu+encoders"; }
+  void compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) override;
+  const ControlReference& reference() const override { return reference_; }
+
+ private:
+  // Plans and solves the whole-body reference one tick ahead (for central differences).
+  void advance();
+  void applyDueCommands(double t);
+
+  const RobotModel& robot_;
+  std::string file_;
+  LagModel lag_;
+  lag::FootSites sites_;
+  double dt_;
+  std::vector<PlannedStep> steps_;
+  std::vector<CommandEvent> commands_;
+  size_t next_command_ = 0;
+  bool follow_terrain_ = false;
+  TerrainHeight terrain_;
+  lag::FootPose left0_, right0_;
+  lag::Side first_swing_;
+  std::unique_ptr<lag::GaitPlanner> planner_;
+  std::unique_ptr<lag::WholeBodyReferenceSolver> solver_;
+  PdGains gains_;
+  Eigen::VectorXd damping_;  // [N m s/rad] joint damping (the feed-forward overcomes it)
+
+  // reference samples k-1, k, k+1 and their planner samples
+  lag::Configuration config_[3];
+  lag::GaitSample sample_[3];
+  lag::SupportWorkspace ws_;
+  lag::SupportDynamics ff_;
+  ControlReference reference_;
+  long tick_ = 0;
+
+  std::unique_ptr<lag::BaseEstimator> estimator_;
+  lag::StabilizerGains stabilizer_gains_;
+  double omega_ = 0;                    // [1/s] natural frequency of the cart-table, sqrt(g / Zc)
+  int ankle_pitch_[2], ankle_roll_[2];  // joint indices, left and right
+};
+
+}  // namespace rh1

@@ -1,0 +1,57 @@
+#include "lag/base_estimator.hpp"
+
+#include <cmath>
+
+namespace lag {
+
+BaseEstimator::BaseEstimator(const KinematicTree& tree, int imu_body, int waist_joint,
+                             int left_sole_site, int right_sole_site, double dt_s,
+                             double velocity_cutoff_hz)
+    : tree_(tree),
+      imu_body_(imu_body),
+      waist_joint_(waist_joint),
+      sites_{left_sole_site, right_sole_site},
+      dt_(dt_s),
+      alpha_(1.0 - std::exp(-2.0 * kPi * velocity_cutoff_hz * dt_s)) {}
+
+const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen::Matrix3d& R_W_imu,
+                                          const FootPose& left, const FootPose& right,
+                                          SupportPhase support) {
+  // orientation: the IMU body's rotation relative to the base at these joint angles
+  Configuration c;
+  c.q = q;
+  c.X_WB = Eigen::Isometry3d::Identity();
+  forwardKinematics(tree_, c, kin_);
+  const Eigen::Matrix3d R_B_imu = kin_.X_WL[static_cast<size_t>(imu_body_)].rotation();
+  c.X_WB.linear() = R_W_imu * R_B_imu.transpose();
+  (void)waist_joint_;  // the tree's FK already accounts for it
+
+  // position: the supporting soles where the plan put them
+  forwardKinematics(tree_, c, kin_);
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  int anchors = 0;
+  const FootPose* planned[2] = {&left, &right};
+  for (int s = 0; s < 2; ++s) {
+    const bool on_ground = support == SupportPhase::kDouble ||
+                           (s == 0 && support == SupportPhase::kLeft) ||
+                           (s == 1 && support == SupportPhase::kRight);
+    if (!on_ground) continue;
+    const Eigen::Vector3d p = framePose(kin_, tree_.site(sites_[s]).frame).translation();
+    shift += planned[s]->p_W - p;
+    ++anchors;
+  }
+  c.X_WB.translation() = shift / anchors;
+  forwardKinematics(tree_, c, kin_);
+  const Eigen::Vector3d com = centerOfMass(tree_, kin_);
+
+  if (started_) {
+    const Eigen::Vector3d raw = (com - estimate_.p_W_com) / dt_;
+    estimate_.v_W_com += alpha_ * (raw - estimate_.v_W_com);
+  }
+  started_ = true;
+  estimate_.config = c;
+  estimate_.p_W_com = com;
+  return estimate_;
+}
+
+}  // namespace lag
