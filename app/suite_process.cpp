@@ -44,7 +44,7 @@ ChildProcess::ChildProcess(const std::string& executable, const std::vector<std:
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  const int out_flags = O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC;
+  const int out_flags = O_WRONLY | O_CREAT | O_TRUNC;  // no O_CLOEXEC: they must survive exec
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO,
                                    stdout_path.empty() ? "/dev/null" : stdout_path.c_str(),
                                    out_flags, 0644);
