@@ -6,8 +6,9 @@
 
 Writes into DIR:
   zmp.png         measured vs reference ZMP, x and y against time (with the ZMP margin)
-  path_top.png    the path seen from above: ZMP, reference ZMP, COM, base; the footsteps
-                  and double-support polygons when foot poses are known (paper Figs. 3, 7)
+  path_top.png    the path seen from above: ZMP, reference ZMP, COM, base, the footsteps
+                  and double-support polygons (paper Figs. 3, 7); without foot poses the
+                  footsteps are placed where the ZMP reference dwells in single support
   com_zmp.png     COM and ZMP against time, x and y (paper Fig. 7)
   torques.png     support-leg torques of hip roll/pitch, knee, ankle pitch/roll against
                   their nominal torques (paper Fig. 5)
@@ -181,19 +182,42 @@ def footsteps(feet):
     return steps, polygons
 
 
+def footsteps_from_reference(c):
+    """Without foot poses: each single-support phase's footstep where the ZMP reference
+    dwells (mid-phase; the reference sits on the support foot, DESIGN.md), turned by the base
+    yaw; double-support polygons as the hulls of consecutive footsteps."""
+    support = c.get("support")
+    if support is None or support.dtype.kind not in "US":
+        return [], []
+    steps = []
+    for side in ("L", "R"):
+        on = support == side
+        edges = np.flatnonzero(np.diff(np.concatenate(([0], on.astype(int), [0]))))
+        for a, b in zip(edges[::2], edges[1::2]):
+            i = (a + b - 1) // 2
+            steps.append((a, c["zmp_ref_x"][i], c["zmp_ref_y"][i], c["base_yaw"][i], side))
+    steps.sort()
+    polygons = [hull(np.vstack([foot_corners(*s0[1:4]), foot_corners(*s1[1:4])]))
+                for s0, s1 in zip(steps, steps[1:])]
+    return [s[1:] for s in steps], polygons
+
+
 def plot_path(c, feet, out, title):
     fig, ax = plt.subplots(figsize=(9, 7))
-    if feet is not None:
-        steps, polygons = footsteps(feet)
+    steps, polygons = footsteps(feet) if feet is not None else footsteps_from_reference(c)
+    if steps:
         for poly in polygons:
-            ax.add_patch(Polygon(poly, closed=True, fc="gold", ec="none", alpha=0.25))
+            ax.add_patch(Polygon(poly, closed=True, fc="gold", ec="none", alpha=0.10))
         for x, y, yaw, side in steps:
             colour = "tab:blue" if side == "L" else "tab:orange"
-            ax.add_patch(Polygon(foot_corners(x, y, yaw), closed=True, fc="none", ec=colour, lw=1))
-        ax.plot([], [], color="tab:blue", lw=1, label="left footsteps")
-        ax.plot([], [], color="tab:orange", lw=1, label="right footsteps")
+            ax.add_patch(Polygon(foot_corners(x, y, yaw), closed=True, fc="none", ec=colour,
+                                 lw=0.9, alpha=0.8))
+            ax.plot(x, y, "+", color=colour, ms=7)
+        origin = "" if feet is not None else " (at the ZMP reference)"
+        ax.plot([], [], color="tab:blue", lw=1, label="left footsteps" + origin)
+        ax.plot([], [], color="tab:orange", lw=1, label="right footsteps" + origin)
         if polygons:
-            ax.fill([], [], fc="gold", alpha=0.25, label="double-support polygons")
+            ax.fill([], [], fc="gold", alpha=0.3, label="double-support polygons")
     ax.plot(c["zmp_ref_x"], c["zmp_ref_y"], color="tab:green", lw=1.5, label="ZMP reference")
     ax.plot(c["zmp_x"], c["zmp_y"], color="tab:red", lw=0.6, alpha=0.8, label="ZMP measured")
     ax.plot(c["com_x"], c["com_y"], color="tab:blue", lw=1.5, ls="--", label="COM")

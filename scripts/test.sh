@@ -7,19 +7,21 @@ cd "$(dirname "$0")/.."
 scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 900
 
+# every scenario, each in its own process (rh1bench suite), judged and compared with the
+# committed baseline; JUnit for the CI's test reporter, reports and telemetry beside it
 out=build/scenario-results
 mkdir -p "$out"
-passed=0 failed=0
-failed_names=()
-while IFS= read -r -d '' file; do
-  if build/app/rh1bench run --quiet --out "$out" "$file"; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    failed_names+=("$file")
-  fi
-done < <(find scenarios -name '*.xml' -print0 | sort -z)
+code=0
+build/app/rh1bench suite scenarios --junit "$out/junit.xml" --out "$out" \
+  --baseline scenarios/baseline.json | tee "$out/suite.txt" || code=$?
 
-for f in "${failed_names[@]}"; do echo "scenario not as expected: $f"; done
+# the suite's last line: "suite: N scenarios: N ok, N failed (...)"
+summary=$(grep -E '^suite[^:]*: [0-9]+ scenarios: ' "$out/suite.txt" | tail -n 1 || true)
+passed=$(sed -nE 's/^suite[^:]*: [0-9]+ scenarios: ([0-9]+) ok, ([0-9]+) failed.*/\1/p' <<<"$summary")
+failed=$(sed -nE 's/^suite[^:]*: [0-9]+ scenarios: ([0-9]+) ok, ([0-9]+) failed.*/\2/p' <<<"$summary")
+if [ -z "$passed" ]; then  # the suite stopped before judging anything (bad input)
+  passed=0
+  failed=$(find scenarios -name '*.xml' | wc -l)
+fi
 echo "scenarios: $passed passed, $failed failed"
-[ "$failed" -eq 0 ]
+[ "$code" -eq 0 ] && [ "$failed" -eq 0 ]
