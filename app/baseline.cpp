@@ -138,8 +138,8 @@ std::vector<Regression> compareToBaseline(const std::string& scenario, const jso
     } else if (zmp->get<double>() < base - allowed) {
       const double now = zmp->get<double>();
       add("min_zmp_margin", "min_zmp_margin: " + mm(now) + ", baseline " + mm(base) +
-                                ": shrank by " + mm(base - now) + ", more than the " +
-                                mm(allowed) + " allowed by the " + rule);
+                                ": shrank by " + mm(base - now) + ", more than the " + mm(allowed) +
+                                " allowed by the " + rule);
     }
   }
 
@@ -154,10 +154,9 @@ std::vector<Regression> compareToBaseline(const std::string& scenario, const jso
       auto joint = [](const json* j) {
         return j && j->is_string() ? " (" + j->get<std::string>() + ")" : std::string();
       };
-      const std::string rule =
-          rel >= tol.max_torque_ratio_abs
-              ? fixed(tol.max_torque_ratio_rel * 100, 0) + " % of the baseline"
-              : fixed(tol.max_torque_ratio_abs, 3) + " x nominal floor";
+      const std::string rule = rel >= tol.max_torque_ratio_abs
+                                   ? fixed(tol.max_torque_ratio_rel * 100, 0) + " % of the baseline"
+                                   : fixed(tol.max_torque_ratio_abs, 3) + " x nominal floor";
       add("max_torque_ratio",
           "max_torque_ratio: " + fixed(now, 3) + joint(metric(report, "worst_torque_joint")) +
               ", baseline " + fixed(base, 3) + joint(metric(entry, "worst_torque_joint")) +

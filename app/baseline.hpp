@@ -44,8 +44,7 @@ nlohmann::json baselineEntry(const nlohmann::json& report, const std::string& ke
 // The regressions of `report` against `entry`. Metric rules apply to scenarios expected to
 // pass (an expected failure's metrics describe the failure); the verdict rule to all: a
 // scenario judged as expected in the baseline that no longer is.
-std::vector<Regression> compareToBaseline(const std::string& scenario,
-                                          const nlohmann::json& entry,
+std::vector<Regression> compareToBaseline(const std::string& scenario, const nlohmann::json& entry,
                                           const nlohmann::json& report,
                                           const Tolerances& tolerances);
 

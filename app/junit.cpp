@@ -85,7 +85,11 @@ std::string xmlSafe(const std::string& text) {
   for (size_t i = 0; i < n;) {
     // decode one UTF-8 sequence
     const unsigned char b = s[i];
-    size_t len = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xE ? 3 : (b >> 3) == 0x1E ? 4 : 0;
+    size_t len = b < 0x80           ? 1
+                 : (b >> 5) == 0x6  ? 2
+                 : (b >> 4) == 0xE  ? 3
+                 : (b >> 3) == 0x1E ? 4
+                                    : 0;
     unsigned long c = len == 1 ? b : len == 2 ? (b & 0x1F) : len == 3 ? (b & 0x0F) : (b & 0x07);
     bool ok = len > 0 && i + len <= n;
     for (size_t k = 1; ok && k < len; ++k) {
@@ -152,8 +156,9 @@ std::string mergeJunitFiles(const std::vector<std::string>& paths, const std::st
     std::vector<XMLElement*> found;
     collectCases(root, found);
     for (XMLElement* c : found) {
-      std::pair<std::string, std::string> id{c->Attribute("classname") ? c->Attribute("classname") : "",
-                                             c->Attribute("name") ? c->Attribute("name") : ""};
+      std::pair<std::string, std::string> id{
+          c->Attribute("classname") ? c->Attribute("classname") : "",
+          c->Attribute("name") ? c->Attribute("name") : ""};
       auto [pos, inserted] = source.emplace(id, path);
       if (!inserted) {
         throw InputError(path, "testcase '" + id.first + "." + id.second + "' is also in " +

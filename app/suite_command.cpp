@@ -82,8 +82,7 @@ int suiteCommand(const SuiteArgs& a) {
     std::optional<Shard> shard;
     if (!a.shard.empty()) shard = parseShard(a.shard);
     std::vector<SuiteEntry> entries;
-    for (size_t i : shardPositions(all.size(), shard.value_or(Shard{})))
-      entries.push_back(all[i]);
+    for (size_t i : shardPositions(all.size(), shard.value_or(Shard{}))) entries.push_back(all[i]);
 
     // the baseline to compare with (or to rewrite)
     Baseline baseline;
@@ -168,9 +167,8 @@ int suiteCommand(const SuiteArgs& a) {
         out << "REGRESSION " << r.job.name << ": " << reg.message << '\n';
     }
     for (const auto& n : notes) out << "note: " << n << '\n';
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                      wall_start)
-                            .count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     char line[256];
     std::snprintf(line, sizeof(line),
                   "suite%s: %zu scenarios: %d ok, %zu failed (%d not as expected, %d errors, "
@@ -186,8 +184,8 @@ int suiteCommand(const SuiteArgs& a) {
       std::vector<JunitCase> cases;
       const std::string name = suiteName(a.dir);
       for (size_t i = 0; i < results.size(); ++i)
-        cases.push_back(junitCase(results[i], junitClassName(name, results[i].job.key),
-                                  regressions[i]));
+        cases.push_back(
+            junitCase(results[i], junitClassName(name, results[i].job.key), regressions[i]));
       junit_file->stream() << junitXml(name, cases);
       junit_file->commit();
     }
@@ -200,7 +198,8 @@ int suiteCommand(const SuiteArgs& a) {
           it = names.count(it.key()) ? std::next(it) : baseline.scenarios.erase(it);
       }
       for (const auto& r : results)  // a scenario without a report keeps its old entry
-        if (r.report.is_object()) baseline.scenarios[r.job.name] = baselineEntry(r.report, r.job.key);
+        if (r.report.is_object())
+          baseline.scenarios[r.job.name] = baselineEntry(r.report, r.job.key);
       baseline_file->stream() << baselineText(baseline);
       baseline_file->commit();
       std::cout << "baseline " << a.baseline << " updated (" << baseline.scenarios.size()

@@ -30,8 +30,9 @@ SuiteCommands::SuiteCommands(CLI::App& app) {
 
   // merge
   MergeArgs& m = merge_args_;
-  merge_ = app.add_subcommand("merge", "combine the JUnit files, report directories or sweep "
-                                       "CSVs of shards");
+  merge_ = app.add_subcommand("merge",
+                              "combine the JUnit files, report directories or sweep "
+                              "CSVs of shards");
   merge_->add_option("IN", m.inputs, "JUnit files (*.xml), report directories, sweep CSVs")
       ->required()
       ->check(CLI::ExistingPath);
@@ -43,9 +44,10 @@ SuiteCommands::SuiteCommands(CLI::App& app) {
   SweepArgs& w = sweep_args_;
   sweep_ = app.add_subcommand("sweep", "run a grid of variants of one scenario, one CSV row each");
   sweep_->add_option("FILE", w.file, "the scenario to vary")->required()->check(CLI::ExistingFile);
-  sweep_->add_option("--param", w.params,
-                     "PATH=LO:HI:STEP (inclusive), PATH=V1,V2,... or PATH=V; PATH is "
-                     "element.attribute, e.g. gait.step_time or walk.step.lx (every <step>)")
+  sweep_
+      ->add_option("--param", w.params,
+                   "PATH=LO:HI:STEP (inclusive), PATH=V1,V2,... or PATH=V; PATH is "
+                   "element.attribute, e.g. gait.step_time or walk.step.lx (every <step>)")
       ->required();
   sweep_->add_option("--csv", w.csv, "one row per variant")->required();
   sweep_->add_option("--out", w.out_dir, "keep each variant's XML and report JSON here");

@@ -41,7 +41,8 @@ int copyReports(const std::vector<std::string>& dirs, const std::string& out) {
         continue;  // hidden files and unfinished atomic writes
       auto [pos, inserted] = source.emplace(name, dir);
       if (!inserted)
-        throw InputError(it->path().string(), "also in " + pos->second + " (do the shards overlap?)");
+        throw InputError(it->path().string(),
+                         "also in " + pos->second + " (do the shards overlap?)");
       copies.emplace_back(it->path(), fs::path(out) / name);
     }
     if (ec) throw InputError(dir, "cannot read the directory: " + ec.message());
@@ -55,7 +56,8 @@ int copyReports(const std::vector<std::string>& dirs, const std::string& out) {
     if (!ec) fs::rename(temp, to, ec);
     if (ec) {
       fs::remove(temp);
-      throw std::runtime_error(to.string() + ": cannot copy " + from.string() + ": " + ec.message());
+      throw std::runtime_error(to.string() + ": cannot copy " + from.string() + ": " +
+                               ec.message());
     }
   }
   return static_cast<int>(copies.size());

@@ -20,7 +20,9 @@ namespace fs = std::filesystem;
 
 volatile sig_atomic_t g_interrupt = 0;
 
-void onInterrupt(int signal) { g_interrupt = signal; }
+void onInterrupt(int signal) {
+  g_interrupt = signal;
+}
 
 // Catches SIGINT/SIGTERM/SIGHUP while children run: they live in their own process groups,
 // so a Ctrl-C on the terminal does not reach them and the runner must kill them itself.
@@ -69,9 +71,8 @@ std::vector<std::string> childArgv(const ScenarioJob& job) {
   return argv;
 }
 
-ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status,
-                              double wall_time_s, const std::string& stderr_tail,
-                              double timeout_s) {
+ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status, double wall_time_s,
+                              const std::string& stderr_tail, double timeout_s) {
   ScenarioResult r;
   r.job = job;
   r.status = status;
@@ -97,8 +98,8 @@ ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status,
     } catch (const std::exception& e) {
       r.report = nullptr;
       r.outcome = Outcome::kError;
-      r.error = status.describe(timeout_s) + ", unreadable report " + job.report_path + ": " +
-                e.what();
+      r.error =
+          status.describe(timeout_s) + ", unreadable report " + job.report_path + ": " + e.what();
       return r;
     }
   }
@@ -151,12 +152,12 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
       std::error_code ec;
       for (const auto& p : {job.report_path, job.telemetry_path, job.video_path})
         if (!p.empty()) fs::remove(p, ec);
-      Running r{next, nullptr,
-                (fs::path(options.work_dir) / ("child-" + std::to_string(next) + ".stderr"))
-                    .string()};
+      Running r{
+          next, nullptr,
+          (fs::path(options.work_dir) / ("child-" + std::to_string(next) + ".stderr")).string()};
       try {
-        r.child = std::make_unique<ChildProcess>(options.executable, childArgv(job), "",
-                                                 r.stderr_path);
+        r.child =
+            std::make_unique<ChildProcess>(options.executable, childArgv(job), "", r.stderr_path);
       } catch (const std::exception& e) {
         results[next] = classifyResult(job, ExitStatus{}, 0, "", options.timeout_s);
         results[next].error = e.what();
@@ -187,9 +188,8 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
         child.wait();
       }
       if (child.done()) {
-        results[it->index] =
-            classifyResult(jobs[it->index], child.status(), child.elapsedSeconds(),
-                           fileTail(it->stderr_path), options.timeout_s);
+        results[it->index] = classifyResult(jobs[it->index], child.status(), child.elapsedSeconds(),
+                                            fileTail(it->stderr_path), options.timeout_s);
         it = running.erase(it);
         ++done;
         changed = true;

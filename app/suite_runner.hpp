@@ -32,10 +32,10 @@ struct ScenarioResult {
   ScenarioJob job;
   Outcome outcome = Outcome::kError;
   ExitStatus status;
-  double wall_time_s = 0;          // of the child process
-  nlohmann::json report;           // the child's report; null when there is none
-  std::string error;               // kBadInput / kError: one line saying what happened
-  std::string stderr_tail;         // last lines of the child's stderr
+  double wall_time_s = 0;   // of the child process
+  nlohmann::json report;    // the child's report; null when there is none
+  std::string error;        // kBadInput / kError: one line saying what happened
+  std::string stderr_tail;  // last lines of the child's stderr
 };
 
 struct RunnerOptions {
@@ -60,9 +60,8 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
 std::vector<std::string> childArgv(const ScenarioJob& job);
 
 // Reads a finished child's report and classifies its outcome.
-ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status,
-                              double wall_time_s, const std::string& stderr_tail,
-                              double timeout_s);
+ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status, double wall_time_s,
+                              const std::string& stderr_tail, double timeout_s);
 
 // A temporary directory removed (recursively) on destruction.
 class TempDir {

@@ -67,8 +67,8 @@ std::vector<std::string> failedCriteria(const json& report, bool details) {
     return lines;
   for (const auto& f : report["failures"]) {
     std::string line = text(f, "criterion") + ": value " + format("%.4g", number(f, "value")) +
-                       ", limit " + format("%.4g", number(f, "limit")) + ", at t=" +
-                       format("%.3f", number(f, "time")) + " s";
+                       ", limit " + format("%.4g", number(f, "limit")) +
+                       ", at t=" + format("%.3f", number(f, "time")) + " s";
     const std::string detail = text(f, "detail");
     if (details && !detail.empty()) line += " (" + detail + ")";
     lines.push_back(line);
@@ -167,9 +167,9 @@ JunitCase junitCase(const ScenarioResult& r, const std::string& classname,
   if (r.outcome == Outcome::kError || r.outcome == Outcome::kBadInput) {
     c.error = true;
     c.type = r.outcome == Outcome::kBadInput ? "bad_input"
-             : r.status.timed_out           ? "timeout"
-             : !r.status.exited             ? "crash"
-                                            : "error";
+             : r.status.timed_out            ? "timeout"
+             : !r.status.exited              ? "crash"
+                                             : "error";
     c.message = r.error;
     c.text = r.stderr_tail;
     c.system_err = r.stderr_tail;

@@ -152,8 +152,8 @@ SweepParam parseSweepParam(const std::string& option) {
   p.path = option.substr(0, eq);
   const std::string spec = option.substr(eq + 1);
   const std::vector<std::string> parts = split(p.path, '.');
-  if (parts.size() < 2 || std::any_of(parts.begin(), parts.end(),
-                                      [](const std::string& s) { return s.empty(); }))
+  if (parts.size() < 2 ||
+      std::any_of(parts.begin(), parts.end(), [](const std::string& s) { return s.empty(); }))
     throw InputError("", where + ": PATH must be element.attribute, e.g. gait.step_time");
   try {
     if (spec.find(':') != std::string::npos) {
@@ -206,8 +206,8 @@ std::string variantXml(const std::string& file, const std::vector<SweepParam>& p
     if (const char* model = robot->Attribute("model")) {
       fs::path p(model);
       if (!p.is_absolute())
-        robot->SetAttribute("model",
-                            fs::absolute(fs::path(file).parent_path() / p).lexically_normal().c_str());
+        robot->SetAttribute(
+            "model", fs::absolute(fs::path(file).parent_path() / p).lexically_normal().c_str());
     }
   }
 
@@ -234,8 +234,8 @@ std::string variantXml(const std::string& file, const std::vector<SweepParam>& p
         next.push_back(root->InsertNewChildElement(name.c_str()));
       }
       if (next.empty()) {
-        throw InputError(file, "--param " + params[i].path + ": no element " + so_far +
-                                   " in the scenario");
+        throw InputError(
+            file, "--param " + params[i].path + ": no element " + so_far + " in the scenario");
       }
       matches = next;
     }
@@ -276,8 +276,8 @@ std::string sweepCsvRow(const std::string& variant, const std::vector<std::strin
                       : "") +
          "," + csvNumber(m, "max_speed_ratio") + "," + csvNumber(m, "max_joint_limit_excess_deg") +
          "," + csvNumber(m, "mean_speed_kmh") + "," + csvNumber(m, "final_error") + "," +
-         csvBool(m, "fell") + "," + csvNumber(m, "realtime_factor") + "," + csvField(failed) +
-         "," + csvField(r.error) + "\n";
+         csvBool(m, "fell") + "," + csvNumber(m, "realtime_factor") + "," + csvField(failed) + "," +
+         csvField(r.error) + "\n";
   return row;
 }
 

@@ -26,8 +26,7 @@ constexpr int kOk = 0, kBadInput = 2, kInternal = 3;
 
 std::string describe(const std::vector<SweepParam>& params, const std::vector<std::string>& v) {
   std::string text;
-  for (size_t i = 0; i < params.size(); ++i)
-    text += (i ? ", " : "") + params[i].path + "=" + v[i];
+  for (size_t i = 0; i < params.size(); ++i) text += (i ? ", " : "") + params[i].path + "=" + v[i];
   return text;
 }
 
@@ -78,8 +77,8 @@ int sweepCommand(const SweepArgs& a) {
         throw InputError("", "variant " + name + " (" + describe(params, values.back()) +
                                  ") is invalid: " + e.what());
       }
-      ScenarioJob job{name, (dir / (name + ".xml")).string(), name,
-                      (dir / (name + ".json")).string(), "", ""};
+      ScenarioJob job{
+          name, (dir / (name + ".xml")).string(), name, (dir / (name + ".json")).string(), "", ""};
       writeFileAtomically(job.file, xml);
       jobs.push_back(job);
     }
@@ -116,9 +115,8 @@ int sweepCommand(const SweepArgs& a) {
     std::snprintf(line, sizeof(line),
                   "sweep: %zu of %zu variants%s: %d passed, %d failed, %d errors -> %s in %.1f s "
                   "with -j %d\n",
-                  results.size(), total,
-                  shard ? (" (shard " + shard->text() + ")").c_str() : "", passed, failed,
-                  errors, a.csv.c_str(), wall, options.jobs);
+                  results.size(), total, shard ? (" (shard " + shard->text() + ")").c_str() : "",
+                  passed, failed, errors, a.csv.c_str(), wall, options.jobs);
     std::cout << line << std::flush;
     return code;
   } catch (const InputError& e) {

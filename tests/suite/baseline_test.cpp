@@ -10,10 +10,10 @@
 namespace rh1 {
 namespace {
 
+using nlohmann::json;
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 using ::testing::SizeIs;
-using nlohmann::json;
 using namespace rh1::testing;
 
 json report(double zmp, double torque, bool passed = true, const std::string& expected = "pass") {
@@ -86,12 +86,11 @@ TEST(Baseline, DoctoredBaselineFailsTheSuiteNamingTheRegression) {
   const std::string baseline = (dir / "baseline.json").string();
 
   // written by --update-baseline, identical when rewritten (sorted keys, stable numbers)
-  BenchRun run = runBench({"suite", dir.string(), "--baseline", baseline, "--update-baseline"},
-                          temp.path());
+  BenchRun run =
+      runBench({"suite", dir.string(), "--baseline", baseline, "--update-baseline"}, temp.path());
   ASSERT_EQ(run.code, 0) << run.out << run.err;
   const std::string first = readFile(baseline);
-  run = runBench({"suite", dir.string(), "--baseline", baseline, "--update-baseline"},
-                 temp.path());
+  run = runBench({"suite", dir.string(), "--baseline", baseline, "--update-baseline"}, temp.path());
   ASSERT_EQ(run.code, 0) << run.out << run.err;
   EXPECT_EQ(readFile(baseline), first);
   json b = json::parse(first);

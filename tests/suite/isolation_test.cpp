@@ -132,9 +132,9 @@ TEST_F(SuiteIsolation, TimeoutKillsTheWholeProcessGroup) {
 
 TEST(SuiteRunner, ChildArgvIsTheRunCommandWithoutAShell) {
   ScenarioJob job{"k.xml", "dir/k.xml", "k", "out/k.json", "out/k.csv", ""};
-  EXPECT_EQ(childArgv(job), (std::vector<std::string>{"rh1bench", "run", "--quiet", "--report",
-                                                      "out/k.json", "--telemetry", "out/k.csv",
-                                                      "dir/k.xml"}));
+  EXPECT_EQ(childArgv(job),
+            (std::vector<std::string>{"rh1bench", "run", "--quiet", "--report", "out/k.json",
+                                      "--telemetry", "out/k.csv", "dir/k.xml"}));
 }
 
 TEST(SuiteRunner, MissingReportIsAnErrorWithTheChildsStderr) {

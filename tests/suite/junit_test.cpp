@@ -39,8 +39,8 @@ TEST(Junit, SuiteFileIsWellFormedWithOneTestcasePerScenario) {
   const fs::path junit = fs::path(temp.path()) / "out" / "junit.xml";
   fs::create_directories(junit.parent_path());
 
-  const BenchRun run = runBench({"suite", dir.string(), "-j", "2", "--junit", junit.string()},
-                                temp.path());
+  const BenchRun run =
+      runBench({"suite", dir.string(), "-j", "2", "--junit", junit.string()}, temp.path());
   EXPECT_EQ(run.code, 2) << run.out << run.err;  // the worst: a file the bench rejects
   EXPECT_THAT(run.out, HasSubstr("suite: 3 scenarios: 1 ok, 2 failed"));
 

@@ -39,7 +39,8 @@ TEST(Shard, DisjointAndCoverForEveryN) {
           EXPECT_TRUE(Shard({k, n}).contains(p));
         }
       }
-      for (size_t p = 0; p < total; ++p) EXPECT_EQ(owner[p], 1) << p << " of " << total << ", N=" << n;
+      for (size_t p = 0; p < total; ++p)
+        EXPECT_EQ(owner[p], 1) << p << " of " << total << ", N=" << n;
       EXPECT_LE(largest - std::min(smallest, largest), 1u);  // balanced
     }
   }
@@ -60,16 +61,16 @@ TEST(Shard, SuiteShardsAreDisjointAndCoverTheSuite) {
   for (int k = 1; k <= 3; ++k) {
     const fs::path junit = fs::path(temp.path()) / ("shard" + std::to_string(k) + ".xml");
     const fs::path out = fs::path(temp.path()) / ("out" + std::to_string(k));
-    const BenchRun run = runBench({"suite", dir.string(), "-j", "2", "--shard",
-                                   std::to_string(k) + "/3", "--junit", junit.string(), "--out",
-                                   out.string()},
-                                  temp.path());
+    const BenchRun run =
+        runBench({"suite", dir.string(), "-j", "2", "--shard", std::to_string(k) + "/3", "--junit",
+                  junit.string(), "--out", out.string()},
+                 temp.path());
     ASSERT_EQ(run.code, 0) << run.out << run.err;
     EXPECT_THAT(run.out, HasSubstr("(shard " + std::to_string(k) + "/3)"));
     tinyxml2::XMLDocument doc;
     ASSERT_EQ(doc.LoadFile(junit.c_str()), tinyxml2::XML_SUCCESS);
-    for (const auto* c = doc.RootElement()->FirstChildElement("testsuite")->FirstChildElement(
-             "testcase");
+    for (const auto* c =
+             doc.RootElement()->FirstChildElement("testsuite")->FirstChildElement("testcase");
          c; c = c->NextSiblingElement("testcase"))
       EXPECT_TRUE(seen.insert(c->Attribute("name")).second) << c->Attribute("name") << " twice";
     merge_args.push_back(junit.string());
@@ -80,10 +81,10 @@ TEST(Shard, SuiteShardsAreDisjointAndCoverTheSuite) {
   // the split is by position in the sorted paths (s0, s2, s4, sub/s1, sub/s3), round-robin:
   // shard 2/3 holds positions 1 and 4
   const fs::path again = fs::path(temp.path()) / "again.xml";
-  ASSERT_EQ(runBench({"suite", dir.string(), "--shard", "2/3", "--junit", again.string()},
-                     temp.path())
-                .code,
-            0);
+  ASSERT_EQ(
+      runBench({"suite", dir.string(), "--shard", "2/3", "--junit", again.string()}, temp.path())
+          .code,
+      0);
   EXPECT_THAT(readFile(again), HasSubstr("name=\"s2\""));
   EXPECT_THAT(readFile(again), HasSubstr("name=\"s3\""));
   EXPECT_THAT(readFile(again), HasSubstr("tests=\"2\""));

@@ -30,13 +30,13 @@ inline std::string readFile(const fs::path& path) {
 }
 
 // A standing scenario of `duration_s` (1 s: past the 0.5 s settle, so the ZMP is judged).
-inline std::string standScenario(const std::string& name, double duration_s = 1.0,
-                                 const std::string& criteria =
-                                     "min_zmp_margin=\"0.02\" max_torque_ratio=\"1.0\"",
-                                 const std::string& expect = "pass") {
+inline std::string standScenario(
+    const std::string& name, double duration_s = 1.0,
+    const std::string& criteria = "min_zmp_margin=\"0.02\" max_torque_ratio=\"1.0\"",
+    const std::string& expect = "pass") {
   std::ostringstream s;
-  s << "<scenario name=\"" << name << "\" duration=\"" << duration_s
-    << "\" version=\"1\" expect=\"" << expect << "\">\n"
+  s << "<scenario name=\"" << name << "\" duration=\"" << duration_s << "\" version=\"1\" expect=\""
+    << expect << "\">\n"
     << "  <criteria " << criteria << " max_final_error=\"0.05\"/>\n"
     << "</scenario>\n";
   return s.str();

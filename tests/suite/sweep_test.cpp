@@ -101,9 +101,9 @@ TEST(Sweep, UnknownPathOrAttributeIsBadInput) {
   const fs::path file = fs::path(temp.path()) / "s.xml";
   writeFile(file, standScenario("s"));
   const fs::path csv = fs::path(temp.path()) / "s.csv";
-  BenchRun run = runBench({"sweep", file.string(), "--param", "walk.step.lx=0.1:0.2:0.05",
-                           "--csv", csv.string()},
-                          temp.path());
+  BenchRun run = runBench(
+      {"sweep", file.string(), "--param", "walk.step.lx=0.1:0.2:0.05", "--csv", csv.string()},
+      temp.path());
   EXPECT_EQ(run.code, 2);
   EXPECT_THAT(run.err, HasSubstr("--param walk.step.lx: no element <scenario><walk>"));
   run = runBench({"sweep", file.string(), "--param", "gait.step_tme=0.8", "--csv", csv.string()},
@@ -132,10 +132,10 @@ TEST(Sweep, TwoParametersWriteOneRowPerGridPoint) {
   EXPECT_THAT(std::vector<std::string>(rows[0].begin(), rows[0].begin() + 6),
               ElementsAre("variant", "criteria.max_torque_ratio", "scenario.duration", "outcome",
                           "passed", "verdict_ok"));
-  for (const char* column : {"min_zmp_margin", "zmp_margin_p01", "max_torque_ratio",
-                             "worst_torque_joint", "max_speed_ratio",
-                             "max_joint_limit_excess_deg", "mean_speed_kmh", "final_error", "fell",
-                             "realtime_factor", "failed_criteria"})
+  for (const char* column :
+       {"min_zmp_margin", "zmp_margin_p01", "max_torque_ratio", "worst_torque_joint",
+        "max_speed_ratio", "max_joint_limit_excess_deg", "mean_speed_kmh", "final_error", "fell",
+        "realtime_factor", "failed_criteria"})
     EXPECT_NE(std::find(rows[0].begin(), rows[0].end(), column), rows[0].end()) << column;
   const std::vector<std::pair<std::string, std::string>> expected = {
       {"0.1", "0.8"}, {"0.1", "1"}, {"0.2", "0.8"}, {"0.2", "1"}, {"0.3", "0.8"}, {"0.3", "1"}};
@@ -157,8 +157,8 @@ TEST(Sweep, TwoParametersWriteOneRowPerGridPoint) {
                                     (fs::path(temp.path()) / "merged.csv").string()};
   for (int k = 1; k <= 2; ++k) {
     const fs::path part = fs::path(temp.path()) / ("part" + std::to_string(k) + ".csv");
-    std::vector<std::string> shard_args = {"sweep", file.string(), "--shard",
-                                           std::to_string(k) + "/2", "--csv", part.string()};
+    std::vector<std::string> shard_args = {
+        "sweep", file.string(), "--shard", std::to_string(k) + "/2", "--csv", part.string()};
     shard_args.insert(shard_args.end(), grid.begin(), grid.end());
     ASSERT_EQ(runBench(shard_args, temp.path()).code, 0);
     EXPECT_EQ(readCsv(part).size(), 4u);
