@@ -1,0 +1,153 @@
+#include "lag/leg_ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace lag {
+namespace {
+
+constexpr double kGeometryTol = 1e-6;  // [m], [-]: how exactly the axes must meet
+
+struct Line {
+  Eigen::Vector3d w, p;  // unit direction, a point
+};
+
+Line axisLine(const KinematicTree& tree, int joint) {
+  const Vector6d& S = tree.joint(joint).S_B;
+  const Eigen::Vector3d w = S.head<3>();
+  return {w, w.cross(S.tail<3>())};  // ω × v is the axis point nearest the origin
+}
+
+// The point nearest to all the lines (least squares), and its largest distance to one of them.
+Eigen::Vector3d meetingPoint(const std::vector<Line>& lines, double* miss) {
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  for (const Line& l : lines) {
+    const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - l.w * l.w.transpose();
+    A += P;
+    b += P * l.p;
+  }
+  const Eigen::Vector3d x = A.ldlt().solve(b);
+  *miss = 0.0;
+  for (const Line& l : lines)
+    *miss =
+        std::max(*miss, ((Eigen::Matrix3d::Identity() - l.w * l.w.transpose()) * (x - l.p)).norm());
+  return x;
+}
+
+Eigen::Matrix3d rotX(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
+}
+Eigen::Matrix3d rotY(double a) {
+  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+}
+
+}  // namespace
+
+std::array<std::string, 6> legJointNames(const std::string& prefix) {
+  return {prefix + "hip_yaw",    prefix + "hip_roll",    prefix + "hip_pitch",
+          prefix + "knee_pitch", prefix + "ankle_pitch", prefix + "ankle_roll"};
+}
+
+LegChain LegChain::fromTree(const KinematicTree& tree, const std::array<std::string, 6>& names,
+                            const std::string& sole_site) {
+  LegChain leg;
+  const Eigen::Vector3d axes[6] = {Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(),
+                                   Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(),
+                                   Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX()};
+  int parent = 0;
+  for (int k = 0; k < 6; ++k) {
+    const int j = tree.requireJoint(names[k]);
+    leg.joints[k] = j;
+    const int body = tree.joint(j).body;
+    if (tree.body(body).parent != parent)
+      throw std::invalid_argument("leg IK: joint '" + names[k] + "' must move the child of " +
+                                  (k == 0 ? std::string("the base") : "'" + names[k - 1] + "'"));
+    parent = body;
+    const double c = tree.joint(j).S_B.head<3>().dot(axes[k]);
+    if (std::abs(std::abs(c) - 1.0) > kGeometryTol)
+      throw std::invalid_argument("leg IK: joint '" + names[k] + "' must turn about the base's " +
+                                  "z, x, y, y, y, x axes in turn at q = 0");
+    leg.sign[k] = c > 0 ? 1.0 : -1.0;
+  }
+  leg.foot_body = parent;
+  leg.sole = tree.site(tree.requireSite(sole_site)).frame;
+  if (leg.sole.body != leg.foot_body)
+    throw std::invalid_argument("leg IK: site '" + sole_site + "' must be on the foot body");
+
+  // hip and ankle centres: where their axes meet
+  double miss = 0.0;
+  leg.p_BH = meetingPoint(
+      {axisLine(tree, leg.joints[0]), axisLine(tree, leg.joints[1]), axisLine(tree, leg.joints[2])},
+      &miss);
+  if (miss > kGeometryTol)
+    throw std::invalid_argument("leg IK: the hip axes of '" + names[0] + "' do not meet");
+  const Eigen::Vector3d p_BA =
+      meetingPoint({axisLine(tree, leg.joints[4]), axisLine(tree, leg.joints[5])}, &miss);
+  if (miss > kGeometryTol)
+    throw std::invalid_argument("leg IK: the ankle axes of '" + names[4] + "' do not meet");
+  // the knee axis and the ankle centre on the hip's vertical, below it
+  const Line vertical{Eigen::Vector3d::UnitZ(), leg.p_BH};
+  const Eigen::Vector3d p_BK = meetingPoint({vertical, axisLine(tree, leg.joints[3])}, &miss);
+  if (miss > kGeometryTol || (p_BA - leg.p_BH).head<2>().norm() > kGeometryTol)
+    throw std::invalid_argument("leg IK: knee and ankle of '" + names[3] +
+                                "' must lie on the hip's vertical at q = 0");
+  leg.thigh_m = leg.p_BH.z() - p_BK.z();
+  leg.shank_m = p_BK.z() - p_BA.z();
+  if (!(leg.thigh_m > 0 && leg.shank_m > 0))
+    throw std::invalid_argument("leg IK: the knee must be between the hip and the ankle");
+  const Eigen::Isometry3d& M_BL = tree.body(leg.foot_body).M_BL;
+  leg.p_LA = M_BL.inverse() * p_BA;
+  leg.R_BL0 = M_BL.linear();
+  return leg;
+}
+
+LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
+                       const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS) {
+  LegIkResult out;
+  const double a = leg.thigh_m, b = leg.shank_m;
+
+  // foot body pose, ankle and hip centres
+  const Eigen::Isometry3d X_WL = X_WS * leg.sole.X_LF.inverse();
+  const Eigen::Vector3d p_WA = X_WL * leg.p_LA;
+  const Eigen::Vector3d p_WH = X_WB * leg.p_BH;
+  // the foot's rotation from its reference: R = Rz(q1)·Rx(q2)·Ry(q3 + q4 + q5)·Rx(q6)
+  const Eigen::Matrix3d R = X_WB.linear().transpose() * X_WL.linear() * leg.R_BL0.transpose();
+  // ankle → hip in that rotated foot frame: r = Rx(−q6)·(a·Ry(−q4−q5) + b·Ry(−q5))·z
+  const Eigen::Vector3d r = R.transpose() * X_WB.linear().transpose() * (p_WH - p_WA);
+  const double c = r.norm();
+
+  // knee from the triangle hip-knee-ankle (flexion positive)
+  double cos_knee = (c * c - a * a - b * b) / (2 * a * b);
+  if (std::abs(cos_knee) > 1.0) {
+    out.reachable = false;
+    cos_knee = std::clamp(cos_knee, -1.0, 1.0);
+    out.reach_error_m = cos_knee > 0 ? c - (a + b) : std::abs(a - b) - c;
+  }
+  const double q4 = std::acos(cos_knee);
+  // ankle: (r_z' + i·(−r_x)) = (a cos q4 + b + i·a sin q4)·e^{i q5} with r_z' = √(r_y² + r_z²)
+  const double q5 =
+      std::atan2(-r.x(), std::hypot(r.y(), r.z())) - std::atan2(a * std::sin(q4), a * cos_knee + b);
+  const double q6 = std::atan2(r.y(), r.z());
+  // hip: Rz(q1)·Rx(q2)·Ry(q3) is what remains of R
+  const Eigen::Matrix3d H = R * rotX(q6).transpose() * rotY(q4 + q5).transpose();
+  const double q1 = std::atan2(-H(0, 1), H(1, 1));
+  const double q2 = std::atan2(H(2, 1), std::hypot(H(0, 1), H(1, 1)));
+  const double q3 = std::atan2(-H(2, 0), H(2, 2));
+
+  const double theta[6] = {q1, q2, q3, q4, q5, q6};
+  for (int k = 0; k < 6; ++k) {
+    out.q[k] = leg.sign[k] * theta[k];
+    const RevoluteJoint& j = tree.joint(leg.joints[k]);
+    if (out.out_of_range < 0 && (out.q[k] < j.range_lo || out.q[k] > j.range_hi))
+      out.out_of_range = k;
+  }
+  return out;
+}
+
+void setLegAngles(const LegChain& leg, const LegIkResult& ik, Eigen::VectorXd& q) {
+  for (int k = 0; k < 6; ++k) q[leg.joints[k]] = ik.q[k];
+}
+
+}  // namespace lag

@@ -1,0 +1,71 @@
+// Checks of a planned walk against the robot's physical limits before it is run (paper §II:
+// joint angles, angular velocities and torques; and the internal collision of the swing foot
+// with the support foot). Limits are data, passed in (app reads them from the MJCF).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lag/foot_pose.hpp"
+#include "lag/gait_planner.hpp"
+
+namespace lag {
+
+struct JointLimits {  // one entry per tree joint
+  std::vector<std::string> names;
+  Eigen::VectorXd lo, hi;          // [rad]
+  Eigen::VectorXd max_speed;       // [rad/s]
+  Eigen::VectorXd nominal_torque;  // [N·m]
+};
+
+// One tick of the planned motion.
+struct PlannedJointSample {
+  double t_s = 0.0;     // [s]
+  int step = 0;         // the walk's step (Phase::step)
+  Eigen::VectorXd q;    // [rad]
+  Eigen::VectorXd qd;   // [rad/s]
+  Eigen::VectorXd tau;  // [N·m] predicted (supportTorques); empty: not checked
+};
+
+struct PlanViolation {
+  enum class Kind { kRange, kSpeed, kTorque, kFootClearance };
+  Kind kind = Kind::kRange;
+  int step = 0;
+  double t_s = 0.0;    // [s]
+  std::string what;    // the joint's name, or "l_sole" / "r_sole" for the swing foot
+  double value = 0.0;  // [rad], [rad/s], [N·m] or [m]
+  double limit = 0.0;  // the bound it crosses, same unit
+  std::string message() const;
+};
+
+// The first violation in time (at one tick: range, then speed, then torque, in joint order):
+// q outside [lo, hi], |q̇| > max_speed, |τ| > nominal_torque. Nothing: std::nullopt.
+std::optional<PlanViolation> checkJointLimits(const std::vector<PlannedJointSample>& plan,
+                                              const JointLimits& limits);
+
+// The sole's rectangle in its own frame (x forward, y left), from the model's sole geom.
+struct SoleRectangle {
+  double half_length_m = 0.0;
+  double half_width_m = 0.0;
+  Eigen::Vector2d offset_m = Eigen::Vector2d::Zero();  // rectangle centre − sole frame origin
+};
+
+// The sole's corners projected on the ground plane (x, y).
+std::array<Eigen::Vector2d, 4> soleCorners(const FootPose& foot, const SoleRectangle& sole);
+
+// Distance between two convex polygons in the plane [m]; 0 when they overlap.
+double polygonDistance(const std::array<Eigen::Vector2d, 4>& a,
+                       const std::array<Eigen::Vector2d, 4>& b);
+
+// The paper's internal-collision check: in single support the swing sole keeps at least
+// min_distance_m (2-D, projected on the ground) from the support sole. The first tick that
+// does not, as a kFootClearance violation naming the swing sole ("l_sole" / "r_sole").
+std::optional<PlanViolation> checkSwingFootClearance(const std::vector<GaitSample>& plan,
+                                                     const SoleRectangle& sole,
+                                                     double min_distance_m = 0.01);
+
+}  // namespace lag

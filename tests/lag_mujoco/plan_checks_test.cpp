@@ -1,0 +1,144 @@
+// Plan checks that must fail: a joint beyond its range, too fast, too strong, and a swing
+// foot passing 5 mm from the support foot — each must name the right joint, foot and step.
+#include <gtest/gtest.h>
+
+#include "app/lag_model_adapter.hpp"
+#include "app/robot_model.hpp"
+#include "lag/plan_checks.hpp"
+#include "tests/lag_mujoco/mujoco_models.hpp"
+
+namespace rh1 {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+class PlanChecks : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    model_ = testing::loadFloatingRh1();
+    robot_ = readRobotModel(model_.get(), "rh1.xml");
+    lag_ = std::make_unique<LagModel>(buildLagModel(model_.get(), "rh1.xml"));
+    limits_ = lagJointLimits(*lag_, robot_);
+    sole_ = soleRectangle(model_.get(), robot_, "rh1.xml");
+    // 4 steps of 0.8 s at 10 ms: the home posture, still, with small torques
+    const lag::Configuration home =
+        lagConfiguration(*lag_, model_->key_qpos + robot_.home_key * model_->nq);
+    for (int k = 0; k < 320; ++k)
+      plan_.push_back({k * 0.01, 1 + k / 80, home.q, Eigen::VectorXd::Zero(21),
+                       Eigen::VectorXd::Constant(21, 1.0)});
+  }
+  int joint(const std::string& name) const { return lag_->tree.requireJoint(name); }
+  ModelPtr model_;
+  RobotModel robot_;
+  std::unique_ptr<LagModel> lag_;
+  lag::JointLimits limits_;
+  lag::SoleRectangle sole_;
+  std::vector<lag::PlannedJointSample> plan_;
+};
+
+TEST_F(PlanChecks, LimitsComeFromTheModel) {
+  const int knee = joint("r_knee_pitch");
+  EXPECT_NEAR(limits_.hi[knee], 100 * kDeg, 1e-12);
+  EXPECT_NEAR(limits_.nominal_torque[knee], 70.4, 1e-12);
+  EXPECT_NEAR(limits_.max_speed[knee], 5.236, 1e-12);
+  EXPECT_NEAR(sole_.half_length_m, 0.11, 1e-12);
+  EXPECT_NEAR(sole_.half_width_m, 0.065, 1e-12);
+  EXPECT_LT(sole_.offset_m.norm(), 1e-12);
+}
+
+TEST_F(PlanChecks, AStillPlanPasses) {
+  EXPECT_FALSE(lag::checkJointLimits(plan_, limits_));
+}
+
+TEST_F(PlanChecks, NamesTheJointBeyondItsRange) {
+  // the right knee overbends from t = 2.0 s (step 3) on
+  for (size_t k = 200; k < plan_.size(); ++k) plan_[k].q[joint("r_knee_pitch")] = 105 * kDeg;
+  const auto v = lag::checkJointLimits(plan_, limits_);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->kind, lag::PlanViolation::Kind::kRange);
+  EXPECT_EQ(v->what, "r_knee_pitch");
+  EXPECT_EQ(v->step, 3);
+  EXPECT_NEAR(v->t_s, 2.0, 1e-12);
+  EXPECT_NEAR(v->value, 105 * kDeg, 1e-12);
+  EXPECT_NEAR(v->limit, 100 * kDeg, 1e-12);
+  EXPECT_NE(v->message().find("r_knee_pitch at step 3"), std::string::npos) << v->message();
+}
+
+TEST_F(PlanChecks, NamesTheJointThatMovesTooFast) {
+  plan_[130].qd[joint("l_hip_pitch")] = -5.5;  // limit 5 rad/s
+  plan_[250].qd[joint("r_ankle_roll")] = 9.0;  // later: not the first
+  const auto v = lag::checkJointLimits(plan_, limits_);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->kind, lag::PlanViolation::Kind::kSpeed);
+  EXPECT_EQ(v->what, "l_hip_pitch");
+  EXPECT_EQ(v->step, 2);
+  EXPECT_NEAR(v->value, -5.5, 1e-12);
+  EXPECT_NEAR(v->limit, 5.0, 1e-12);
+}
+
+TEST_F(PlanChecks, NamesTheJointAboveItsNominalTorque) {
+  plan_[75].tau[joint("l_ankle_roll")] = 18.0;  // nominal 17.6 N·m
+  const auto v = lag::checkJointLimits(plan_, limits_);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->kind, lag::PlanViolation::Kind::kTorque);
+  EXPECT_EQ(v->what, "l_ankle_roll");
+  EXPECT_EQ(v->step, 1);
+  EXPECT_NEAR(v->t_s, 0.75, 1e-12);
+}
+
+lag::GaitSample sample(double t, int step, lag::SupportPhase support, const lag::FootPose& l,
+                       const lag::FootPose& r) {
+  lag::GaitSample s;
+  s.t_s = t;
+  s.phase.step = step;
+  s.support = support;
+  s.left.pose = l;
+  s.right.pose = r;
+  return s;
+}
+
+TEST_F(PlanChecks, SwingFootPassingFiveMillimetresFromTheSupportFootFails) {
+  lag::FootPose left, right;
+  left.p_W = {0.0, 0.09, 0.0};
+  std::vector<lag::GaitSample> plan;
+  // the right foot swings from behind to ahead; at mid swing its inner edge passes
+  // 5 mm from the left sole's (sole width 0.13 m: centres 0.135 m apart)
+  for (int k = 0; k <= 10; ++k) {
+    right.p_W = {-0.1 + 0.02 * k, k == 5 ? 0.09 - 0.135 : 0.09 - 0.18, 0.02};
+    plan.push_back(sample(1.0 + 0.05 * k, 2, lag::SupportPhase::kLeft, left, right));
+  }
+  const auto v = lag::checkSwingFootClearance(plan, sole_, 0.01);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->kind, lag::PlanViolation::Kind::kFootClearance);
+  EXPECT_EQ(v->what, "r_sole");
+  EXPECT_EQ(v->step, 2);
+  EXPECT_NEAR(v->t_s, 1.25, 1e-12);
+  EXPECT_NEAR(v->value, 0.005, 1e-12);
+  // with the feet 5 cm apart all along, it passes; in double support nothing is checked
+  for (auto& s : plan) s.right.pose.p_W.y() = 0.09 - 0.18;
+  EXPECT_FALSE(lag::checkSwingFootClearance(plan, sole_, 0.01));
+  plan[5].right.pose.p_W.y() = 0.09;
+  plan[5].support = lag::SupportPhase::kDouble;
+  EXPECT_FALSE(lag::checkSwingFootClearance(plan, sole_, 0.01));
+}
+
+TEST(PolygonDistance, RectanglesApartOverlappingAndTurned) {
+  lag::SoleRectangle r{0.1, 0.05, {0, 0}};
+  lag::FootPose a, b;
+  b.p_W = {0.3, 0, 0};  // 0.1 m gap end to end
+  EXPECT_NEAR(lag::polygonDistance(lag::soleCorners(a, r), lag::soleCorners(b, r)), 0.1, 1e-12);
+  b.p_W = {0.15, 0.02, 0};
+  EXPECT_EQ(lag::polygonDistance(lag::soleCorners(a, r), lag::soleCorners(b, r)), 0.0);
+  // turned 90°: b's corner region nearest a is its long side's end
+  b.p_W = {0.0, 0.3, 0};
+  b.rpy.z() = 90 * kDeg;
+  EXPECT_NEAR(lag::polygonDistance(lag::soleCorners(a, r), lag::soleCorners(b, r)), 0.15, 1e-12);
+  // corner to corner across a diagonal
+  b.rpy.z() = 0;
+  b.p_W = {0.3, 0.2, 0};
+  EXPECT_NEAR(lag::polygonDistance(lag::soleCorners(a, r), lag::soleCorners(b, r)),
+              std::hypot(0.1, 0.1), 1e-12);
+}
+
+}  // namespace
+}  // namespace rh1
