@@ -104,7 +104,7 @@ int suiteCommand(const SuiteArgs& a) {
     TempDir work("rh1bench-suite-");
     std::vector<ScenarioJob> jobs;
     for (const auto& e : entries) {
-      ScenarioJob job{e.key, e.file, e.name, "", "", ""};
+      ScenarioJob job{e.key, e.file, e.name, "", "", "", e.duration_s};
       const fs::path dir = a.out_dir.empty() ? fs::path(work.path()) : fs::path(a.out_dir);
       job.report_path = (dir / (e.name + ".json")).string();
       if (!a.out_dir.empty()) job.telemetry_path = (dir / (e.name + ".csv")).string();

@@ -51,6 +51,7 @@ std::vector<SuiteEntry> discoverScenarios(const std::string& dir) {
       // an invalid name is the child's error to report; keep the stem for file names
       if (name && *name && std::string(name).find_first_of("/\\ \t\n") == std::string::npos)
         e.name = name;
+      e.duration_s = root->DoubleAttribute("duration", 0);
     }
     auto [pos, inserted] = file_of_name.emplace(e.name, e.file);
     if (!inserted) {

@@ -9,9 +9,10 @@
 namespace rh1 {
 
 struct SuiteEntry {
-  std::string key;   // path relative to the suite directory, '/'-separated: the stable id
-  std::string file;  // path to open (the directory joined with the key)
-  std::string name;  // the scenario's name attribute (the file stem when unreadable)
+  std::string key;        // path relative to the suite directory, '/'-separated: the stable id
+  std::string file;       // path to open (the directory joined with the key)
+  std::string name;       // the scenario's name attribute (the file stem when unreadable)
+  double duration_s = 0;  // [s] its duration attribute (0 when unreadable)
 };
 
 // Throws InputError when `dir` is not a readable directory or when two files declare the

@@ -136,6 +136,12 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
   };
   std::vector<ScenarioResult> results(jobs.size());
   std::vector<Running> running;
+  // longest first, so that a long scenario never starts last beside idle cores; the
+  // results keep the order of `jobs`
+  std::vector<size_t> order(jobs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return jobs[a].duration_s > jobs[b].duration_s; });
   const size_t parallel = static_cast<size_t>(std::max(1, options.jobs));
   size_t next = 0, done = 0;
   InterruptGuard guard;
@@ -148,19 +154,20 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
   while (done < jobs.size()) {
     // start children up to the limit
     while (running.size() < parallel && next < jobs.size() && !g_interrupt) {
-      const ScenarioJob& job = jobs[next];
+      const size_t index = order[next];
+      const ScenarioJob& job = jobs[index];
       std::error_code ec;
       for (const auto& p : {job.report_path, job.telemetry_path, job.video_path})
         if (!p.empty()) fs::remove(p, ec);
       Running r{
-          next, nullptr,
-          (fs::path(options.work_dir) / ("child-" + std::to_string(next) + ".stderr")).string()};
+          index, nullptr,
+          (fs::path(options.work_dir) / ("child-" + std::to_string(index) + ".stderr")).string()};
       try {
         r.child =
             std::make_unique<ChildProcess>(options.executable, childArgv(job), "", r.stderr_path);
       } catch (const std::exception& e) {
-        results[next] = classifyResult(job, ExitStatus{}, 0, "", options.timeout_s);
-        results[next].error = e.what();
+        results[index] = classifyResult(job, ExitStatus{}, 0, "", options.timeout_s);
+        results[index].error = e.what();
         ++next;
         ++done;
         continue;

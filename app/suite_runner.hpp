@@ -19,6 +19,7 @@ struct ScenarioJob {
   std::string report_path;     // the child's --report (required)
   std::string telemetry_path;  // empty: none
   std::string video_path;      // empty: none
+  double duration_s = 0;       // [s] simulated: longer runs start first (shorter wall time)
 };
 
 enum class Outcome {

@@ -71,14 +71,17 @@ int sweepCommand(const SweepArgs& a) {
       const std::string name = base.name + suffix;
       values.push_back(gridPoint(params, index));
       const std::string xml = variantXml(a.file, params, values.back(), name);
+      double duration_s = 0;
       try {
-        parseScenarioText(xml, (dir / (name + ".xml")).string());
+        duration_s = parseScenarioText(xml, (dir / (name + ".xml")).string()).duration;
       } catch (const InputError& e) {
         throw InputError("", "variant " + name + " (" + describe(params, values.back()) +
                                  ") is invalid: " + e.what());
       }
-      ScenarioJob job{
-          name, (dir / (name + ".xml")).string(), name, (dir / (name + ".json")).string(), "", ""};
+      ScenarioJob job{name,      (dir / (name + ".xml")).string(),
+                      name,      (dir / (name + ".json")).string(),
+                      "",        "",
+                      duration_s};
       writeFileAtomically(job.file, xml);
       jobs.push_back(job);
     }
