@@ -221,6 +221,7 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
   g.com_height = r.number("com_height", 0.3, 1.2);
   g.swing_height = r.number("swing_height", 0.0, 0.3, g.swing_height);
   g.preview = r.number("preview", 0.2, 5.0, g.preview);
+  g.toe_off_deg = r.number("toe_off_deg", 0.0, 45.0, g.toe_off_deg);
   g.line = e->GetLineNum();
   r.rejectUnknown();
   noChildren(e, file);

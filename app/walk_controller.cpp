@@ -65,8 +65,9 @@ WalkController::WalkController(const mjModel* m, const RobotModel& robot, const 
   request.first_swing = first_swing_;
   for (const auto& step : steps_) request.steps.push_back(step.params);
   try {
-    planner_ =
-        std::make_unique<lag::GaitPlanner>(gaitParams(s.gait, p_W_com0.z() - sole_z, dt_), request);
+    planner_ = std::make_unique<lag::GaitPlanner>(
+        gaitParams(s.gait, p_W_com0.z() - sole_z, dt_, m->geom_size[3 * robot.sole_geoms[0]]),
+        request);
   } catch (const std::exception& e) {
     throw InputError(fileLine(s.file, s.gait.line),
                      std::string("the gait cannot be planned: ") + e.what());

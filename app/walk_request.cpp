@@ -8,7 +8,8 @@ constexpr double kDeg = lag::kPi / 180.0;
 constexpr double kSlopeProbe = 0.05;  // [m] half-distance of the slope probes
 }  // namespace
 
-lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double dt) {
+lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double dt,
+                           double toe_offset) {
   lag::GaitParams p;
   p.step_time_s = gait.step_time;
   p.double_support_s = gait.double_support;
@@ -16,6 +17,8 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.swing_height_m = gait.swing_height;
   p.preview_s = gait.preview;
   p.dt_s = dt;
+  p.toe_off.max_pitch_rad = gait.toe_off_deg * kDeg;
+  p.toe_off.toe_offset_m = toe_offset;
   return p;
 }
 

@@ -15,7 +15,9 @@ namespace rh1 {
 using TerrainHeight = std::function<double(double x, double y)>;
 
 // The planner's parameters; `home_com_height` [m] above the soles is the default Zc.
-lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double dt);
+// `toe_offset` [m]: sole centre to toe tip, from the model.
+lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double dt,
+                           double toe_offset);
 
 // The scenario's steps, repeats expanded, in lag's units and conventions: yaw, roll and pitch
 // in radians; scenario pitch_deg is the surface's rise along the heading (positive uphill, the

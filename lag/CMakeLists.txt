@@ -13,6 +13,7 @@ add_library(lag STATIC
   riccati.cpp
   step_queue.cpp
   swing_trajectory.cpp
+  toe_off.cpp
   zmp_reference.cpp
 )
 target_include_directories(lag PUBLIC ${CMAKE_SOURCE_DIR})

@@ -99,7 +99,7 @@ FootState GaitPlanner::swingFoot(int step, double t_s) {
                    params_.swing_height_m);
     swing_step_ = step;
   }
-  return swing_->evaluate(t_s);
+  return applyToeOff(swing_->evaluate(t_s), t_s, schedule_.singleSupportTime(), params_.toe_off);
 }
 
 GaitSample GaitPlanner::step() {

@@ -14,6 +14,7 @@
 #include "lag/preview_window.hpp"
 #include "lag/step_queue.hpp"
 #include "lag/swing_trajectory.hpp"
+#include "lag/toe_off.hpp"
 #include "lag/zmp_reference.hpp"
 
 namespace lag {
@@ -29,6 +30,7 @@ struct GaitParams {
   double zmp_error_weight = 1.0;  // Qe of the preview cost
   // R of the preview cost; unset: defaultJerkRateWeight(dt_s)
   std::optional<double> jerk_rate_weight;
+  ToeOff toe_off;  // of the swing foot; the default (0) keeps it flat, as the paper does
 };
 
 // Kajita's R = 1e-6 at T = 5 ms, rescaled to dt. The cost sums Qe·e² + R·Δu² per sample with

@@ -1,0 +1,25 @@
+// Toe-off of the swing foot: the heel leaves the ground first and the foot turns about its
+// toe, then levels out before landing flat.
+//
+// Why: Rh-1's ankles pitch only ±25° (Table I). A swing foot kept flat, as the paper's
+// interpolators keep it, needs the ankle to bend as much as the shank leans; lifting a foot
+// that is still behind the hip asks for 28–30° at 1–2 cm of lift and 0.2 m steps. Turning
+// the foot toe-down by θ relieves the ankle by θ. The toe follows the flat trajectory's toe
+// point, so clearance is never less than the flat foot's.
+#pragma once
+
+#include "lag/foot_pose.hpp"
+
+namespace lag {
+
+struct ToeOff {
+  double max_pitch_rad = 0.0;  // [rad] peak toe-down pitch; 0: the paper's flat swing foot
+  double toe_offset_m = 0.11;  // [m] sole centre to toe tip, along the foot's x axis
+  double peak_fraction = 0.4;  // of the swing time, where the pitch peaks
+  double end_fraction = 0.85;  // of the swing time, where the foot is flat again
+};
+
+// The swing foot's state at t_s of a swing of T_s, turned about its toe.
+FootState applyToeOff(const FootState& flat, double t_s, double T_s, const ToeOff& toe_off);
+
+}  // namespace lag
