@@ -73,7 +73,8 @@ int sweepCommand(const SweepArgs& a) {
       const std::string xml = variantXml(a.file, params, values.back(), name);
       double duration_s = 0;
       try {
-        duration_s = parseScenarioText(xml, (dir / (name + ".xml")).string()).duration;
+        // messages name the user's file (the variant's lines follow it, reformatted)
+        duration_s = parseScenarioText(xml, a.file).duration;
       } catch (const InputError& e) {
         throw InputError("", "variant " + name + " (" + describe(params, values.back()) +
                                  ") is invalid: " + e.what());
