@@ -17,6 +17,7 @@ add_library(rh1_app STATIC
   terrain_probe.cpp
   video_recorder.cpp
   walk_controller.cpp
+  walk_plan.cpp
   walk_request.cpp
   world_builder.cpp
 )

@@ -15,6 +15,7 @@
 #include "app/scenario_parser.hpp"
 #include "app/simulation.hpp"
 #include "app/suite_commands.hpp"
+#include "app/walk_plan.hpp"
 #include "app/world_builder.hpp"
 #include "render/video_encoder.hpp"
 
@@ -40,6 +41,7 @@ struct RunArgs {
   std::optional<int> width, height, fps;
   std::optional<std::string> camera;
   bool no_shadows = false;
+  bool force = false;
   bool quiet = false;
 };
 
@@ -63,6 +65,7 @@ int runOne(const std::string& file, const RunArgs& args) {
     RunOptions options;
     options.telemetry_path = telemetry;
     options.progress = !args.quiet && ::isatty(STDERR_FILENO);
+    options.force = args.force;
     if (!video.empty()) {
       try {
         render::VideoEncoder::checkOutputWritable(video);
@@ -127,6 +130,39 @@ int runCommand(const RunArgs& args) {
   return code;
 }
 
+// Plans a walk without physics, writes the plan CSV, checks it against the limits.
+int planCommand(const std::string& file, const std::string& csv) {
+  try {
+    const Scenario s = parseScenarioFile(file);
+    if (!s.walk) throw InputError(file, "the scenario has no <walk> to plan");
+    std::optional<AtomicFile> probe;  // an unwritable path fails before planning
+    if (!csv.empty()) probe.emplace(csv);
+    probe.reset();
+    ModelPtr model = buildWorld(s);
+    const mjModel* m = model.get();
+    const RobotModel robot = readRobotModel(m, s.robot_model);
+    DataPtr d = makeData(m);
+    placeRobot(m, d.get(), robot);
+    const WalkPlan plan = planWalk(m, robot, s, d.get(), buildLagModel(m, s.robot_model));
+    if (!csv.empty()) writePlanCsv(csv, plan, robot);
+    const double t_end = plan.samples.empty() ? 0 : plan.samples.back().t_s;
+    std::cout << s.name << ": planned " << plan.samples.size() << " ticks (" << t_end << " s)";
+    if (!plan.violation) {
+      std::cout << ", within every joint range, speed and nominal torque; swing foot clear\n";
+      return kOk;
+    }
+    std::cout << ", breaks a limit\n";
+    printError(plan.violation_where, plan.violation->message());
+    return kFailed;
+  } catch (const InputError& e) {
+    printError(e.where(), e.message());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    printError(file, std::string("internal error: ") + e.what());
+    return kInternal;
+  }
+}
+
 int validateCommand(const std::vector<std::string>& files) {
   int code = kOk;
   for (const auto& file : files) {
@@ -185,7 +221,15 @@ int main(int argc, char** argv) {
   run->add_option("--camera", run_args.camera, "follow | side | front | fixed")
       ->check(CLI::IsMember({"follow", "side", "front", "fixed"}));
   run->add_flag("--no-shadows", run_args.no_shadows, "faster video, no shadow mapping");
+  run->add_flag("--force", run_args.force,
+                "simulate a walk even when its plan breaks a limit (to watch the failure)");
   run->add_flag("-q,--quiet", run_args.quiet, "no summary, no progress");
+
+  std::string plan_file, plan_csv;
+  auto* plan =
+      app.add_subcommand("plan", "the LAG plan alone, no physics, checked against the limits");
+  plan->add_option("FILE", plan_file, "scenario file")->required()->check(CLI::ExistingFile);
+  plan->add_option("--csv", plan_csv, "plan CSV, one row per control tick");
 
   std::vector<std::string> validate_files;
   auto* validate = app.add_subcommand("validate", "parse and check scenario files only");
@@ -213,6 +257,7 @@ int main(int argc, char** argv) {
   }
   if (*run) return runCommand(run_args);
   if (*validate) return validateCommand(validate_files);
+  if (*plan) return planCommand(plan_file, plan_csv);
   if (*info) return infoCommand(model_path, info_json);
   if (auto code = suite_commands.run()) return *code;
   return kBadInput;

@@ -17,6 +17,7 @@
 #include "app/terrain_probe.hpp"
 #include "app/video_recorder.hpp"
 #include "app/walk_controller.hpp"
+#include "app/walk_plan.hpp"
 #include "app/world_builder.hpp"
 
 namespace rh1 {
@@ -48,8 +49,9 @@ void applyPushes(mjData* d, const std::vector<ResolvedPush>& pushes) {
   }
 }
 
-// Puts the robot in `home` standing on whatever terrain is under its soles.
-void placeOnTerrain(const mjModel* m, mjData* d, const RobotModel& robot) {
+}  // namespace
+
+void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot) {
   mj_resetDataKeyframe(m, d, robot.home_key);
   mj_forward(m, d);
   double lift = -1e9;
@@ -61,6 +63,8 @@ void placeOnTerrain(const mjModel* m, mjData* d, const RobotModel& robot) {
   d->qpos[root_qpos + 2] += lift;
   mj_forward(m, d);
 }
+
+namespace {
 
 class Progress {
  public:
@@ -109,14 +113,35 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
   DataPtr data = makeData(m);
   mjData* d = data.get();
-  placeOnTerrain(m, d, robot);
+  placeRobot(m, d, robot);
   const double* base = d->xpos + 3 * robot.root_body;
   const Eigen::Vector2d start_xy(base[0], base[1]);
   const double standing_height = base[2] - terrainHeight(m, d, base[0], base[1]);
 
-  std::unique_ptr<Controller> controller =
-      options.controller_factory ? options.controller_factory(m, robot, scenario, d)
-                                 : makeController(scenario, m, robot, d);
+  // a walk is planned and checked whole before any physics: a plan that breaks a joint range,
+  // speed or nominal torque, or brings the swing foot onto the support foot, fails here
+  std::optional<Failure> plan_failure;
+  if (scenario.walk) {
+    const WalkPlan plan = planWalk(m, robot, scenario, d, buildLagModel(m, scenario.robot_model));
+    if (plan.violation) plan_failure = planFailure(plan);
+  }
+  if (plan_failure && !options.force) {
+    RunResult result;
+    result.controller = "lag_walk";
+    result.estimator = "none (not simulated)";
+    Judges judges(m, robot, scenario.criteria, standing_height, start_xy);
+    result.metrics = judges.finish(d, start_xy, 0.0);
+    result.failures = {*plan_failure};
+    result.passed = false;
+    result.simulated = false;
+    result.verdict_ok = verdictMatches(scenario, false, result.failures);
+    if (telemetry) telemetry->commit();
+    return result;
+  }
+
+  std::unique_ptr<Controller> controller = options.controller_factory
+                                               ? options.controller_factory(m, robot, scenario, d)
+                                               : makeController(scenario, m, robot, d);
   Judges judges(m, robot, scenario.criteria, standing_height, start_xy);
   SensorState sensors;
   Eigen::VectorXd tau(robot.joints.size());
@@ -174,6 +199,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   result.estimator = controller->estimator();
   result.metrics = judges.finish(d, controller->reference().planned_base_xy, wall);
   result.failures = judges.failures();
+  if (plan_failure) result.failures.insert(result.failures.begin(), *plan_failure);
   result.passed = result.failures.empty();
   result.verdict_ok = verdictMatches(scenario, result.passed, result.failures);
   result.video_error = video_error;

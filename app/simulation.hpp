@@ -35,6 +35,7 @@ struct RunResult {
   bool verdict_ok = false;  // passed == expected, and the expected reason is among failures
   std::string video_error;  // non-empty when a requested video could not be made
   long video_frames = 0;
+  bool simulated = true;  // false when the plan's check failed the run before any physics
 };
 
 // What one tick left behind, for observers such as the video recorder (read-only).
@@ -63,11 +64,16 @@ struct RunOptions {
   // Renders the run to an MP4 when set. A failing video never stops the run: its error is
   // returned in RunResult::video_error with the verdict intact.
   std::optional<VideoSettings> video;
+  // Simulate a walk whose plan breaks a limit (the plan's failure is still reported).
+  bool force = false;
 };
 
 // Throws InputError for a scenario that cannot be built (unknown push body, bad terrain,
 // model errors), std::runtime_error for internal failures (e.g. unwritable telemetry).
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
+
+// Puts the robot in its `home` keyframe standing on whatever terrain is under its soles.
+void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot);
 
 // True when the verdict matches the scenario's expectation (DESIGN.md).
 bool verdictMatches(const Scenario& scenario, bool passed, const std::vector<Failure>& failures);

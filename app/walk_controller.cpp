@@ -10,14 +10,6 @@
 namespace rh1 {
 namespace {
 
-lag::FootPose solePose(const mjData* d, int site) {
-  lag::FootPose p;
-  p.p_W = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
-  const double* R = d->site_xmat + 9 * site;
-  p.rpy = Eigen::Vector3d(std::atan2(R[7], R[8]), std::asin(-R[6]), std::atan2(R[3], R[0]));
-  return p;
-}
-
 // (v_WB_W, ω_WB_B, q̇) between two configurations dt apart
 Eigen::VectorXd rate(const lag::Configuration& a, const lag::Configuration& b, double dt) {
   const int n = static_cast<int>(a.q.size());
@@ -39,48 +31,14 @@ WalkController::WalkController(const mjModel* m, const RobotModel& robot, const 
       sites_(lag::FootSites::fromTree(lag_.tree)),
       dt_(m->opt.timestep),
       gains_(defaultGains(robot)) {
-  // the terrain as the robot's "humanoid sensors" would see it: a private copy of the world
-  // for ray casts (static geoms only, so its state never matters)
-  auto probe = std::make_shared<DataPtr>(makeData(m));
-  mj_copyData(probe->get(), m, initial);
-  terrain_ = [m, probe](double x, double y) { return terrainHeight(m, probe->get(), x, y); };
+  setup_ = makeWalkSetup(m, robot, s, initial);
+  planner_ = makePlanner(setup_, s);
+  changes_ = std::make_unique<StepChanges>(setup_, s);
 
-  left0_ = solePose(initial, robot.sole_sites[0]);
-  right0_ = solePose(initial, robot.sole_sites[1]);
-  first_swing_ = s.walk->first == Foot::kLeft ? lag::Side::kLeft : lag::Side::kRight;
-  steps_ = expandSteps(*s.walk);
-  follow_terrain_ = s.walk->terrain == TerrainMode::kFollow;
-  if (follow_terrain_) followTerrain(steps_, 0, left0_, right0_, first_swing_, terrain_);
-  commands_ = s.commands;
-  std::sort(commands_.begin(), commands_.end(),
-            [](const CommandEvent& a, const CommandEvent& b) { return a.at < b.at; });
-
-  const Eigen::Vector3d p_W_com0 =
-      Eigen::Map<const Eigen::Vector3d>(initial->subtree_com + 3 * robot.root_body);
-  const double sole_z = 0.5 * (left0_.p_W.z() + right0_.p_W.z());
-  lag::WalkRequest request;
-  request.left0 = left0_;
-  request.right0 = right0_;
-  request.p_W_com0 = p_W_com0;
-  request.first_swing = first_swing_;
-  for (const auto& step : steps_) request.steps.push_back(step.params);
-  try {
-    planner_ = std::make_unique<lag::GaitPlanner>(
-        gaitParams(s.gait, p_W_com0.z() - sole_z, dt_, m->geom_size[3 * robot.sole_geoms[0]]),
-        request);
-  } catch (const std::exception& e) {
-    throw InputError(fileLine(s.file, s.gait.line),
-                     std::string("the gait cannot be planned: ") + e.what());
-  }
-
-  lag::WholeBodyParams params;
+  lag::WholeBodyParams params = setup_.whole_body;
   params.q_nominal = lagConfiguration(lag_, m->key_qpos + robot.home_key * m->nq).q;
-  params.com_tolerance_m = 1e-9;
   solver_ = std::make_unique<lag::WholeBodyReferenceSolver>(
       lag_.tree, lag::WholeBodyLayout::fromTree(lag_.tree), params);
-  damping_.resize(static_cast<long>(robot.joints.size()));
-  for (size_t i = 0; i < robot.joints.size(); ++i)
-    damping_[static_cast<long>(i)] = m->dof_damping[robot.joints[i].dof_adr];
 
   estimator_ = std::make_unique<lag::BaseEstimator>(lag_.tree, lag_.tree.requireBody("torso"),
                                                     lag_.tree.requireJoint("waist_yaw"),
@@ -100,31 +58,12 @@ WalkController::WalkController(const mjModel* m, const RobotModel& robot, const 
   reference_.q = config_[1].q;
 }
 
-void WalkController::applyDueCommands(double t) {
-  while (next_command_ < commands_.size() && commands_[next_command_].at <= t + 1e-9) {
-    const lag::StepCommand command = stepCommand(commands_[next_command_]);
-    const size_t started = static_cast<size_t>(planner_->numStartedSteps());
-    for (size_t i = started; i < steps_.size(); ++i) {
-      if (isClosingStep(steps_, i)) continue;
-      steps_[i].params = lag::applyCommand(steps_[i].params, command);
-      if (command.lz) steps_[i].lz_given = true;
-      if (command.roll) steps_[i].roll_given = true;
-      if (command.pitch) steps_[i].pitch_given = true;
-    }
-    if (follow_terrain_) followTerrain(steps_, started, left0_, right0_, first_swing_, terrain_);
-    std::vector<lag::StepParams> future;
-    for (size_t i = started; i < steps_.size(); ++i) future.push_back(steps_[i].params);
-    planner_->replaceFutureSteps(future);
-    ++next_command_;
-  }
-}
-
 void WalkController::advance() {
   config_[0] = config_[1];
   config_[1] = config_[2];
   sample_[0] = sample_[1];
   sample_[1] = sample_[2];
-  applyDueCommands(planner_->time());
+  changes_->applyDue(planner_->time(), *planner_);
   if (!planner_->finished()) sample_[2] = planner_->step();
   const lag::WholeBodyReference ref = solver_->solve(sample_[2]);
   config_[2] = ref.config;

@@ -15,6 +15,7 @@
 #include "app/lag_model_adapter.hpp"
 #include "app/robot_model.hpp"
 #include "app/scenario.hpp"
+#include "app/walk_plan.hpp"
 #include "app/walk_request.hpp"
 #include "lag/base_estimator.hpp"
 #include "lag/dcm_stabilizer.hpp"
@@ -38,24 +39,17 @@ class WalkController : public Controller {
  private:
   // Plans and solves the whole-body reference one tick ahead (for central differences).
   void advance();
-  void applyDueCommands(double t);
 
   const RobotModel& robot_;
   std::string file_;
   LagModel lag_;
   lag::FootSites sites_;
   double dt_;
-  std::vector<PlannedStep> steps_;
-  std::vector<CommandEvent> commands_;
-  size_t next_command_ = 0;
-  bool follow_terrain_ = false;
-  TerrainHeight terrain_;
-  lag::FootPose left0_, right0_;
-  lag::Side first_swing_;
+  WalkSetup setup_;
   std::unique_ptr<lag::GaitPlanner> planner_;
+  std::unique_ptr<StepChanges> changes_;
   std::unique_ptr<lag::WholeBodyReferenceSolver> solver_;
   PdGains gains_;
-  Eigen::VectorXd damping_;  // [N m s/rad] joint damping (the feed-forward overcomes it)
 
   // reference samples k-1, k, k+1 and their planner samples
   lag::Configuration config_[3];

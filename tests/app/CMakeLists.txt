@@ -3,6 +3,7 @@ add_executable(app_tests
   model_test.cpp
   scenario_parser_test.cpp
   support_polygon_test.cpp
+  walk_test.cpp
   stand_test.cpp
 )
 target_link_libraries(app_tests PRIVATE rh1_app GTest::gtest_main)

@@ -1,0 +1,193 @@
+#include "app/walk_plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/atomic_file.hpp"
+#include "app/errors.hpp"
+#include "app/mujoco_handles.hpp"
+#include "app/terrain_probe.hpp"
+#include "lag/motion_rates.hpp"
+#include "lag/support_torques.hpp"
+
+namespace rh1 {
+namespace {
+
+lag::FootPose solePose(const mjData* d, int site) {
+  lag::FootPose p;
+  p.p_W = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * site);
+  const double* R = d->site_xmat + 9 * site;
+  p.rpy = Eigen::Vector3d(std::atan2(R[7], R[8]), std::asin(-R[6]), std::atan2(R[3], R[0]));
+  return p;
+}
+
+}  // namespace
+
+WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& s,
+                        const mjData* initial) {
+  WalkSetup w;
+  // the terrain as the robot's "humanoid sensors" would see it: a private copy of the world
+  // for ray casts (static geoms only, so its state never matters)
+  auto probe = std::make_shared<DataPtr>(makeData(m));
+  mj_copyData(probe->get(), m, initial);
+  w.terrain = [m, probe](double x, double y) { return terrainHeight(m, probe->get(), x, y); };
+
+  w.request.left0 = solePose(initial, robot.sole_sites[0]);
+  w.request.right0 = solePose(initial, robot.sole_sites[1]);
+  w.request.first_swing = s.walk->first == Foot::kLeft ? lag::Side::kLeft : lag::Side::kRight;
+  w.request.p_W_com0 =
+      Eigen::Map<const Eigen::Vector3d>(initial->subtree_com + 3 * robot.root_body);
+  w.steps = expandSteps(*s.walk);
+  w.follow_terrain = s.walk->terrain == TerrainMode::kFollow;
+  if (w.follow_terrain)
+    followTerrain(w.steps, 0, w.request.left0, w.request.right0, w.request.first_swing, w.terrain);
+  for (const auto& step : w.steps) w.request.steps.push_back(step.params);
+
+  const double sole_z = 0.5 * (w.request.left0.p_W.z() + w.request.right0.p_W.z());
+  w.params = gaitParams(s.gait, w.request.p_W_com0.z() - sole_z, m->opt.timestep,
+                        m->geom_size[3 * robot.sole_geoms[0]]);
+  w.whole_body.com_tolerance_m = 1e-9;
+  return w;
+}
+
+std::unique_ptr<lag::GaitPlanner> makePlanner(const WalkSetup& setup, const Scenario& s) {
+  try {
+    return std::make_unique<lag::GaitPlanner>(setup.params, setup.request);
+  } catch (const std::exception& e) {
+    throw InputError(fileLine(s.file, s.gait.line),
+                     std::string("the gait cannot be planned: ") + e.what());
+  }
+}
+
+StepChanges::StepChanges(const WalkSetup& setup, const Scenario& s)
+    : setup_(setup), commands_(s.commands) {
+  std::stable_sort(commands_.begin(), commands_.end(),
+                   [](const CommandEvent& a, const CommandEvent& b) { return a.at < b.at; });
+}
+
+void StepChanges::applyDue(double t, lag::GaitPlanner& planner) {
+  while (next_ < commands_.size() && commands_[next_].at <= t + 1e-9) {
+    const lag::StepCommand command = stepCommand(commands_[next_]);
+    const size_t started = static_cast<size_t>(planner.numStartedSteps());
+    std::vector<PlannedStep>& steps = setup_.steps;
+    for (size_t i = started; i < steps.size(); ++i) {
+      if (isClosingStep(steps, i)) continue;
+      steps[i].params = lag::applyCommand(steps[i].params, command);
+      if (command.lz) steps[i].lz_given = true;
+      if (command.roll) steps[i].roll_given = true;
+      if (command.pitch) steps[i].pitch_given = true;
+    }
+    if (setup_.follow_terrain)
+      followTerrain(steps, started, setup_.request.left0, setup_.request.right0,
+                    setup_.request.first_swing, setup_.terrain);
+    std::vector<lag::StepParams> future;
+    for (size_t i = started; i < steps.size(); ++i) future.push_back(steps[i].params);
+    planner.replaceFutureSteps(future);
+    ++next_;
+  }
+}
+
+WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
+                  const mjData* initial, const LagModel& lag_model) {
+  WalkSetup setup = makeWalkSetup(m, robot, s, initial);
+  setup.whole_body.q_nominal = lagConfiguration(lag_model, m->key_qpos + robot.home_key * m->nq).q;
+  std::unique_ptr<lag::GaitPlanner> planner = makePlanner(setup, s);
+  StepChanges changes(setup, s);
+  lag::WholeBodyReferenceSolver solver(
+      lag_model.tree, lag::WholeBodyLayout::fromTree(lag_model.tree), setup.whole_body);
+  WalkPlan plan;
+  const long ticks = std::lround(s.duration / setup.params.dt_s);
+  for (long k = 0; k < ticks && !planner->finished(); ++k) {
+    changes.applyDue(planner->time(), *planner);
+    plan.samples.push_back(planner->step());
+    plan.configs.push_back(solver.solve(plan.samples.back()).config);
+  }
+  if (plan.samples.size() < 3) return plan;
+
+  // speeds and predicted torques of the whole motion, then the checks
+  const lag::MotionRates rates = lag::motionRates(lag_model.tree, plan.configs, setup.params.dt_s);
+  std::vector<lag::SupportPhase> supports;
+  for (const auto& sample : plan.samples) supports.push_back(sample.support);
+  const std::vector<lag::SupportDynamics> torques =
+      lag::supportTorques(lag_model.tree, lag::FootSites::fromTree(lag_model.tree), plan.configs,
+                          supports, setup.params.dt_s);
+  const long n = static_cast<long>(robot.joints.size());
+  for (size_t i = 0; i < plan.samples.size(); ++i) {
+    plan.joints.push_back({plan.samples[i].t_s, plan.samples[i].phase.step, plan.configs[i].q,
+                           rates.v[i].tail(n), torques[i].tau});
+  }
+  plan.violation = lag::checkJointLimits(plan.joints, lagJointLimits(lag_model, robot));
+  if (!plan.violation) {
+    plan.violation =
+        lag::checkSwingFootClearance(plan.samples, soleRectangle(m, robot, s.robot_model));
+  }
+  if (plan.violation) {
+    const int step = plan.violation->step;
+    const int line = step >= 1 && step <= static_cast<int>(setup.steps.size())
+                         ? setup.steps[static_cast<size_t>(step - 1)].line
+                         : (s.walk ? s.walk->line : 0);
+    plan.violation_where = fileLine(s.file, line);
+  }
+  return plan;
+}
+
+Failure planFailure(const WalkPlan& plan) {
+  const lag::PlanViolation& v = *plan.violation;
+  Failure f;
+  switch (v.kind) {
+    case lag::PlanViolation::Kind::kRange:
+    case lag::PlanViolation::Kind::kSpeed:
+      f.criterion = "joint_limits";
+      break;
+    case lag::PlanViolation::Kind::kTorque:
+      f.criterion = "torque";
+      break;
+    case lag::PlanViolation::Kind::kFootClearance:
+      f.criterion = "self_collision";
+      break;
+  }
+  f.value = v.value;
+  f.limit = v.limit;
+  f.time = v.t_s;
+  f.detail =
+      "the plan breaks a limit before any physics (" + plan.violation_where + "): " + v.message();
+  return f;
+}
+
+void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotModel& robot) {
+  AtomicFile file(path);
+  std::ostream& out = file.stream();
+  out << "t,support,zmp_ref_x,zmp_ref_y,com_x,com_y,com_z,com_ddx,com_ddy,lfoot_x,lfoot_y,"
+         "lfoot_z,lfoot_roll,lfoot_pitch,lfoot_yaw,rfoot_x,rfoot_y,rfoot_z,rfoot_roll,"
+         "rfoot_pitch,rfoot_yaw";
+  for (const auto& j : robot.joints) out << ",q_" << j.name;
+  out << '\n';
+  char buf[64];
+  auto put = [&](double v) {
+    std::snprintf(buf, sizeof(buf), ",%.7g", v);
+    out << buf;
+  };
+  for (size_t i = 0; i < plan.samples.size(); ++i) {
+    const lag::GaitSample& s = plan.samples[i];
+    std::snprintf(buf, sizeof(buf), "%.4f", s.t_s);
+    out << buf << ','
+        << (s.support == lag::SupportPhase::kDouble ? 'D'
+            : s.support == lag::SupportPhase::kLeft ? 'L'
+                                                    : 'R');
+    put(s.zmp_ref_W.x());
+    put(s.zmp_ref_W.y());
+    for (int k = 0; k < 3; ++k) put(s.p_W_com[k]);
+    put(s.a_W_com.x());
+    put(s.a_W_com.y());
+    for (const lag::FootState* foot : {&s.left, &s.right}) {
+      for (int k = 0; k < 3; ++k) put(foot->pose.p_W[k]);
+      for (int k = 0; k < 3; ++k) put(foot->pose.rpy[k]);
+    }
+    for (long j = 0; j < plan.configs[i].q.size(); ++j) put(plan.configs[i].q[j]);
+    out << '\n';
+  }
+  file.commit();
+}
+
+}  // namespace rh1

@@ -1,0 +1,140 @@
+// Walking end to end: plans of the suite's scenarios stay inside the limits; a plan that does
+// not is failed before any physics (and simulated with force); walks are deterministic; the
+// walking controller never reads MuJoCo's true base state after its start.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "app/lag_model_adapter.hpp"
+#include "app/mujoco_handles.hpp"
+#include "app/scenario_parser.hpp"
+#include "app/sensor_reader.hpp"
+#include "app/simulation.hpp"
+#include "app/walk_controller.hpp"
+#include "app/walk_plan.hpp"
+#include "app/world_builder.hpp"
+
+namespace rh1 {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenarios = std::string(RH1_SOURCE_DIR) + "/scenarios/";
+
+class WalkTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { installMujocoHandlers(); }
+};
+
+TEST_F(WalkTest, PlanOfEveryPassingScenarioStaysInsideTheLimits) {
+  int planned = 0;
+  for (const auto& entry : fs::directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".xml") continue;
+    const Scenario s = parseScenarioFile(entry.path().string());
+    if (!s.walk || s.expect != "pass") continue;
+    ModelPtr m = buildWorld(s);
+    const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+    DataPtr d = makeData(m.get());
+    placeRobot(m.get(), d.get(), robot);
+    const WalkPlan plan =
+        planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+    EXPECT_FALSE(plan.violation.has_value())
+        << s.name << ": " << (plan.violation ? plan.violation->message() : "");
+    EXPECT_GT(plan.samples.size(), 1000u) << s.name;
+    ++planned;
+  }
+  EXPECT_GE(planned, 2);
+}
+
+TEST_F(WalkTest, ImpossibleStepIsFailedBeforePhysicsNamingStepAndJoint) {
+  const Scenario s = parseScenarioFile(kScenarios + "expected_fail/walk_step_too_long.xml");
+  const RunResult r = runScenario(s, {});
+  EXPECT_FALSE(r.simulated);
+  EXPECT_FALSE(r.passed);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_EQ(r.failures[0].criterion, "joint_limits");
+  EXPECT_THAT(r.failures[0].detail, ::testing::HasSubstr("walk_step_too_long.xml:"));
+  EXPECT_THAT(r.failures[0].detail, ::testing::HasSubstr("at step "));
+  EXPECT_THAT(r.failures[0].detail, ::testing::ContainsRegex("[lr]_(hip|knee|ankle)_"));
+  EXPECT_EQ(r.metrics.sim_time, 0.0);
+  EXPECT_TRUE(r.verdict_ok);
+
+  RunOptions force;
+  force.force = true;
+  Scenario shorter = s;
+  shorter.duration = 2.0;
+  const RunResult forced = runScenario(shorter, force);
+  EXPECT_TRUE(forced.simulated);
+  EXPECT_GT(forced.metrics.sim_time, 0.5);
+  EXPECT_EQ(forced.failures.front().criterion, "joint_limits");
+}
+
+TEST_F(WalkTest, PlanCsvHasTheContractColumnsAndOneRowPerTick) {
+  const Scenario s = parseScenarioFile(kScenarios + "step_in_place.xml");
+  ModelPtr m = buildWorld(s);
+  const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+  DataPtr d = makeData(m.get());
+  placeRobot(m.get(), d.get(), robot);
+  const WalkPlan plan = planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+  const std::string path = ::testing::TempDir() + "plan.csv";
+  writePlanCsv(path, plan, robot);
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(
+      header.rfind("t,support,zmp_ref_x,zmp_ref_y,com_x,com_y,com_z,com_ddx,com_ddy,lfoot_x", 0),
+      0u);
+  EXPECT_THAT(header, ::testing::HasSubstr(",rfoot_yaw,q_l_hip_yaw,"));
+  EXPECT_THAT(header, ::testing::EndsWith(",q_r_wrist_roll"));
+  size_t rows = 0;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, plan.samples.size());
+}
+
+TEST_F(WalkTest, SameWalkTwiceGivesIdenticalMetrics) {
+  Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
+  s.duration = 3.0;
+  const RunResult a = runScenario(s, {}), b = runScenario(s, {});
+  EXPECT_EQ(a.metrics.min_zmp_margin, b.metrics.min_zmp_margin);
+  EXPECT_EQ(a.metrics.max_torque_ratio, b.metrics.max_torque_ratio);
+  EXPECT_EQ(a.metrics.final_error, b.metrics.final_error);
+  EXPECT_EQ(a.metrics.torque_rms_ratio, b.metrics.torque_rms_ratio);
+  EXPECT_EQ(a.estimator, "imu+encoders");
+}
+
+// The controller keeps nothing of the start state: moving the simulated base after it was
+// built (sensors unchanged) must not change a single torque.
+TEST_F(WalkTest, ControllerDoesNotReadTheTrueBaseState) {
+  const Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
+  ModelPtr model = buildWorld(s);
+  const mjModel* m = model.get();
+  const RobotModel robot = readRobotModel(m, s.robot_model);
+  DataPtr d = makeData(m);
+  placeRobot(m, d.get(), robot);
+  DataPtr moved = makeData(m);
+  mj_copyData(moved.get(), m, d.get());
+
+  WalkController reference(m, robot, s, d.get());
+  WalkController probe(m, robot, s, moved.get());
+  // the truth changes under the second controller: base 3 m away, tilted
+  moved->qpos[0] += 3.0;
+  moved->qpos[3] = 0.9;
+  moved->qpos[4] = 0.3;
+  mj_forward(m, moved.get());
+
+  SensorState sensors;
+  Eigen::VectorXd tau_a(21), tau_b(21);
+  for (int k = 0; k < 1500; ++k) {
+    mj_step1(m, d.get());
+    readSensors(m, d.get(), robot, sensors);
+    reference.compute(sensors, tau_a);
+    probe.compute(sensors, tau_b);
+    ASSERT_EQ(tau_a, tau_b) << "tick " << k;
+    for (int i = 0; i < 21; ++i) d->ctrl[robot.joints[i].actuator_id] = tau_a[i];
+    mj_step2(m, d.get());
+  }
+}
+
+}  // namespace
+}  // namespace rh1
