@@ -29,6 +29,8 @@ struct ControlReference {
   Eigen::Vector2d planned_base_xy{0, 0};  // [m] where the plan puts the base now
   // [m, m, m, rad] planned sole centres still to come (x, y, z, yaw), for the video
   std::vector<Eigen::Vector4d> upcoming_footsteps;
+  // [s] the plan's walking phase, first lift-off to last touchdown; negative: no walk
+  double walk_begin_s = -1, walk_end_s = -1;
 };
 
 class Controller {

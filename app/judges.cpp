@@ -218,8 +218,15 @@ void Judges::checkJoints(const mjModel* /*m*/, const mjData* d) {
   }
 }
 
-void Judges::sample(const mjModel* m, const mjData* d) {
+void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& reference) {
   ++ticks_;
+  walk_begin_s_ = reference.walk_begin_s;
+  walk_end_s_ = reference.walk_end_s;
+  if (walk_begin_s_ >= 0) {
+    const Eigen::Vector2d base(d->xpos[3 * robot_.root_body], d->xpos[3 * robot_.root_body + 1]);
+    if (!walk_begin_xy_ && d->time >= walk_begin_s_) walk_begin_xy_ = base, walk_begin_t_ = d->time;
+    if (!walk_end_xy_ && d->time >= walk_end_s_) walk_end_xy_ = base, walk_end_t_ = d->time;
+  }
   checkHealth(m, d);
   if (unhealthy_) return;  // nothing else about a diverged state is meaningful
   checkContacts(m, d, contacts_);
@@ -258,7 +265,14 @@ Metrics Judges::finish(const mjData* d, const Eigen::Vector2d& planned_base_xy, 
   out.realtime_factor = wall_time > 0 ? d->time / wall_time : 0;
   const Eigen::Vector2d base(d->xpos[3 * robot_.root_body], d->xpos[3 * robot_.root_body + 1]);
   out.distance = (base - start_base_xy_).norm();
-  out.mean_speed_kmh = d->time > 0 ? out.distance / d->time * 3.6 : 0;
+  // a walk's speed is that of its walking phase (first lift-off to last touchdown), so the
+  // standing start and the settling at the end do not dilute it; standing: over the run
+  if (walk_begin_xy_ && walk_end_xy_ && walk_end_t_ > walk_begin_t_) {
+    out.mean_speed_kmh =
+        (*walk_end_xy_ - *walk_begin_xy_).norm() / (walk_end_t_ - walk_begin_t_) * 3.6;
+  } else {
+    out.mean_speed_kmh = d->time > 0 ? out.distance / d->time * 3.6 : 0;
+  }
   out.final_error = (base - planned_base_xy).norm();
   for (size_t i = 0; i < robot_.joints.size(); ++i) {
     out.torque_rms_ratio[robot_.joints[i].name] =

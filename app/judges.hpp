@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "app/controller.hpp"
@@ -39,7 +40,8 @@ class Judges {
   Judges(const mjModel* m, const RobotModel& robot, const Criteria& criteria,
          double standing_base_height, const Eigen::Vector2d& start_base_xy);
 
-  void sample(const mjModel* m, const mjData* d);
+  // `reference`: what the controller aimed at this tick (its walking phase sets the speed).
+  void sample(const mjModel* m, const mjData* d, const ControlReference& reference);
   const TickSample& last() const { return last_; }
 
   // The simulation can stop: MuJoCo is unhealthy, or the robot has been down a while.
@@ -82,6 +84,10 @@ class Judges {
   std::string fall_detail_;
   std::vector<PointContact> contacts_;  // reused per tick
   std::vector<Eigen::Vector2d> points_;
+  // base position at the start and end of the plan's walking phase, for the mean speed
+  double walk_begin_s_ = -1, walk_end_s_ = -1;
+  std::optional<Eigen::Vector2d> walk_begin_xy_, walk_end_xy_;
+  double walk_begin_t_ = 0, walk_end_t_ = 0;
 };
 
 }  // namespace rh1

@@ -49,7 +49,8 @@ struct GaitSpec {
   std::optional<double> com_height;  // [m] above the support; default: the model's home COM
   double swing_height = 0.04;        // [m] apex above the higher of start and goal
   double preview = 1.6;              // [s] preview horizon
-  double toe_off_deg = 0;  // peak toe-down pitch of the swing foot (0: flat, as the paper)
+  double toe_off_deg = 0;   // peak toe-down pitch of the swing foot (0: flat, as the paper)
+  double zmp_offset_x = 0;  // [m] ZMP reference point in each foot, forward of the sole centre
   int line = 0;
 };
 

@@ -222,6 +222,7 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
   g.swing_height = r.number("swing_height", 0.0, 0.3, g.swing_height);
   g.preview = r.number("preview", 0.2, 5.0, g.preview);
   g.toe_off_deg = r.number("toe_off_deg", 0.0, 45.0, g.toe_off_deg);
+  g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
   g.line = e->GetLineNum();
   r.rejectUnknown();
   noChildren(e, file);

@@ -173,7 +173,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
     applyPushes(d, pushes);
     mj_step2(m, d);
 
-    judges.sample(m, d);
+    judges.sample(m, d, controller->reference());
     if (telemetry) telemetry->row(m, d, judges.last(), controller->reference());
     if (options.on_step || video) {
       const StepView view{m,       d, judges.last(), controller->reference(), judges.failures(),

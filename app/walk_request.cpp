@@ -19,6 +19,7 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.dt_s = dt;
   p.toe_off.max_pitch_rad = gait.toe_off_deg * kDeg;
   p.toe_off.toe_offset_m = toe_offset;
+  p.zmp_offset_x_m = gait.zmp_offset_x;
   return p;
 }
 

@@ -67,7 +67,10 @@ GaitPlanner::GaitPlanner(const GaitParams& params, const WalkRequest& walk)
 void GaitPlanner::rebuild() {
   // the schedule, references and preview window all follow from the footsteps
   schedule_ = GaitSchedule(params_.step_time_s, params_.double_support_s, queue_.numSteps());
-  zmp_ = ZmpReference(queue_.footsteps(), schedule_, p_W_com0_.head<2>());
+  std::vector<Footstep> zmp_points = queue_.footsteps();
+  for (Footstep& f : zmp_points)
+    f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(params_.zmp_offset_x_m, 0, 0);
+  zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>());
   com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m);
   for (int j = 0; j < window_.size(); ++j) {
     window_.set(j, zmp_.at(static_cast<double>(tick_ + j) * params_.dt_s));

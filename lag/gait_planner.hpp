@@ -31,6 +31,10 @@ struct GaitParams {
   // R of the preview cost; unset: defaultJerkRateWeight(dt_s)
   std::optional<double> jerk_rate_weight;
   ToeOff toe_off;  // of the swing foot; the default (0) keeps it flat, as the paper does
+  // [m] where in each foot the ZMP reference sits, along the foot's x axis from the sole
+  // centre (the paper's P^n is the foot frame's origin; 0 keeps it at the sole centre). A
+  // point nearer the ankle keeps the trailing ankle within the legs' reach on long steps.
+  double zmp_offset_x_m = 0.0;
 };
 
 // Kajita's R = 1e-6 at T = 5 ms, rescaled to dt. The cost sums Qe·e² + R·Δu² per sample with
