@@ -31,6 +31,7 @@ struct ControlReference {
   std::vector<Eigen::Vector4d> upcoming_footsteps;
   // [s] the plan's walking phase, first lift-off to last touchdown; negative: no walk
   double walk_begin_s = -1, walk_end_s = -1;
+  double stride_s = 0;  // [s] two steps: the base's sway repeats with this period
 };
 
 class Controller {

@@ -220,12 +220,17 @@ void Judges::checkJoints(const mjModel* /*m*/, const mjData* d) {
 
 void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& reference) {
   ++ticks_;
-  walk_begin_s_ = reference.walk_begin_s;
-  walk_end_s_ = reference.walk_end_s;
-  if (walk_begin_s_ >= 0) {
-    const Eigen::Vector2d base(d->xpos[3 * robot_.root_body], d->xpos[3 * robot_.root_body + 1]);
-    if (!walk_begin_xy_ && d->time >= walk_begin_s_) walk_begin_xy_ = base, walk_begin_t_ = d->time;
-    if (!walk_end_xy_ && d->time >= walk_end_s_) walk_end_xy_ = base, walk_end_t_ = d->time;
+  if (reference.walk_begin_s >= 0 && reference.stride_s > 0 && d->time >= reference.walk_begin_s &&
+      d->time <= reference.walk_end_s + 1e-9) {
+    const double next =
+        first_stride_t_ < 0
+            ? reference.walk_begin_s
+            : first_stride_t_ + reference.stride_s * static_cast<double>(stride_xy_.size());
+    if (d->time + 1e-9 >= next) {
+      stride_xy_.emplace_back(d->xpos[3 * robot_.root_body], d->xpos[3 * robot_.root_body + 1]);
+      if (first_stride_t_ < 0) first_stride_t_ = d->time;
+      last_stride_t_ = d->time;
+    }
   }
   checkHealth(m, d);
   if (unhealthy_) return;  // nothing else about a diverged state is meaningful
@@ -265,11 +270,14 @@ Metrics Judges::finish(const mjData* d, const Eigen::Vector2d& planned_base_xy, 
   out.realtime_factor = wall_time > 0 ? d->time / wall_time : 0;
   const Eigen::Vector2d base(d->xpos[3 * robot_.root_body], d->xpos[3 * robot_.root_body + 1]);
   out.distance = (base - start_base_xy_).norm();
-  // a walk's speed is that of its walking phase (first lift-off to last touchdown), so the
-  // standing start and the settling at the end do not dilute it; standing: over the run
-  if (walk_begin_xy_ && walk_end_xy_ && walk_end_t_ > walk_begin_t_) {
-    out.mean_speed_kmh =
-        (*walk_end_xy_ - *walk_begin_xy_).norm() / (walk_end_t_ - walk_begin_t_) * 3.6;
+  // a walk's speed is the distance along its path (the base once a stride) over the time of its
+  // walking phase, so neither the standing start nor the settling at the end dilutes it, and
+  // a circle walked back to its start still has a speed; standing: displacement over the run
+  if (stride_xy_.size() >= 2 && last_stride_t_ > first_stride_t_) {
+    double path = 0;
+    for (size_t i = 1; i < stride_xy_.size(); ++i)
+      path += (stride_xy_[i] - stride_xy_[i - 1]).norm();
+    out.mean_speed_kmh = path / (last_stride_t_ - first_stride_t_) * 3.6;
   } else {
     out.mean_speed_kmh = d->time > 0 ? out.distance / d->time * 3.6 : 0;
   }

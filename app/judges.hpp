@@ -84,10 +84,11 @@ class Judges {
   std::string fall_detail_;
   std::vector<PointContact> contacts_;  // reused per tick
   std::vector<Eigen::Vector2d> points_;
-  // base position at the start and end of the plan's walking phase, for the mean speed
-  double walk_begin_s_ = -1, walk_end_s_ = -1;
-  std::optional<Eigen::Vector2d> walk_begin_xy_, walk_end_xy_;
-  double walk_begin_t_ = 0, walk_end_t_ = 0;
+
+  // the base sampled once a stride (same gait phase, so the sway cancels) during the walk:
+  // its polyline length is the distance walked, along curves too
+  std::vector<Eigen::Vector2d> stride_xy_;
+  double first_stride_t_ = -1, last_stride_t_ = -1;
 };
 
 }  // namespace rh1

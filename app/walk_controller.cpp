@@ -113,6 +113,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   reference_.walk_begin_s = schedule.startDuration();
   reference_.walk_end_s = schedule.startDuration() + schedule.numSteps() * schedule.stepTime() -
                           planner_->params().double_support_s;
+  reference_.stride_s = 2 * schedule.stepTime();
   reference_.zmp = sample_[1].zmp_ref_W;
   reference_.planned_base_xy = c.X_WB.translation().head<2>();
   reference_.upcoming_footsteps.clear();
