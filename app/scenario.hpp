@@ -72,6 +72,7 @@ enum class Foot { kLeft, kRight };
 struct WalkSpec {
   TerrainMode terrain = TerrainMode::kFlat;
   Foot first = Foot::kLeft;
+  bool collision_check = true;  // the plan's swing-foot clearance check (off: to watch a strike)
   std::vector<StepSpec> steps;
   int line = 0;
 };

@@ -251,6 +251,7 @@ WalkSpec parseWalk(const XMLElement* e, const std::string& file) {
   w.terrain = r.choice("terrain", {"flat", "follow"}, "flat") == "follow" ? TerrainMode::kFollow
                                                                           : TerrainMode::kFlat;
   w.first = r.choice("first", {"left", "right"}, "left") == "right" ? Foot::kRight : Foot::kLeft;
+  w.collision_check = r.choice("collision_check", {"on", "off"}, "on") == "on";
   w.line = e->GetLineNum();
   r.rejectUnknown();
   forEachChild(e, file,

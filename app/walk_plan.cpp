@@ -118,7 +118,7 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
                            rates.v[i].tail(n), torques[i].tau});
   }
   plan.violation = lag::checkJointLimits(plan.joints, lagJointLimits(lag_model, robot));
-  if (!plan.violation) {
+  if (!plan.violation && s.walk->collision_check) {
     plan.violation =
         lag::checkSwingFootClearance(plan.samples, soleRectangle(m, robot, s.robot_model));
   }
