@@ -9,3 +9,7 @@ add_executable(app_tests
 target_link_libraries(app_tests PRIVATE rh1_app GTest::gtest_main)
 target_compile_definitions(app_tests PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# closed loop against bare MuJoCo on the same work; run by scripts/bench, not by ctest
+add_executable(closed_loop_bench closed_loop_bench.cpp)
+target_link_libraries(closed_loop_bench PRIVATE rh1_app)
