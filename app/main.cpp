@@ -58,7 +58,15 @@ int runOne(const std::string& file, const RunArgs& args) {
     std::string video = args.video;
     if (!args.out_dir.empty() && args.videos)
       video = (fs::path(args.out_dir) / (scenario.name + ".mp4")).string();
-    // fail on an unwritable output path now, not after minutes of simulation
+    // missing output directories are made; an unwritable path fails now, not after minutes
+    // of simulation
+    for (const std::string* path : {&report, &telemetry, &video}) {
+      const fs::path parent = fs::path(*path).parent_path();
+      std::error_code ec;
+      if (!path->empty() && !parent.empty()) fs::create_directories(parent, ec);
+      if (ec) throw InputError(*path, "cannot create its directory: " + ec.message());
+    }
+    // (the report file is opened before simulating)
     std::optional<AtomicFile> report_file;
     if (!report.empty()) report_file.emplace(report);
 
