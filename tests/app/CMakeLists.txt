@@ -3,11 +3,14 @@ add_executable(app_tests
   model_test.cpp
   scenario_parser_test.cpp
   support_polygon_test.cpp
+  video_test.cpp
   walk_test.cpp
   stand_test.cpp
 )
 target_link_libraries(app_tests PRIVATE rh1_app GTest::gtest_main)
-target_compile_definitions(app_tests PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
+target_compile_definitions(app_tests PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}"
+  RH1BENCH="$<TARGET_FILE:rh1bench>")
+add_dependencies(app_tests rh1bench)
 gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # closed loop against bare MuJoCo on the same work; run by scripts/bench, not by ctest
