@@ -34,6 +34,21 @@ int worse(int a, int b) {
   return std::max(a, b);
 }
 
+// Runs one command body; every error becomes its exit code and a `rh1bench: WHERE: message`
+// line, so one bad file cannot take the others' results with it.
+template <typename Body>
+int guarded(const std::string& file, Body body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    printError(e.where(), e.message());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    printError(file, std::string("internal error: ") + e.what());
+    return kInternal;
+  }
+}
+
 struct RunArgs {
   std::vector<std::string> files;
   std::string report, telemetry, out_dir, video;
@@ -45,10 +60,9 @@ struct RunArgs {
   bool quiet = false;
 };
 
-// Runs one file; never throws: every error becomes its exit code, so one bad scenario
-// cannot take the others' results with it.
+// Runs one file; never throws (see guarded).
 int runOne(const std::string& file, const RunArgs& args) {
-  try {
+  return guarded(file, [&] {
     const Scenario scenario = parseScenarioFile(file);
     std::string report = args.report, telemetry = args.telemetry;
     if (!args.out_dir.empty()) {
@@ -104,13 +118,7 @@ int runOne(const std::string& file, const RunArgs& args) {
     if (!video.empty() && !args.quiet)
       std::cout << "  video " << video << " (" << result.video_frames << " frames)\n";
     return result.verdict_ok ? kOk : kFailed;
-  } catch (const InputError& e) {
-    printError(e.where(), e.message());
-    return kBadInput;
-  } catch (const std::exception& e) {
-    printError(file, std::string("internal error: ") + e.what());
-    return kInternal;
-  }
+  });
 }
 
 int runCommand(const RunArgs& args) {
@@ -140,7 +148,7 @@ int runCommand(const RunArgs& args) {
 
 // Plans a walk without physics, writes the plan CSV, checks it against the limits.
 int planCommand(const std::string& file, const std::string& csv) {
-  try {
+  return guarded(file, [&] {
     const Scenario s = parseScenarioFile(file);
     if (!s.walk) throw InputError(file, "the scenario has no <walk> to plan");
     std::optional<AtomicFile> probe;  // an unwritable path fails before planning
@@ -162,36 +170,25 @@ int planCommand(const std::string& file, const std::string& csv) {
     std::cout << ", breaks a limit\n";
     printError(plan.violation_where, plan.violation->message());
     return kFailed;
-  } catch (const InputError& e) {
-    printError(e.where(), e.message());
-    return kBadInput;
-  } catch (const std::exception& e) {
-    printError(file, std::string("internal error: ") + e.what());
-    return kInternal;
-  }
+  });
 }
 
 int validateCommand(const std::vector<std::string>& files) {
   int code = kOk;
   for (const auto& file : files) {
-    try {
-      const Scenario s = parseScenarioFile(file);
-      ModelPtr m = buildWorld(s);  // terrain and model must build too
-      readRobotModel(m.get(), s.robot_model);
-      std::cout << file << ": ok (" << s.name << ")\n";
-    } catch (const InputError& e) {
-      printError(e.where(), e.message());
-      code = worse(code, kBadInput);
-    } catch (const std::exception& e) {
-      printError(file, std::string("internal error: ") + e.what());
-      code = worse(code, kInternal);
-    }
+    code = worse(code, guarded(file, [&] {
+                   const Scenario s = parseScenarioFile(file);
+                   ModelPtr m = buildWorld(s);  // terrain and model must build too
+                   readRobotModel(m.get(), s.robot_model);
+                   std::cout << file << ": ok (" << s.name << ")\n";
+                   return kOk;
+                 }));
   }
   return code;
 }
 
 int infoCommand(const std::string& model_path, bool json) {
-  try {
+  return guarded(model_path, [&] {
     ModelPtr m = loadModelFile(model_path);
     const RobotModel robot = readRobotModel(m.get(), model_path);
     if (json)
@@ -199,13 +196,7 @@ int infoCommand(const std::string& model_path, bool json) {
     else
       std::cout << modelInfoText(m.get(), robot, model_path);
     return kOk;
-  } catch (const InputError& e) {
-    printError(e.where(), e.message());
-    return kBadInput;
-  } catch (const std::exception& e) {
-    printError(model_path, std::string("internal error: ") + e.what());
-    return kInternal;
-  }
+  });
 }
 
 }  // namespace
