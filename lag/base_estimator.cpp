@@ -17,18 +17,19 @@ BaseEstimator::BaseEstimator(const KinematicTree& tree, int imu_body, int waist_
 const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen::Matrix3d& R_W_imu,
                                           const FootPose& left, const FootPose& right,
                                           SupportPhase support) {
-  // orientation: the IMU body's rotation relative to the base at these joint angles
+  // one pass of kinematics with the base at the origin: every pose in the base frame B
   Configuration c;
   c.q = q;
   c.X_WB = Eigen::Isometry3d::Identity();
   forwardKinematics(tree_, c, kin_);
+  (void)waist_joint_;  // the tree's kinematics already turn the IMU body with the waist
+
+  // orientation: the IMU's, less the IMU body's rotation relative to the base
   const Eigen::Matrix3d R_B_imu = kin_.X_WL[static_cast<size_t>(imu_body_)].rotation();
-  c.X_WB.linear() = R_W_imu * R_B_imu.transpose();
-  (void)waist_joint_;  // the tree's FK already accounts for it
+  const Eigen::Matrix3d R_WB = R_W_imu * R_B_imu.transpose();
 
   // position: the supporting soles where the plan put them
-  forwardKinematics(tree_, c, kin_);
-  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
   int anchors = 0;
   const FootPose* planned[2] = {&left, &right};
   for (int s = 0; s < 2; ++s) {
@@ -36,13 +37,14 @@ const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen:
                            (s == 0 && support == SupportPhase::kLeft) ||
                            (s == 1 && support == SupportPhase::kRight);
     if (!on_ground) continue;
-    const Eigen::Vector3d p = framePose(kin_, tree_.site(sites_[s]).frame).translation();
-    shift += planned[s]->p_W - p;
+    const Eigen::Vector3d p_B_sole = framePose(kin_, tree_.site(sites_[s]).frame).translation();
+    p_WB += planned[s]->p_W - R_WB * p_B_sole;
     ++anchors;
   }
-  c.X_WB.translation() = shift / anchors;
-  forwardKinematics(tree_, c, kin_);
-  const Eigen::Vector3d com = centerOfMass(tree_, kin_);
+  p_WB /= anchors;
+  c.X_WB.linear() = R_WB;
+  c.X_WB.translation() = p_WB;
+  const Eigen::Vector3d com = R_WB * centerOfMass(tree_, kin_) + p_WB;
 
   if (started_) {
     const Eigen::Vector3d raw = (com - estimate_.p_W_com) / dt_;
