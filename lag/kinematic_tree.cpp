@@ -1,5 +1,6 @@
 #include "lag/kinematic_tree.hpp"
 
+#include <limits>
 #include <stdexcept>
 
 namespace lag {
@@ -107,7 +108,12 @@ void forwardKinematics(const KinematicTree& tree, const Configuration& config,
   const size_t nb = static_cast<size_t>(tree.numBodies());
   kin.P_B.resize(nb);
   kin.X_WL.resize(nb);
-  kin.S_W.resize(static_cast<size_t>(tree.numJoints()));
+  const size_t nj = static_cast<size_t>(tree.numJoints());
+  kin.S_W.resize(nj);
+  if (kin.q_exp.size() != nj) {
+    kin.q_exp.assign(nj, std::numeric_limits<double>::quiet_NaN());  // NaN: never computed
+    kin.exp_S.resize(nj);
+  }
   kin.X_WB = tree.floating() ? config.X_WB : tree.fixedBasePose();
 
   kin.P_B[0].setIdentity();
@@ -119,7 +125,12 @@ void forwardKinematics(const KinematicTree& tree, const Configuration& config,
       // the joint's screw has been carried along by every joint above it
       const RevoluteJoint& j = tree.joint(b.joint);
       kin.S_W[static_cast<size_t>(b.joint)] = transformTwist(kin.X_WB * P_parent, j.S_B);
-      kin.P_B[i] = P_parent * expTwist(j.S_B, config.q[b.joint]);
+      const size_t k = static_cast<size_t>(b.joint);
+      if (!(kin.q_exp[k] == config.q[b.joint])) {
+        kin.exp_S[k] = expTwist(j.S_B, config.q[b.joint]);
+        kin.q_exp[k] = config.q[b.joint];
+      }
+      kin.P_B[i] = P_parent * kin.exp_S[k];
     } else {
       kin.P_B[i] = P_parent;
     }

@@ -119,6 +119,10 @@ struct TreeKinematics {
   std::vector<Eigen::Isometry3d> P_B;   // per body: the product of the exponentials up to it
   std::vector<Eigen::Isometry3d> X_WL;  // per body: its pose in the world
   std::vector<Vector6d> S_W;            // per joint: its unit twist now, world frame
+  // per joint: exp([S_B] q) for the angle it was last computed at. Most calls move only some
+  // joints (the whole-body reference iterates on the legs alone), so the rest are reused.
+  std::vector<double> q_exp;
+  std::vector<Eigen::Isometry3d> exp_S;
 };
 
 // Forward kinematics by the product of exponentials, X_WL = X_WB · Π exp([S_j]q_j) · M_BL.
