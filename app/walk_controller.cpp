@@ -3,9 +3,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "app/errors.hpp"
-#include "app/mujoco_handles.hpp"
-#include "app/terrain_probe.hpp"
 
 namespace rh1 {
 namespace {
@@ -26,7 +23,6 @@ Eigen::VectorXd rate(const lag::Configuration& a, const lag::Configuration& b, d
 WalkController::WalkController(const mjModel* m, const RobotModel& robot, const Scenario& s,
                                const mjData* initial)
     : robot_(robot),
-      file_(s.file),
       lag_(buildLagModel(m, s.robot_model)),
       sites_(lag::FootSites::fromTree(lag_.tree)),
       dt_(m->opt.timestep),

@@ -41,7 +41,6 @@ class WalkController : public Controller {
   void advance();
 
   const RobotModel& robot_;
-  std::string file_;
   LagModel lag_;
   lag::FootSites sites_;
   double dt_;

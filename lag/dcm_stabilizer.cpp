@@ -40,8 +40,8 @@ StabilizerOutput stabilize(const StabilizerGains& g, double omega, const Eigen::
   const Eigen::Vector2d xi_ref = (p_com_ref + v_com_ref / omega).head<2>();
   Eigen::Vector2d p_d = zmp_ref + g.k_dcm * (xi - xi_ref);
 
-  // where the ZMP can go: the supporting sole, or (double support) the segment between the
-  // soles' reachable rectangles, approximated by clamping to the nearer sole when outside both
+  // in single support the ZMP must stay on the supporting sole; in double support it is left
+  // unclamped (the shift is split over both ankles, each limited by its own sole in physics)
   if (support == SupportPhase::kLeft) {
     p_d = clampToSole(g, left, p_d);
   } else if (support == SupportPhase::kRight) {
