@@ -40,8 +40,12 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
       Eigen::Map<const Eigen::Vector3d>(initial->subtree_com + 3 * robot.root_body);
   w.steps = expandSteps(*s.walk);
   w.follow_terrain = s.walk->terrain == TerrainMode::kFollow;
+  w.sole.half_length = m->geom_size[3 * robot.sole_geoms[0]];
+  w.sole.half_width = m->geom_size[3 * robot.sole_geoms[0] + 1];
+  w.file = s.file;
   if (w.follow_terrain)
-    followTerrain(w.steps, 0, w.request.left0, w.request.right0, w.request.first_swing, w.terrain);
+    followTerrain(w.steps, 0, w.request.left0, w.request.right0, w.request.first_swing, w.terrain,
+                  w.sole, w.file);
   for (const auto& step : w.steps) w.request.steps.push_back(step.params);
 
   const double sole_z = 0.5 * (w.request.left0.p_W.z() + w.request.right0.p_W.z());
@@ -80,7 +84,7 @@ void StepChanges::applyDue(double t, lag::GaitPlanner& planner) {
     }
     if (setup_.follow_terrain)
       followTerrain(steps, started, setup_.request.left0, setup_.request.right0,
-                    setup_.request.first_swing, setup_.terrain);
+                    setup_.request.first_swing, setup_.terrain, setup_.sole, setup_.file);
     std::vector<lag::StepParams> future;
     for (size_t i = started; i < steps.size(); ++i) future.push_back(steps[i].params);
     planner.replaceFutureSteps(future);

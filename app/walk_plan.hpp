@@ -29,6 +29,8 @@ struct WalkSetup {
   std::vector<PlannedStep> steps;  // with terrain following applied
   bool follow_terrain = false;
   TerrainHeight terrain;
+  SoleSize sole;
+  std::string file;  // the scenario, for errors
   lag::WholeBodyParams whole_body;
 };
 

@@ -1,11 +1,15 @@
 #include "app/walk_request.hpp"
 
+#include <algorithm>
 #include <cmath>
+
+#include "app/errors.hpp"
 
 namespace rh1 {
 namespace {
 constexpr double kDeg = lag::kPi / 180.0;
-constexpr double kSlopeProbe = 0.05;  // [m] half-distance of the slope probes
+// [m] terrain under a sole farther than this from one plane: the sole would straddle an edge
+constexpr double kMaxUnevenness = 0.01;
 }  // namespace
 
 lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double dt,
@@ -43,8 +47,8 @@ std::vector<PlannedStep> expandSteps(const WalkSpec& walk) {
 }
 
 void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::FootPose& left0,
-                   const lag::FootPose& right0, lag::Side first_swing,
-                   const TerrainHeight& terrain) {
+                   const lag::FootPose& right0, lag::Side first_swing, const TerrainHeight& terrain,
+                   const SoleSize& sole, const std::string& file) {
   // feet[0]: the first swing foot standing, feet[1]: the first support foot (lag's layout)
   std::vector<lag::FootPose> feet = {first_swing == lag::Side::kLeft ? left0 : right0,
                                      first_swing == lag::Side::kLeft ? right0 : left0};
@@ -53,19 +57,43 @@ void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::Foo
     const lag::FootPose& support = feet.back();
     lag::StepParams& p = steps[n].params;
     if (n >= first) {
-      // where the sole lands on level ground, then the terrain under it
+      // where the sole lands on level ground, then the terrain under it: a least-squares plane
+      // through a 5 x 3 grid of heights over the sole, raised until no terrain point is above
+      // it (so the sole rests on the surface, also across a change of slope)
       lag::StepParams level = p;
       level.lz = 0;
       const lag::FootPose flat = lag::landingPose(support, level, side);
       const Eigen::Vector2d c = flat.p_W.head<2>();
       const double heading = flat.yaw();
       const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading)), left(-fwd.y(), fwd.x());
-      auto h = [&](const Eigen::Vector2d& q) { return terrain(q.x(), q.y()); };
-      if (!steps[n].lz_given) p.lz = h(c) - support.p_W.z();
-      const double rise_fwd =
-          (h(c + kSlopeProbe * fwd) - h(c - kSlopeProbe * fwd)) / (2 * kSlopeProbe);
-      const double rise_left =
-          (h(c + kSlopeProbe * left) - h(c - kSlopeProbe * left)) / (2 * kSlopeProbe);
+      double h[5][3], mean = 0, su = 0, sv = 0, suu = 0, svv = 0;
+      for (int i = 0; i < 5; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          const double u = (i - 2) * 0.5 * sole.half_length, v = (j - 1) * sole.half_width;
+          const Eigen::Vector2d q = c + u * fwd + v * left;
+          h[i][j] = terrain(q.x(), q.y());
+          mean += h[i][j] / 15;
+          su += u * h[i][j], sv += v * h[i][j], suu += u * u, svv += v * v;
+        }
+      }
+      const double rise_fwd = su / suu, rise_left = sv / svv;
+      double lift = -1e9, sag = 1e9;
+      for (int i = 0; i < 5; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          const double u = (i - 2) * 0.5 * sole.half_length, v = (j - 1) * sole.half_width;
+          const double off = h[i][j] - (mean + rise_fwd * u + rise_left * v);
+          lift = std::max(lift, off);
+          sag = std::min(sag, off);
+        }
+      }
+      if (lift - sag > kMaxUnevenness) {
+        throw InputError(fileLine(file, steps[n].line),
+                         "step " + std::to_string(n + 1) + " lands across a terrain edge (" +
+                             std::to_string(static_cast<int>(std::lround((lift - sag) * 1000))) +
+                             " mm of unevenness under the sole): lengthen or shorten the steps "
+                             "before it, or give its lz");
+      }
+      if (!steps[n].lz_given) p.lz = mean + lift - support.p_W.z();
       if (!steps[n].pitch_given) p.pitch = -std::atan(rise_fwd);
       if (!steps[n].roll_given) p.roll = std::atan(rise_left);
     }

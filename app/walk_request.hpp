@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "app/scenario.hpp"
@@ -31,13 +32,20 @@ struct PlannedStep {
 };
 std::vector<PlannedStep> expandSteps(const WalkSpec& walk);
 
-// Fills lz, roll and pitch of the steps from index `first` on from the terrain: lz is the rise
-// of the terrain under the landing sole centre over the support sole, roll and pitch the
-// surface's slope from heights 5 cm around the sole centre, in the heading frame. Steps before
-// `first` (already started) are kept and only used to lay out the feet.
+// Half-sizes of the sole rectangle, centred on the sole site [m].
+struct SoleSize {
+  double half_length = 0.11, half_width = 0.065;
+};
+
+// Fills lz, roll and pitch of the steps from index `first` on from the terrain under each
+// landing sole: a plane fitted to the heights over the sole, raised so the sole rests on the
+// highest of them; lz is its height at the sole centre over the support sole. A landing whose
+// terrain is more than 1 cm from planar (a stair edge under the sole) is refused with an
+// InputError naming `file` and the step's line. Steps before `first` (already started) are
+// kept and only used to lay out the feet.
 void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::FootPose& left0,
-                   const lag::FootPose& right0, lag::Side first_swing,
-                   const TerrainHeight& terrain);
+                   const lag::FootPose& right0, lag::Side first_swing, const TerrainHeight& terrain,
+                   const SoleSize& sole, const std::string& file);
 
 // A <command> as lag's StepCommand (radians, lag's pitch sign).
 lag::StepCommand stepCommand(const CommandEvent& command);

@@ -4,6 +4,7 @@ add_executable(app_tests
   scenario_parser_test.cpp
   support_polygon_test.cpp
   video_test.cpp
+  walk_request_test.cpp
   walk_test.cpp
   stand_test.cpp
 )

@@ -1,0 +1,87 @@
+// Terrain following of the landings: plane fits on slopes, resting on a change of slope,
+// refusing a sole across a stair edge.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/errors.hpp"
+#include "app/walk_request.hpp"
+
+namespace rh1 {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::vector<PlannedStep> straight(int n, double lx) {
+  std::vector<PlannedStep> steps(static_cast<size_t>(n));
+  for (auto& s : steps) {
+    s.params.lx = lx;
+    s.params.ly = 0.18;
+    s.line = 7;
+  }
+  return steps;
+}
+
+lag::FootPose foot(double x, double y) {
+  lag::FootPose p;
+  p.p_W = Eigen::Vector3d(x, y, 0);
+  return p;
+}
+
+TEST(FollowTerrain, SlopeGivesPitchAndRise) {
+  // a 5 deg slope everywhere: z = x tan 5
+  const double t = std::tan(5 * kDeg);
+  auto steps = straight(2, 0.2);
+  followTerrain(
+      steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft,
+      [&](double x, double) { return x * t; }, SoleSize{}, "f.xml");
+  // first landing at x = 0.2 over a support at z = 0 (x = 0): lz = 0.2 tan 5
+  EXPECT_NEAR(steps[0].params.lz, 0.2 * t, 1e-9);
+  EXPECT_NEAR(steps[0].params.pitch, -5 * kDeg, 1e-9);  // lag: toe-down positive
+  EXPECT_NEAR(steps[0].params.roll, 0, 1e-12);
+  // the second lands at x = 0.4, 0.2 ahead of its support (the first landing, eq. 14)
+  EXPECT_NEAR(steps[1].params.lz, 0.2 * t, 1e-9);
+}
+
+TEST(FollowTerrain, SoleAcrossAChangeOfSlopeRestsOnTheSurface) {
+  // flat, then rising at 5 deg from x = 0.2: the landing at x = 0.2 straddles the kink
+  const double t = std::tan(5 * kDeg);
+  auto terrain = [&](double x, double) { return x > 0.2 ? (x - 0.2) * t : 0.0; };
+  auto steps = straight(1, 0.2);
+  const SoleSize sole;
+  followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
+  const lag::StepParams& p = steps[0].params;
+  EXPECT_LT(p.pitch, 0);  // toe up, less than the slope
+  EXPECT_GT(p.pitch, -5 * kDeg);
+  // no terrain point under the sole is above the sole's plane
+  for (double u = -sole.half_length; u <= sole.half_length + 1e-12; u += 0.01) {
+    const double sole_z = p.lz + std::tan(-p.pitch) * u;
+    EXPECT_GE(sole_z, terrain(0.2 + u, 0) - 1e-9) << "u = " << u;
+  }
+}
+
+TEST(FollowTerrain, SoleAcrossAStairEdgeIsRefusedNamingTheLine) {
+  auto terrain = [](double x, double) { return x > 0.25 ? 0.06 : 0.0; };
+  auto steps = straight(1, 0.25);
+  try {
+    followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, SoleSize{},
+                  "stairs.xml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("stairs.xml:7: step 1 lands across a terrain edge"));
+  }
+}
+
+TEST(FollowTerrain, GivenValuesOverrideTheTerrain) {
+  auto steps = straight(1, 0.2);
+  steps[0].lz_given = true;
+  steps[0].params.lz = 0.03;
+  followTerrain(
+      steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, [](double x, double) { return x; },
+      SoleSize{}, "f.xml");
+  EXPECT_DOUBLE_EQ(steps[0].params.lz, 0.03);
+}
+
+}  // namespace
+}  // namespace rh1
