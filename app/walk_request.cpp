@@ -10,6 +10,70 @@ namespace {
 constexpr double kDeg = lag::kPi / 180.0;
 // [m] terrain under a sole farther than this from one plane: the sole would straddle an edge
 constexpr double kMaxUnevenness = 0.01;
+constexpr double kContactTolerance = 0.002;  // [m] a grid point this near the plane touches it
+
+// Terrain heights on a 5 (along the sole) x 3 (across) grid, u and v from the sole centre.
+struct SoleHeights {
+  double u[5], v[3], h[5][3];
+};
+
+struct RestingPlane {
+  double height = 0;                   // [m] at the sole centre
+  double rise_fwd = 0, rise_left = 0;  // slopes along and across the sole
+  double unevenness = 0;               // [m] spread of the terrain about the plane
+  int contacts = 0;                    // grid points touching it
+};
+
+// The least-squares plane through the grid rows [i0, i1], raised until no terrain point is
+// above it.
+RestingPlane fitRows(const SoleHeights& g, int i0, int i1) {
+  double mean_u = 0, mean_v = 0, mean_h = 0;
+  int n = 0;
+  for (int i = i0; i <= i1; ++i)
+    for (int j = 0; j < 3; ++j) mean_u += g.u[i], mean_v += g.v[j], mean_h += g.h[i][j], ++n;
+  mean_u /= n, mean_v /= n, mean_h /= n;
+  double su = 0, sv = 0, suu = 0, svv = 0;
+  for (int i = i0; i <= i1; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double du = g.u[i] - mean_u, dv = g.v[j] - mean_v;
+      su += du * (g.h[i][j] - mean_h), sv += dv * (g.h[i][j] - mean_h);
+      suu += du * du, svv += dv * dv;
+    }
+  }
+  RestingPlane p;
+  p.rise_fwd = suu > 0 ? su / suu : 0;
+  p.rise_left = svv > 0 ? sv / svv : 0;
+  auto plane = [&](int i, int j) {
+    return mean_h + p.rise_fwd * (g.u[i] - mean_u) + p.rise_left * (g.v[j] - mean_v);
+  };
+  double lift = -1e9, sag = 1e9;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      lift = std::max(lift, g.h[i][j] - plane(i, j));
+      sag = std::min(sag, g.h[i][j] - plane(i, j));
+    }
+  }
+  p.height = mean_h - p.rise_fwd * mean_u - p.rise_left * mean_v + lift;
+  p.unevenness = lift - sag;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (g.h[i][j] - plane(i, j) > lift - kContactTolerance) ++p.contacts;
+  return p;
+}
+
+// Where a flat sole comes to rest on the terrain: the plane of the whole sole, of its heel
+// half or of its toe half, each raised onto the highest point, whichever touches the most
+// ground (across the foot of a ramp the whole-sole plane touches at both ends; across the top
+// of one, a half's plane lies on one face with the edge under the sole, where the whole-sole
+// plane would balance on the edge).
+RestingPlane restingPlane(const SoleHeights& g) {
+  const RestingPlane whole = fitRows(g, 0, 4), heel = fitRows(g, 0, 2), toe = fitRows(g, 2, 4);
+  RestingPlane best = whole;
+  for (const RestingPlane* half : {&toe, &heel})
+    if (half->contacts > best.contacts) best = *half;
+  best.unevenness = whole.unevenness;
+  return best;
+}
 }  // namespace
 
 lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double dt,
@@ -66,34 +130,27 @@ void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::Foo
       const Eigen::Vector2d c = flat.p_W.head<2>();
       const double heading = flat.yaw();
       const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading)), left(-fwd.y(), fwd.x());
-      double h[5][3], mean = 0, su = 0, sv = 0, suu = 0, svv = 0;
+      SoleHeights grid;
       for (int i = 0; i < 5; ++i) {
         for (int j = 0; j < 3; ++j) {
           const double u = (i - 2) * 0.5 * sole.half_length, v = (j - 1) * sole.half_width;
           const Eigen::Vector2d q = c + u * fwd + v * left;
-          h[i][j] = terrain(q.x(), q.y());
-          mean += h[i][j] / 15;
-          su += u * h[i][j], sv += v * h[i][j], suu += u * u, svv += v * v;
+          grid.u[i] = u;
+          grid.v[j] = v;
+          grid.h[i][j] = terrain(q.x(), q.y());
         }
       }
-      const double rise_fwd = su / suu, rise_left = sv / svv;
-      double lift = -1e9, sag = 1e9;
-      for (int i = 0; i < 5; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          const double u = (i - 2) * 0.5 * sole.half_length, v = (j - 1) * sole.half_width;
-          const double off = h[i][j] - (mean + rise_fwd * u + rise_left * v);
-          lift = std::max(lift, off);
-          sag = std::min(sag, off);
-        }
+      const RestingPlane plane = restingPlane(grid);
+      if (plane.unevenness > kMaxUnevenness) {
+        throw InputError(
+            fileLine(file, steps[n].line),
+            "step " + std::to_string(n + 1) + " lands across a terrain edge (" +
+                std::to_string(static_cast<int>(std::lround(plane.unevenness * 1000))) +
+                " mm of unevenness under the sole): lengthen or shorten the steps "
+                "before it, or give its lz");
       }
-      if (lift - sag > kMaxUnevenness) {
-        throw InputError(fileLine(file, steps[n].line),
-                         "step " + std::to_string(n + 1) + " lands across a terrain edge (" +
-                             std::to_string(static_cast<int>(std::lround((lift - sag) * 1000))) +
-                             " mm of unevenness under the sole): lengthen or shorten the steps "
-                             "before it, or give its lz");
-      }
-      if (!steps[n].lz_given) p.lz = mean + lift - support.p_W.z();
+      const double rise_fwd = plane.rise_fwd, rise_left = plane.rise_left;
+      if (!steps[n].lz_given) p.lz = plane.height - support.p_W.z();
       if (!steps[n].pitch_given) p.pitch = -std::atan(rise_fwd);
       if (!steps[n].roll_given) p.roll = std::atan(rise_left);
     }

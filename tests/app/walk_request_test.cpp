@@ -11,7 +11,7 @@
 namespace rh1 {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = 3.14159265358979323846 / 180.0;  // [rad/deg]
 
 std::vector<PlannedStep> straight(int n, double lx) {
   std::vector<PlannedStep> steps(static_cast<size_t>(n));
@@ -81,6 +81,30 @@ TEST(FollowTerrain, GivenValuesOverrideTheTerrain) {
       steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, [](double x, double) { return x; },
       SoleSize{}, "f.xml");
   EXPECT_DOUBLE_EQ(steps[0].params.lz, 0.03);
+}
+
+}  // namespace
+}  // namespace rh1
+
+namespace rh1 {
+namespace {
+
+TEST(FollowTerrain, SoleAcrossTheTopOfARampLiesOnOneFace) {
+  // rising at 5 deg up to x = 0.2, flat beyond: the landing at x = 0.2 has the convex edge
+  // under its centre; it must lie on one face (touching along it), not balance on the edge
+  const double t = std::tan(5 * kDeg);
+  auto terrain = [&](double x, double) { return x < 0.2 ? x * t : 0.2 * t; };
+  auto steps = straight(1, 0.2);
+  const SoleSize sole;
+  followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
+  const lag::StepParams& p = steps[0].params;
+  int touching = 0;
+  for (double u = -sole.half_length; u <= sole.half_length + 1e-12; u += sole.half_length / 2) {
+    const double sole_z = p.lz + std::tan(-p.pitch) * u;
+    EXPECT_GE(sole_z, terrain(0.2 + u, 0) - 1e-9) << "u = " << u;
+    if (sole_z - terrain(0.2 + u, 0) < 1e-6) ++touching;
+  }
+  EXPECT_GE(touching, 3) << "lies along a face, pitch " << p.pitch;
 }
 
 }  // namespace
