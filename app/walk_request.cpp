@@ -74,6 +74,44 @@ RestingPlane restingPlane(const SoleHeights& g) {
   best.unevenness = whole.unevenness;
   return best;
 }
+// Nearest change of slope under the sole's centre line to the point u [m] along it, or a
+// large number when the ground there is one plane.
+double kinkDistance(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd, double u,
+                    const TerrainHeight& terrain, const SoleSize& sole) {
+  constexpr double kStep = 0.01;       // [m]
+  constexpr double kCurvature = 3e-4;  // [m] second difference that marks a kink
+  double nearest = 1e9;
+  const int n = static_cast<int>(std::lround(sole.half_length / kStep));
+  auto h = [&](int i) {
+    const Eigen::Vector2d q = c + (i * kStep) * fwd;
+    return terrain(q.x(), q.y());
+  };
+  for (int i = -n + 1; i < n; ++i) {
+    if (std::abs(h(i + 1) - 2 * h(i) + h(i - 1)) > kCurvature)
+      nearest = std::min(nearest, std::abs(i * kStep - u));
+  }
+  return nearest;
+}
+
+// The smallest forward shift of a landing (within ±4 cm) that keeps its ZMP point 3 cm from
+// any change of slope under the sole: a ZMP planned on an edge has no support around it.
+double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level, lag::Side side,
+                      const TerrainHeight& terrain, const SoleSize& sole) {
+  constexpr double kClearance = 0.03;  // [m]
+  double best_shift = 0, best_distance = -1;
+  for (double shift : {0.0, 0.01, -0.01, 0.02, -0.02, 0.03, -0.03, 0.04, -0.04}) {
+    lag::StepParams moved = level;
+    moved.lx += shift;
+    const lag::FootPose flat = lag::landingPose(support, moved, side);
+    const double heading = flat.yaw();
+    const double d = kinkDistance(flat.p_W.head<2>(), {std::cos(heading), std::sin(heading)},
+                                  sole.support_point_x, terrain, sole);
+    if (d >= kClearance) return shift;
+    if (d > best_distance) best_distance = d, best_shift = shift;
+  }
+  return best_shift;
+}
+
 }  // namespace
 
 lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double dt,
@@ -126,6 +164,8 @@ void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::Foo
       // it (so the sole rests on the surface, also across a change of slope)
       lag::StepParams level = p;
       level.lz = 0;
+      if (sole.keep_zmp_from_edges) level.lx += edgeClearShift(support, level, side, terrain, sole);
+      p.lx = level.lx;
       const lag::FootPose flat = lag::landingPose(support, level, side);
       const Eigen::Vector2d c = flat.p_W.head<2>();
       const double heading = flat.yaw();

@@ -35,6 +35,9 @@ std::vector<PlannedStep> expandSteps(const WalkSpec& walk);
 // Half-sizes of the sole rectangle, centred on the sole site [m].
 struct SoleSize {
   double half_length = 0.11, half_width = 0.065;
+  double support_point_x = 0;  // [m] where the ZMP reference lies, forward of the sole centre
+  // move a landing by up to 4 cm so that its ZMP point keeps 3 cm from a change of slope
+  bool keep_zmp_from_edges = false;
 };
 
 // Fills lz, roll and pitch of the steps from index `first` on from the terrain under each

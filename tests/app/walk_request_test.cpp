@@ -109,3 +109,29 @@ TEST(FollowTerrain, SoleAcrossTheTopOfARampLiesOnOneFace) {
 
 }  // namespace
 }  // namespace rh1
+
+namespace rh1 {
+namespace {
+
+TEST(FollowTerrain, LandingIsMovedSoItsZmpPointKeepsClearOfAChangeOfSlope) {
+  // a kink exactly under the ZMP point of the planned landing (sole centre 0.2, ZMP 4 cm behind)
+  const double t = std::tan(5 * kDeg);
+  auto terrain = [&](double x, double) { return x > 0.16 ? (x - 0.16) * t : 0.0; };
+  SoleSize sole;
+  sole.support_point_x = -0.04;
+  sole.keep_zmp_from_edges = true;
+  auto steps = straight(1, 0.2);
+  followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
+  const double zmp_x = steps[0].params.lx - 0.04;  // support at x = 0
+  EXPECT_GE(std::abs(zmp_x - 0.16), 0.03 - 1e-9) << "lx " << steps[0].params.lx;
+  EXPECT_LE(std::abs(steps[0].params.lx - 0.2), 0.04 + 1e-9);
+
+  // without the option the landing stays where the file put it
+  auto kept = straight(1, 0.2);
+  sole.keep_zmp_from_edges = false;
+  followTerrain(kept, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
+  EXPECT_DOUBLE_EQ(kept[0].params.lx, 0.2);
+}
+
+}  // namespace
+}  // namespace rh1
