@@ -21,7 +21,7 @@ const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen:
   Configuration c;
   c.q = q;
   c.X_WB = Eigen::Isometry3d::Identity();
-  forwardKinematics(tree_, c, kin_);
+  forwardKinematics(tree_, c, kin_, /*with_screws=*/false);
   (void)waist_joint_;  // the tree's kinematics already turn the IMU body with the waist
 
   // orientation: the IMU's, less the IMU body's rotation relative to the base

@@ -99,8 +99,8 @@ int KinematicTree::requireSite(const std::string& name) const {
   return require(siteIndex(name), "site", name);
 }
 
-void forwardKinematics(const KinematicTree& tree, const Configuration& config,
-                       TreeKinematics& kin) {
+void forwardKinematics(const KinematicTree& tree, const Configuration& config, TreeKinematics& kin,
+                       bool with_screws) {
   if (config.q.size() != tree.numJoints())
     throw std::invalid_argument("forwardKinematics: q has " + std::to_string(config.q.size()) +
                                 " angles, the tree " + std::to_string(tree.numJoints()) +
@@ -124,7 +124,8 @@ void forwardKinematics(const KinematicTree& tree, const Configuration& config,
     if (b.joint >= 0) {
       // the joint's screw has been carried along by every joint above it
       const RevoluteJoint& j = tree.joint(b.joint);
-      kin.S_W[static_cast<size_t>(b.joint)] = transformTwist(kin.X_WB * P_parent, j.S_B);
+      if (with_screws)
+        kin.S_W[static_cast<size_t>(b.joint)] = transformTwist(kin.X_WB * P_parent, j.S_B);
       const size_t k = static_cast<size_t>(b.joint);
       if (!(kin.q_exp[k] == config.q[b.joint])) {
         kin.exp_S[k] = expTwist(j.S_B, config.q[b.joint]);

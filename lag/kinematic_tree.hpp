@@ -126,7 +126,10 @@ struct TreeKinematics {
 };
 
 // Forward kinematics by the product of exponentials, X_WL = X_WB · Π exp([S_j]q_j) · M_BL.
-void forwardKinematics(const KinematicTree& tree, const Configuration& config, TreeKinematics& kin);
+// `with_screws` false skips the world-frame joint screws S_W (needed only by Jacobians and
+// dynamics): poses and the COM cost about a third less.
+void forwardKinematics(const KinematicTree& tree, const Configuration& config, TreeKinematics& kin,
+                       bool with_screws = true);
 
 Eigen::Isometry3d framePose(const TreeKinematics& kin, const Frame& frame);  // X_WF
 

@@ -27,7 +27,7 @@ WholeBodyReferenceSolver::WholeBodyReferenceSolver(const KinematicTree& tree,
   Configuration c;
   c.q = params_.q_nominal;
   c.X_WB.setIdentity();
-  forwardKinematics(tree_, c, kin_);
+  forwardKinematics(tree_, c, kin_, /*with_screws=*/false);
   p_BC_guess_ = centerOfMass(tree_, kin_) - kin_.X_WB.translation();
 }
 
@@ -39,7 +39,7 @@ Eigen::Vector3d WholeBodyReferenceSolver::comWithPelvisAt(const Eigen::Vector3d&
   setLegAngles(layout_.left, ref.left, ref.config.q);
   setLegAngles(layout_.right, ref.right, ref.config.q);
   Configuration& c = ref.config;
-  forwardKinematics(tree_, c, kin_);
+  forwardKinematics(tree_, c, kin_, /*with_screws=*/false);
   return centerOfMass(tree_, kin_);
 }
 
