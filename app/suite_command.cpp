@@ -111,12 +111,7 @@ int suiteCommand(const SuiteArgs& a) {
       if (a.video) job.video_path = (dir / (e.name + ".mp4")).string();
       jobs.push_back(job);
     }
-    RunnerOptions options;
-    options.executable = a.executable;
-    options.jobs = a.jobs > 0 ? a.jobs : availableCpus();
-    options.timeout_s = a.timeout_s;
-    options.progress = ::isatty(STDERR_FILENO);
-    options.work_dir = work.path();
+    const RunnerOptions options = runnerOptions(a.executable, a.jobs, a.timeout_s, work.path());
     const std::vector<ScenarioResult> results = runScenarioJobs(jobs, options);
 
     // regressions against the baseline; scenarios it does not know are only reported

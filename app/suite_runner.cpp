@@ -224,4 +224,15 @@ TempDir::~TempDir() {
   fs::remove_all(path_, ec);
 }
 
+RunnerOptions runnerOptions(const std::string& executable, int jobs, double timeout_s,
+                            const std::string& work_dir) {
+  RunnerOptions options;
+  options.executable = executable;
+  options.jobs = jobs > 0 ? jobs : availableCpus();
+  options.timeout_s = timeout_s;
+  options.progress = ::isatty(STDERR_FILENO);
+  options.work_dir = work_dir;
+  return options;
+}
+
 }  // namespace rh1

@@ -47,6 +47,11 @@ struct RunnerOptions {
   std::string work_dir;    // for the children's stderr files (must exist)
 };
 
+// The options suite and sweep both use: `jobs` <= 0 means every usable core; progress only on
+// a terminal.
+RunnerOptions runnerOptions(const std::string& executable, int jobs, double timeout_s,
+                            const std::string& work_dir);
+
 // Thrown when SIGINT/SIGTERM/SIGHUP arrived during the run (every child was killed).
 struct Interrupted {
   int signal;

@@ -87,12 +87,7 @@ int sweepCommand(const SweepArgs& a) {
       jobs.push_back(job);
     }
 
-    RunnerOptions options;
-    options.executable = a.executable;
-    options.jobs = a.jobs > 0 ? a.jobs : availableCpus();
-    options.timeout_s = a.timeout_s;
-    options.progress = ::isatty(STDERR_FILENO);
-    options.work_dir = work.path();
+    const RunnerOptions options = runnerOptions(a.executable, a.jobs, a.timeout_s, work.path());
     const std::vector<ScenarioResult> results = runScenarioJobs(jobs, options);
 
     // one row per variant, in grid order
