@@ -121,11 +121,12 @@ void Judges::checkContacts(const mjModel* m, const mjData* d, std::vector<PointC
       if (first_self_collision_time_ < 0) {
         first_self_collision_time_ = d->time;
         self_collision_pair_ = geomName(m, c.geom1) + " / " + geomName(m, c.geom2);
-      }
-      if (criteria_.self_collision == Rule::kForbid) {
-        fail("self_collision", metrics_.self_collisions, 0, first_self_collision_time_,
-             "robot geoms in contact: " + self_collision_pair_ + " (first at t=" +
-                 fmt(first_self_collision_time_) + " s; value = ticks in contact)");
+        // recorded once; finish() writes the final tick count into its value
+        if (criteria_.self_collision == Rule::kForbid) {
+          fail("self_collision", metrics_.self_collisions, 0, first_self_collision_time_,
+               "robot geoms in contact: " + self_collision_pair_ + " (first at t=" +
+                   fmt(first_self_collision_time_) + " s; value = ticks in contact)");
+        }
       }
       continue;
     }
@@ -173,18 +174,22 @@ void Judges::checkFall(const mjModel* m, const mjData* d) {
 
 void Judges::checkJoints(const mjModel* /*m*/, const mjData* d) {
   const double t = d->time;
+  // a failure's text is rebuilt only when its worst value grew, not on every tick
+  bool excess_grew = false, speed_grew = false, torque_grew = false;
   for (size_t i = 0; i < robot_.joints.size(); ++i) {
     const JointInfo& j = robot_.joints[i];
     const double q = d->qpos[j.qpos_adr];
     const double excess_deg = std::max({j.range_lo - q, q - j.range_hi, 0.0}) * kRadToDeg;
     if (excess_deg > metrics_.max_joint_limit_excess_deg) {
       metrics_.max_joint_limit_excess_deg = excess_deg;
+      excess_grew = true;
       worst_excess_joint_ = j.name;
       worst_excess_time_ = t;
     }
     const double speed_ratio = std::abs(d->qvel[j.dof_adr]) / j.max_speed;
     if (speed_ratio > metrics_.max_speed_ratio) {
       metrics_.max_speed_ratio = speed_ratio;
+      speed_grew = true;
       worst_speed_joint_ = j.name;
       worst_speed_time_ = t;
     }
@@ -194,24 +199,25 @@ void Judges::checkJoints(const mjModel* /*m*/, const mjData* d) {
     if (torque_ratio > peak) peak = torque_ratio;
     if (torque_ratio > metrics_.max_torque_ratio) {
       metrics_.max_torque_ratio = torque_ratio;
+      torque_grew = true;
       metrics_.worst_torque_joint = j.name;
       worst_torque_time_ = t;
     }
   }
   if (criteria_.joint_limits_strict) {
-    if (metrics_.max_joint_limit_excess_deg > kJointRangeTolerance) {
+    if (excess_grew && metrics_.max_joint_limit_excess_deg > kJointRangeTolerance) {
       fail("joint_limits", metrics_.max_joint_limit_excess_deg, kJointRangeTolerance, t,
            "joint '" + worst_excess_joint_ + "' " + fmt(metrics_.max_joint_limit_excess_deg) +
                " deg outside its range at t=" + fmt(worst_excess_time_) + " s (value in deg)");
     }
-    if (metrics_.max_speed_ratio > 1.0) {
+    if (speed_grew && metrics_.max_speed_ratio > 1.0) {
       fail("joint_limits", metrics_.max_speed_ratio, 1.0, t,
            "joint '" + worst_speed_joint_ + "' at " + fmt(metrics_.max_speed_ratio) +
                " x its speed limit at t=" + fmt(worst_speed_time_) + " s (value: speed ratio)",
            "joint_speed");
     }
   }
-  if (metrics_.max_torque_ratio > criteria_.max_torque_ratio) {
+  if (torque_grew && metrics_.max_torque_ratio > criteria_.max_torque_ratio) {
     fail("torque", metrics_.max_torque_ratio, criteria_.max_torque_ratio, t,
          "joint '" + metrics_.worst_torque_joint + "' peak |tau| = " +
              fmt(metrics_.max_torque_ratio) + " x nominal at t=" + fmt(worst_torque_time_) + " s");
@@ -235,8 +241,9 @@ void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& r
   checkHealth(m, d);
   if (unhealthy_) return;  // nothing else about a diverged state is meaningful
   checkContacts(m, d, contacts_);
+  const bool fell_before = metrics_.fell;
   checkFall(m, d);
-  if (metrics_.fell && criteria_.fall == Rule::kForbid)
+  if (metrics_.fell && !fell_before && criteria_.fall == Rule::kForbid)
     fail("fall", metrics_.fall_time, 0, metrics_.fall_time, fall_detail_);
   checkJoints(m, d);
 
@@ -249,11 +256,13 @@ void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& r
   if (last_.zmp.valid && last_.zmp.fz > kLoadedFraction * weight_ && d->time >= kSettleTime) {
     last_.zmp_margin = signedDistance(last_.support_hull, last_.zmp.p);
     margins_.push_back(last_.zmp_margin);
+    bool new_min = false;
     if (!(last_.zmp_margin >= metrics_.min_zmp_margin)) {  // also replaces the initial NaN
       metrics_.min_zmp_margin = last_.zmp_margin;
       metrics_.min_zmp_margin_time = d->time;
+      new_min = true;
     }
-    if (last_.zmp_margin < criteria_.min_zmp_margin) {
+    if (new_min && last_.zmp_margin < criteria_.min_zmp_margin) {
       fail("zmp_margin", metrics_.min_zmp_margin, criteria_.min_zmp_margin, d->time,
            "ZMP " + fmt(metrics_.min_zmp_margin * 1000, 3) +
                " mm from the support polygon's "
@@ -265,6 +274,8 @@ void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& r
 
 Metrics Judges::finish(const mjData* d, const Eigen::Vector2d& planned_base_xy, double wall_time) {
   Metrics out = metrics_;
+  for (auto& f : failures_)
+    if (f.criterion == "self_collision") f.value = metrics_.self_collisions;
   out.sim_time = d->time;
   out.wall_time = wall_time;
   out.realtime_factor = wall_time > 0 ? d->time / wall_time : 0;

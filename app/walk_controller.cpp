@@ -3,7 +3,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-
 namespace rh1 {
 namespace {
 
@@ -37,7 +36,6 @@ WalkController::WalkController(const mjModel* m, const RobotModel& robot, const 
       lag_.tree, lag::WholeBodyLayout::fromTree(lag_.tree), params);
 
   estimator_ = std::make_unique<lag::BaseEstimator>(lag_.tree, lag_.tree.requireBody("torso"),
-                                                    lag_.tree.requireJoint("waist_yaw"),
                                                     sites_.left, sites_.right, dt_);
   omega_ = std::sqrt(planner_->params().gravity_mps2 / planner_->params().com_height_m);
   const char* prefix[2] = {"l_", "r_"};

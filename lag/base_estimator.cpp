@@ -4,12 +4,10 @@
 
 namespace lag {
 
-BaseEstimator::BaseEstimator(const KinematicTree& tree, int imu_body, int waist_joint,
-                             int left_sole_site, int right_sole_site, double dt_s,
-                             double velocity_cutoff_hz)
+BaseEstimator::BaseEstimator(const KinematicTree& tree, int imu_body, int left_sole_site,
+                             int right_sole_site, double dt_s, double velocity_cutoff_hz)
     : tree_(tree),
       imu_body_(imu_body),
-      waist_joint_(waist_joint),
       sites_{left_sole_site, right_sole_site},
       dt_(dt_s),
       alpha_(1.0 - std::exp(-2.0 * kPi * velocity_cutoff_hz * dt_s)) {}
@@ -22,7 +20,6 @@ const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen:
   c.q = q;
   c.X_WB = Eigen::Isometry3d::Identity();
   forwardKinematics(tree_, c, kin_, /*with_screws=*/false);
-  (void)waist_joint_;  // the tree's kinematics already turn the IMU body with the waist
 
   // orientation: the IMU's, less the IMU body's rotation relative to the base
   const Eigen::Matrix3d R_B_imu = kin_.X_WL[static_cast<size_t>(imu_body_)].rotation();

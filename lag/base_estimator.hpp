@@ -22,11 +22,11 @@ struct BaseEstimate {
 
 class BaseEstimator {
  public:
-  // `imu_body`: the tree body carrying the IMU (its frame = the IMU's); `waist_joint` the joint
-  // between base and IMU body about the base z axis (-1 if the IMU is on the base).
-  // `velocity_cutoff_hz`: corner of the COM velocity's first-order low-pass.
-  BaseEstimator(const KinematicTree& tree, int imu_body, int waist_joint, int left_sole_site,
-                int right_sole_site, double dt_s, double velocity_cutoff_hz = 30.0);
+  // `imu_body`: the tree body carrying the IMU (its frame = the IMU's; the joints between it and
+  // the base, such as the waist, are taken from q). `velocity_cutoff_hz`: corner of the COM
+  // velocity's first-order low-pass.
+  BaseEstimator(const KinematicTree& tree, int imu_body, int left_sole_site, int right_sole_site,
+                double dt_s, double velocity_cutoff_hz = 30.0);
 
   // One tick. `R_W_imu`: the IMU's orientation; `left`, `right`: the planned sole poses;
   // `support`: which of them are on the ground.
@@ -36,7 +36,7 @@ class BaseEstimator {
 
  private:
   const KinematicTree& tree_;
-  int imu_body_, waist_joint_, sites_[2];
+  int imu_body_, sites_[2];
   double dt_, alpha_;
   TreeKinematics kin_;
   BaseEstimate estimate_;
