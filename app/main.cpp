@@ -146,6 +146,22 @@ int runCommand(const RunArgs& args) {
   return code;
 }
 
+// How near the plan comes to each kind of limit, so a gait can be tuned by numbers.
+void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagModel& lag_model) {
+  if (plan.joints.empty()) return;
+  const lag::PeakUsage u = lag::peakUsage(plan.joints, lagJointLimits(lag_model, robot));
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  std::printf("  nearest a bound: %s %.2f deg (bound %.1f, margin %.2f deg) at t = %.3f s\n",
+              u.range.what.c_str(), u.range.value * kDeg, u.range.limit * kDeg,
+              u.range_margin_rad * kDeg, u.range.t_s);
+  std::printf("  peak speed:      %s %.3f rad/s = %.3f x its limit at t = %.3f s\n",
+              u.speed.what.c_str(), u.speed.value, u.speed_ratio, u.speed.t_s);
+  if (u.has_torque)
+    std::printf("  peak torque:     %s %.2f N.m = %.3f x nominal at t = %.3f s\n",
+                u.torque.what.c_str(), u.torque.value, u.torque_ratio, u.torque.t_s);
+  std::cout << std::flush;
+}
+
 // Plans a walk without physics, writes the plan CSV, checks it against the limits.
 int planCommand(const std::string& file, const std::string& csv) {
   return guarded(file, [&] {
@@ -159,15 +175,16 @@ int planCommand(const std::string& file, const std::string& csv) {
     const RobotModel robot = readRobotModel(m, s.robot_model);
     DataPtr d = makeData(m);
     placeRobot(m, d.get(), robot);
-    const WalkPlan plan = planWalk(m, robot, s, d.get(), buildLagModel(m, s.robot_model));
+    const LagModel lag_model = buildLagModel(m, s.robot_model);
+    const WalkPlan plan = planWalk(m, robot, s, d.get(), lag_model);
     if (!csv.empty()) writePlanCsv(csv, plan, robot);
     const double t_end = plan.samples.empty() ? 0 : plan.samples.back().t_s;
     std::cout << s.name << ": planned " << plan.samples.size() << " ticks (" << t_end << " s)";
-    if (!plan.violation) {
-      std::cout << ", within every joint range, speed and nominal torque; swing foot clear\n";
-      return kOk;
-    }
-    std::cout << ", breaks a limit\n";
+    std::cout << (plan.violation
+                      ? ", breaks a limit\n"
+                      : ", within every joint range, speed and nominal torque; swing foot clear\n");
+    printPeakUsage(plan, robot, lag_model);
+    if (!plan.violation) return kOk;
     printError(plan.violation_where, plan.violation->message());
     return kFailed;
   });

@@ -50,6 +50,9 @@ struct GaitSpec {
   double swing_height = 0.04;        // [m] apex above the higher of start and goal
   double preview = 1.6;              // [s] preview horizon
   double toe_off_deg = 0;   // peak toe-down pitch of the swing foot (0: flat, as the paper)
+  double toe_off_peak = 0.4;  // fraction of the swing where the toe-off pitch peaks
+  double toe_off_end = 0.85;  // fraction of the swing where the foot is flat again
+  double toe_off_lead = 0;    // [s] heel rise before lift-off, within the double support
   double zmp_offset_x = 0;  // [m] ZMP reference point in each foot, forward of the sole centre
   int line = 0;
 };

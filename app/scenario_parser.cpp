@@ -222,6 +222,14 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
   g.swing_height = r.number("swing_height", 0.0, 0.3, g.swing_height);
   g.preview = r.number("preview", 0.2, 5.0, g.preview);
   g.toe_off_deg = r.number("toe_off_deg", 0.0, 45.0, g.toe_off_deg);
+  g.toe_off_peak = r.number("toe_off_peak", 0.05, 1.0, g.toe_off_peak);
+  g.toe_off_end = r.number("toe_off_end", 0.0, 1.0, g.toe_off_end);
+  if (!(g.toe_off_peak < g.toe_off_end))
+    r.fail("attribute 'toe_off_peak' must come before 'toe_off_end' in the swing");
+  g.toe_off_lead = r.number("toe_off_lead", 0.0, 5.0, g.toe_off_lead);
+  if (g.toe_off_lead > g.double_support)
+    r.fail("attribute 'toe_off_lead' must not be longer than 'double_support' (the heel rises "
+           "while both feet stand)");
   g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
   g.line = e->GetLineNum();
   r.rejectUnknown();

@@ -120,6 +120,7 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
                           supports, setup.params.dt_s);
   const long n = static_cast<long>(robot.joints.size());
   for (size_t i = 0; i < plan.samples.size(); ++i) {
+    plan.zmp_dynamics.push_back(torques[i].cop_W);
     plan.joints.push_back({plan.samples[i].t_s, plan.samples[i].phase.step, plan.configs[i].q,
                            rates.v[i].tail(n), torques[i].tau});
   }
@@ -167,8 +168,9 @@ void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotMode
   out << "t,support,zmp_ref_x,zmp_ref_y,com_x,com_y,com_z,com_ddx,com_ddy,lfoot_x,lfoot_y,"
          "lfoot_z,lfoot_roll,lfoot_pitch,lfoot_yaw,rfoot_x,rfoot_y,rfoot_z,rfoot_roll,"
          "rfoot_pitch,rfoot_yaw";
-  for (const auto& j : robot.joints) out << ",q_" << j.name;
-  out << '\n';
+  for (const char* prefix : {",q_", ",qd_", ",tau_"})
+    for (const auto& j : robot.joints) out << prefix << j.name;
+  out << ",zmp_dyn_x,zmp_dyn_y\n";
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof(buf), ",%.7g", v);
@@ -190,7 +192,14 @@ void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotMode
       for (int k = 0; k < 3; ++k) put(foot->pose.p_W[k]);
       for (int k = 0; k < 3; ++k) put(foot->pose.rpy[k]);
     }
+    // q from the configs; q̇ and predicted τ from the checked joints (absent: too short a plan)
     for (long j = 0; j < plan.configs[i].q.size(); ++j) put(plan.configs[i].q[j]);
+    const long n = static_cast<long>(robot.joints.size());
+    const bool checked = i < plan.joints.size();
+    for (long j = 0; j < n; ++j) put(checked ? plan.joints[i].qd[j] : std::nan(""));
+    for (long j = 0; j < n; ++j)
+      put(checked && plan.joints[i].tau.size() == n ? plan.joints[i].tau[j] : std::nan(""));
+    for (int k = 0; k < 2; ++k) put(checked ? plan.zmp_dynamics[i][k] : std::nan(""));
     out << '\n';
   }
   file.commit();

@@ -58,6 +58,7 @@ struct WalkPlan {
   std::vector<lag::GaitSample> samples;
   std::vector<lag::Configuration> configs;
   std::vector<lag::PlannedJointSample> joints;  // q, q̇, predicted τ per tick
+  std::vector<Eigen::Vector2d> zmp_dynamics;    // the ZMP the whole-body motion needs
   std::optional<lag::PlanViolation> violation;
   std::string violation_where;  // FILE:LINE of the step that breaks the limit
 };

@@ -125,6 +125,9 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.dt_s = dt;
   p.toe_off.max_pitch_rad = gait.toe_off_deg * kDeg;
   p.toe_off.toe_offset_m = toe_offset;
+  p.toe_off.peak_fraction = gait.toe_off_peak;
+  p.toe_off.end_fraction = gait.toe_off_end;
+  p.toe_off.lead_s = gait.toe_off_lead;
   p.zmp_offset_x_m = gait.zmp_offset_x;
   return p;
 }

@@ -128,8 +128,17 @@ GaitSample GaitPlanner::step() {
     other = swingFoot(n, phase.t_s);
     sample.support = stance_is_left ? SupportPhase::kLeft : SupportPhase::kRight;
   }
-  sample.left = stance_is_left ? stance : other;
-  sample.right = stance_is_left ? other : stance;
+  // the foot that lifts next raises its heel in the last toe_off.lead_s before lift-off
+  FootState standing_foot = stance;
+  const bool before_lift = phase.kind == PhaseKind::kStart || phase.kind == PhaseKind::kDouble;
+  const double to_lift_s = phase.duration_s - phase.t_s;
+  if (before_lift && older + 1 <= schedule_.numSteps() && params_.toe_off.lead_s > 0 &&
+      to_lift_s < params_.toe_off.lead_s) {
+    standing_foot =
+        applyToeOff(stance, -to_lift_s, schedule_.singleSupportTime(), params_.toe_off);
+  }
+  sample.left = stance_is_left ? standing_foot : other;
+  sample.right = stance_is_left ? other : standing_foot;
 
   // the COM: x, y from the preview controller, z following the support
   const QuinticState z = com_z_.at(t);

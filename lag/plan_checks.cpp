@@ -79,6 +79,41 @@ std::optional<PlanViolation> checkJointLimits(const std::vector<PlannedJointSamp
   return std::nullopt;
 }
 
+PeakUsage peakUsage(const std::vector<PlannedJointSample>& plan, const JointLimits& limits) {
+  PeakUsage u;
+  u.range.kind = PlanViolation::Kind::kRange;
+  u.speed.kind = PlanViolation::Kind::kSpeed;
+  u.torque.kind = PlanViolation::Kind::kTorque;
+  const Eigen::Index n = static_cast<Eigen::Index>(limits.names.size());
+  auto keep = [&](PlanViolation& peak, double& peak_ratio, double ratio,
+                  const PlannedJointSample& s, Eigen::Index j, double value, double limit) {
+    if (ratio <= peak_ratio) return;
+    peak_ratio = ratio;
+    peak = PlanViolation{peak.kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)], value,
+                         limit};
+  };
+  for (const PlannedJointSample& s : plan) {
+    for (Eigen::Index j = 0; j < n && j < s.q.size(); ++j) {
+      const double to_hi = limits.hi[j] - s.q[j], to_lo = s.q[j] - limits.lo[j];
+      const double margin = std::min(to_hi, to_lo);
+      if (margin < u.range_margin_rad) {
+        u.range_margin_rad = margin;
+        u.range = PlanViolation{u.range.kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)],
+                                s.q[j], to_hi < to_lo ? limits.hi[j] : limits.lo[j]};
+      }
+      if (j < s.qd.size() && limits.max_speed[j] > 0)
+        keep(u.speed, u.speed_ratio, std::abs(s.qd[j]) / limits.max_speed[j], s, j, s.qd[j],
+             limits.max_speed[j]);
+      if (j < s.tau.size() && limits.nominal_torque[j] > 0) {
+        u.has_torque = true;
+        keep(u.torque, u.torque_ratio, std::abs(s.tau[j]) / limits.nominal_torque[j], s, j,
+             s.tau[j], limits.nominal_torque[j]);
+      }
+    }
+  }
+  return u;
+}
+
 std::array<Eigen::Vector2d, 4> soleCorners(const FootPose& foot, const SoleRectangle& sole) {
   const Eigen::Isometry3d X = foot.X_W();
   const double l = sole.half_length_m, w = sole.half_width_m;

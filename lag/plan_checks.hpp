@@ -47,6 +47,16 @@ struct PlanViolation {
 std::optional<PlanViolation> checkJointLimits(const std::vector<PlannedJointSample>& plan,
                                               const JointLimits& limits);
 
+// The plan's peak use of each kind of limit, to see how near a passing plan comes to breaking
+// one (or how far a failing one is past it): the joint angle nearest its bound (margin < 0:
+// past it), and the peak |value| / limit of speed and of torque.
+struct PeakUsage {
+  PlanViolation range, speed, torque;  // kind, step, t, joint, value, limit of each peak
+  double range_margin_rad = 1e300, speed_ratio = 0.0, torque_ratio = 0.0;
+  bool has_torque = false;
+};
+PeakUsage peakUsage(const std::vector<PlannedJointSample>& plan, const JointLimits& limits);
+
 // The sole's rectangle in its own frame (x forward, y left), from the model's sole geom.
 struct SoleRectangle {
   double half_length_m = 0.0;

@@ -58,6 +58,12 @@ void feedForwardTorques(const KinematicTree& tree, const FootSites& feet,
     }
   }
   out.right_share = s;
+  {
+    const double h = (1.0 - s) * p_WL.z() + s * p_WR.z();
+    const Eigen::Vector3d f = W.tail<3>();
+    const Eigen::Vector3d m_o = W.head<3>() + p_WB.cross(f);  // about the world origin
+    if (f.z() > 1e-6) out.cop_W = Eigen::Vector2d(h * f.x() - m_o.y(), m_o.x() + h * f.y()) / f.z();
+  }
 
   // weighted minimum norm: F_i = w_i A_iᵀ (Σ w_k A_k A_kᵀ)⁻¹ W; with one weight zero it is the
   // unique single-support wrench A_i⁻¹ W

@@ -34,6 +34,11 @@ struct SupportDynamics {
   Vector6d F_left = Vector6d::Zero();   // (moment [N·m], force [N]) on the left sole, at its
   Vector6d F_right = Vector6d::Zero();  //   centre, world axes; likewise the right
   double right_share = 0.0;             // s: the right foot's weight in the split [0, 1]
+  // [m] the total contact wrench's centre of pressure (the ZMP this motion really needs) on
+  // the horizontal plane at the support height (the soles' heights weighted by the split);
+  // the cart-table model's ZMP differs from it by the legs' angular momentum and the COM's
+  // vertical motion
+  Eigen::Vector2d cop_W = Eigen::Vector2d::Zero();
 };
 
 // Scratch space, reused from tick to tick (no allocation once sized).

@@ -12,9 +12,10 @@ double smoothstep(double u) {
   return u * u * u * (10 + u * (-15 + 6 * u));
 }
 
-double bump(double s, const ToeOff& p) {
-  if (s <= 0 || s >= p.end_fraction) return 0;
-  if (s < p.peak_fraction) return smoothstep(s / p.peak_fraction);
+// s = t / T; the rise begins at s0 = −lead / T (0 without a lead)
+double bump(double s, double s0, const ToeOff& p) {
+  if (s <= s0 || s >= p.end_fraction) return 0;
+  if (s < p.peak_fraction) return smoothstep((s - s0) / (p.peak_fraction - s0));
   return 1 - smoothstep((s - p.peak_fraction) / (p.end_fraction - p.peak_fraction));
 }
 
@@ -37,7 +38,8 @@ FootPose turnAboutToe(const FootPose& flat, double theta, double toe_offset) {
 
 FootState applyToeOff(const FootState& flat, double t_s, double T_s, const ToeOff& p) {
   if (p.max_pitch_rad == 0 || T_s <= 0) return flat;
-  auto theta = [&](double t) { return p.max_pitch_rad * bump(t / T_s, p); };
+  const double s0 = -std::max(p.lead_s, 0.0) / T_s;
+  auto theta = [&](double t) { return p.max_pitch_rad * bump(t / T_s, s0, p); };
   FootState out = flat;
   out.pose = turnAboutToe(flat.pose, theta(t_s), p.toe_offset_m);
   // rates: the flat rates plus those of the turn, by a central difference of the turn alone

@@ -17,9 +17,14 @@ struct ToeOff {
   double toe_offset_m = 0.11;  // [m] sole centre to toe tip, along the foot's x axis
   double peak_fraction = 0.4;  // of the swing time, where the pitch peaks
   double end_fraction = 0.85;  // of the swing time, where the foot is flat again
+  // [s] the heel starts to rise this long before lift-off, while the foot still stands (in
+  // the double support before its swing): the trailing knee then bends before the foot
+  // leaves the ground instead of reversing from straightening to fast bending at lift-off
+  double lead_s = 0.0;
 };
 
-// The swing foot's state at t_s of a swing of T_s, turned about its toe.
+// The swing foot's state at t_s of a swing of T_s, turned about its toe. t_s in [−lead_s, 0)
+// is the heel rise before lift-off (`flat` is then the standing foot).
 FootState applyToeOff(const FootState& flat, double t_s, double T_s, const ToeOff& toe_off);
 
 }  // namespace lag

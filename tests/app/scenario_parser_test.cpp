@@ -154,6 +154,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "<scenario name=\"a\" duration=\"1\" version=\"1\">\n<gait step_time=\"0.5\" "
                 "double_support=\"0.6\"/></scenario>",
                 "bad.xml:2: <gait> attribute 'double_support' must be shorter"},
+        BadCase{"toe-off lead beyond the double support",
+                "<scenario name=\"a\" duration=\"1\" version=\"1\">\n<gait double_support=\"0.1\" "
+                "toe_off_lead=\"0.15\"/></scenario>",
+                "bad.xml:2: <gait> attribute 'toe_off_lead' must not be longer than"},
+        BadCase{"toe-off peak after its end",
+                "<scenario name=\"a\" duration=\"1\" version=\"1\">\n\n<gait toe_off_peak=\"0.6\" "
+                "toe_off_end=\"0.5\"/></scenario>",
+                "bad.xml:3: <gait> attribute 'toe_off_peak' must come before 'toe_off_end'"},
         BadCase{"vector of two",
                 "<scenario name=\"a\" duration=\"1\" version=\"1\">\n<events>\n<push at=\"0.5\" "
                 "body=\"torso\" force=\"1 2\" duration=\"0.1\"/></events></scenario>",

@@ -86,6 +86,26 @@ TEST_F(PlanChecks, NamesTheJointAboveItsNominalTorque) {
   EXPECT_NEAR(v->t_s, 0.75, 1e-12);
 }
 
+TEST_F(PlanChecks, PeakUsageNamesTheNearestBoundAndTheHighestRatios) {
+  plan_[40].q[joint("l_ankle_pitch")] = -24.5 * kDeg;  // 0.5 deg inside its -25 deg
+  plan_[90].qd[joint("r_knee_pitch")] = -4.0;          // 0.764 of 5.236
+  plan_[150].tau[joint("l_ankle_roll")] = 15.0;        // 0.852 of 17.6
+  const lag::PeakUsage u = lag::peakUsage(plan_, limits_);
+  EXPECT_EQ(u.range.what, "l_ankle_pitch");
+  EXPECT_NEAR(u.range_margin_rad, 0.5 * kDeg, 1e-12);
+  EXPECT_NEAR(u.range.limit, -25 * kDeg, 1e-12);
+  EXPECT_NEAR(u.range.t_s, 0.40, 1e-12);
+  EXPECT_EQ(u.speed.what, "r_knee_pitch");
+  EXPECT_NEAR(u.speed_ratio, 4.0 / 5.236, 1e-12);
+  EXPECT_NEAR(u.speed.value, -4.0, 1e-12);
+  EXPECT_EQ(u.torque.what, "l_ankle_roll");
+  EXPECT_NEAR(u.torque_ratio, 15.0 / 17.6, 1e-12);
+  EXPECT_TRUE(u.has_torque);
+  // past a bound: a negative margin
+  plan_[200].q[joint("r_knee_pitch")] = 101 * kDeg;
+  EXPECT_NEAR(lag::peakUsage(plan_, limits_).range_margin_rad, -1 * kDeg, 1e-12);
+}
+
 lag::GaitSample sample(double t, int step, lag::SupportPhase support, const lag::FootPose& l,
                        const lag::FootPose& r) {
   lag::GaitSample s;
