@@ -185,7 +185,8 @@ int planCommand(const std::string& file, const std::string& csv) {
                       : ", within every joint range, speed and nominal torque; swing foot clear\n");
     printPeakUsage(plan, robot, lag_model);
     if (!plan.violation) return kOk;
-    printError(plan.violation_where, plan.violation->message());
+    for (size_t i = 0; i < plan.violations.size(); ++i)
+      printError(plan.violations_where[i], plan.violations[i].message());
     return kFailed;
   });
 }

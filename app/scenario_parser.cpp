@@ -231,6 +231,7 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
     r.fail("attribute 'toe_off_lead' must not be longer than 'double_support' (the heel rises "
            "while both feet stand)");
   g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
+  g.zmp_correction = r.choice("zmp_correction", {"on", "off"}, "on") == "on";
   g.line = e->GetLineNum();
   r.rejectUnknown();
   noChildren(e, file);

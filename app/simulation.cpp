@@ -120,18 +120,18 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
 
   // a walk is planned and checked whole before any physics: a plan that breaks a joint range,
   // speed or nominal torque, or brings the swing foot onto the support foot, fails here
-  std::optional<Failure> plan_failure;
+  std::vector<Failure> plan_failures;
   if (scenario.walk) {
     const WalkPlan plan = planWalk(m, robot, scenario, d, buildLagModel(m, scenario.robot_model));
-    if (plan.violation) plan_failure = planFailure(plan);
+    plan_failures = planFailures(plan);
   }
-  if (plan_failure && !options.force) {
+  if (!plan_failures.empty() && !options.force) {
     RunResult result;
     result.controller = "lag_walk";
     result.estimator = "none (not simulated)";
     Judges judges(m, robot, scenario.criteria, standing_height, start_xy);
     result.metrics = judges.finish(d, start_xy, 0.0);
-    result.failures = {*plan_failure};
+    result.failures = plan_failures;
     result.passed = false;
     result.simulated = false;
     result.verdict_ok = verdictMatches(scenario, false, result.failures);
@@ -199,7 +199,7 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   result.estimator = controller->estimator();
   result.metrics = judges.finish(d, controller->reference().planned_base_xy, wall);
   result.failures = judges.failures();
-  if (plan_failure) result.failures.insert(result.failures.begin(), *plan_failure);
+  result.failures.insert(result.failures.begin(), plan_failures.begin(), plan_failures.end());
   result.passed = result.failures.empty();
   result.verdict_ok = verdictMatches(scenario, result.passed, result.failures);
   result.video_error = video_error;

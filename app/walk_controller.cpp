@@ -27,11 +27,11 @@ WalkController::WalkController(const mjModel* m, const RobotModel& robot, const 
       dt_(m->opt.timestep),
       gains_(defaultGains(robot)) {
   setup_ = makeWalkSetup(m, robot, s, initial);
-  planner_ = makePlanner(setup_, s);
+  setup_.whole_body.q_nominal = lagConfiguration(lag_, m->key_qpos + robot.home_key * m->nq).q;
+  planner_ = makePlanner(setup_, s, lag_);
   changes_ = std::make_unique<StepChanges>(setup_, s);
 
-  lag::WholeBodyParams params = setup_.whole_body;
-  params.q_nominal = lagConfiguration(lag_, m->key_qpos + robot.home_key * m->nq).q;
+  const lag::WholeBodyParams& params = setup_.whole_body;
   solver_ = std::make_unique<lag::WholeBodyReferenceSolver>(
       lag_.tree, lag::WholeBodyLayout::fromTree(lag_.tree), params);
 
@@ -69,7 +69,8 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   const Eigen::VectorXd v = rate(config_[0], config_[2], 2 * dt_);
   const Eigen::VectorXd vd =
       (rate(config_[1], config_[2], dt_) - rate(config_[0], config_[1], dt_)) / dt_;
-  lag::feedForwardTorques(lag_.tree, sites_, c, v, vd, sample_[1].support, ws_, ff_);
+  lag::feedForwardTorques(lag_.tree, sites_, c, v, vd, sample_[1].support, ws_, ff_,
+                          sample_[1].right_share);
 
   const long n = static_cast<long>(robot_.joints.size());
   const Eigen::VectorXd qd_ref = v.tail(n);
@@ -79,7 +80,8 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   // (ankle torques) and the torso tilt into the pelvis target of the leg IK
   const Eigen::Matrix3d R_W_torso = state.imu_quat.normalized().toRotationMatrix();
   const lag::BaseEstimate& est =
-      estimator_->update(state.q, R_W_torso, plan.left.pose, plan.right.pose, plan.support);
+      estimator_->update(state.q, R_W_torso, plan.left.pose, plan.right.pose, plan.support,
+                         plan.right_share);
   const double heading = std::atan2(c.X_WB.rotation()(1, 0), c.X_WB.rotation()(0, 0));
   const lag::StabilizerOutput stab =
       lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,

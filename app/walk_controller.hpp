@@ -19,7 +19,7 @@
 #include "app/walk_request.hpp"
 #include "lag/base_estimator.hpp"
 #include "lag/dcm_stabilizer.hpp"
-#include "lag/gait_planner.hpp"
+#include "lag/two_stage_planner.hpp"
 #include "lag/support_torques.hpp"
 #include "lag/whole_body_reference.hpp"
 
@@ -45,7 +45,7 @@ class WalkController : public Controller {
   lag::FootSites sites_;
   double dt_;
   WalkSetup setup_;
-  std::unique_ptr<lag::GaitPlanner> planner_;
+  std::unique_ptr<lag::TwoStagePlanner> planner_;
   std::unique_ptr<StepChanges> changes_;
   std::unique_ptr<lag::WholeBodyReferenceSolver> solver_;
   PdGains gains_;

@@ -57,9 +57,15 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
   return w;
 }
 
-std::unique_ptr<lag::GaitPlanner> makePlanner(const WalkSetup& setup, const Scenario& s) {
+std::unique_ptr<lag::TwoStagePlanner> makePlanner(const WalkSetup& setup, const Scenario& s,
+                                                  const LagModel& lag_model) {
+  std::optional<lag::WholeBodyModel> whole_body;
+  if (s.gait.zmp_correction) {
+    whole_body = lag::WholeBodyModel{&lag_model.tree, lag::WholeBodyLayout::fromTree(lag_model.tree),
+                                     setup.whole_body, lag::FootSites::fromTree(lag_model.tree)};
+  }
   try {
-    return std::make_unique<lag::GaitPlanner>(setup.params, setup.request);
+    return std::make_unique<lag::TwoStagePlanner>(setup.params, setup.request, whole_body);
   } catch (const std::exception& e) {
     throw InputError(fileLine(s.file, s.gait.line),
                      std::string("the gait cannot be planned: ") + e.what());
@@ -72,7 +78,7 @@ StepChanges::StepChanges(const WalkSetup& setup, const Scenario& s)
                    [](const CommandEvent& a, const CommandEvent& b) { return a.at < b.at; });
 }
 
-void StepChanges::applyDue(double t, lag::GaitPlanner& planner) {
+void StepChanges::applyDue(double t, lag::TwoStagePlanner& planner) {
   while (next_ < commands_.size() && commands_[next_].at <= t + 1e-9) {
     const lag::StepCommand command = stepCommand(commands_[next_]);
     const size_t started = static_cast<size_t>(planner.numStartedSteps());
@@ -98,7 +104,7 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
                   const mjData* initial, const LagModel& lag_model) {
   WalkSetup setup = makeWalkSetup(m, robot, s, initial);
   setup.whole_body.q_nominal = lagConfiguration(lag_model, m->key_qpos + robot.home_key * m->nq).q;
-  std::unique_ptr<lag::GaitPlanner> planner = makePlanner(setup, s);
+  std::unique_ptr<lag::TwoStagePlanner> planner = makePlanner(setup, s, lag_model);
   StepChanges changes(setup, s);
   lag::WholeBodyReferenceSolver solver(
       lag_model.tree, lag::WholeBodyLayout::fromTree(lag_model.tree), setup.whole_body);
@@ -114,52 +120,69 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
   // speeds and predicted torques of the whole motion, then the checks
   const lag::MotionRates rates = lag::motionRates(lag_model.tree, plan.configs, setup.params.dt_s);
   std::vector<lag::SupportPhase> supports;
-  for (const auto& sample : plan.samples) supports.push_back(sample.support);
+  std::vector<double> shares;
+  for (const auto& sample : plan.samples) {
+    supports.push_back(sample.support);
+    shares.push_back(sample.right_share);
+  }
   const std::vector<lag::SupportDynamics> torques =
       lag::supportTorques(lag_model.tree, lag::FootSites::fromTree(lag_model.tree), plan.configs,
-                          supports, setup.params.dt_s);
+                          supports, setup.params.dt_s, shares);
   const long n = static_cast<long>(robot.joints.size());
   for (size_t i = 0; i < plan.samples.size(); ++i) {
     plan.zmp_dynamics.push_back(torques[i].cop_W);
     plan.joints.push_back({plan.samples[i].t_s, plan.samples[i].phase.step, plan.configs[i].q,
                            rates.v[i].tail(n), torques[i].tau});
   }
-  plan.violation = lag::checkJointLimits(plan.joints, lagJointLimits(lag_model, robot));
-  if (!plan.violation && s.walk->collision_check) {
-    plan.violation =
-        lag::checkSwingFootClearance(plan.samples, soleRectangle(m, robot, s.robot_model));
+  plan.violations = lag::firstViolationOfEachKind(plan.joints, lagJointLimits(lag_model, robot));
+  if (s.walk->collision_check) {
+    if (auto clash =
+            lag::checkSwingFootClearance(plan.samples, soleRectangle(m, robot, s.robot_model)))
+      plan.violations.push_back(*clash);
   }
-  if (plan.violation) {
-    const int step = plan.violation->step;
+  std::stable_sort(plan.violations.begin(), plan.violations.end(),
+                   [](const lag::PlanViolation& a, const lag::PlanViolation& b) {
+                     return a.t_s < b.t_s;
+                   });
+  for (const lag::PlanViolation& v : plan.violations) {
+    const int step = v.step;
     const int line = step >= 1 && step <= static_cast<int>(setup.steps.size())
                          ? setup.steps[static_cast<size_t>(step - 1)].line
                          : (s.walk ? s.walk->line : 0);
-    plan.violation_where = fileLine(s.file, line);
+    plan.violations_where.push_back(fileLine(s.file, line));
+  }
+  if (!plan.violations.empty()) {
+    plan.violation = plan.violations.front();
+    plan.violation_where = plan.violations_where.front();
   }
   return plan;
 }
 
-Failure planFailure(const WalkPlan& plan) {
-  const lag::PlanViolation& v = *plan.violation;
-  Failure f;
-  switch (v.kind) {
-    case lag::PlanViolation::Kind::kRange:
-    case lag::PlanViolation::Kind::kSpeed:
-      f.criterion = "joint_limits";
-      break;
-    case lag::PlanViolation::Kind::kTorque:
-      f.criterion = "torque";
-      break;
-    case lag::PlanViolation::Kind::kFootClearance:
-      f.criterion = "self_collision";
-      break;
+std::vector<Failure> planFailures(const WalkPlan& plan) {
+  std::vector<Failure> out;
+  for (size_t i = 0; i < plan.violations.size(); ++i) {
+    const lag::PlanViolation& v = plan.violations[i];
+    Failure f;
+    switch (v.kind) {
+      case lag::PlanViolation::Kind::kRange:
+      case lag::PlanViolation::Kind::kSpeed:
+        f.criterion = "joint_limits";
+        break;
+      case lag::PlanViolation::Kind::kTorque:
+        f.criterion = "torque";
+        break;
+      case lag::PlanViolation::Kind::kFootClearance:
+        f.criterion = "self_collision";
+        break;
+    }
+    f.value = v.value;
+    f.limit = v.limit;
+    f.time = v.t_s;
+    f.detail = "the plan breaks a limit before any physics (" + plan.violations_where[i] +
+               "): " + v.message();
+    out.push_back(f);
   }
-  f.value = v.value;
-  f.limit = v.limit;
-  f.time = v.t_s;
-  f.detail =
-      "the plan breaks a limit before any physics (" + plan.violation_where + "): " + v.message();
-  return f;
+  return out;
 }
 
 void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotModel& robot) {

@@ -18,6 +18,7 @@
 #include "app/walk_request.hpp"
 #include "lag/gait_planner.hpp"
 #include "lag/plan_checks.hpp"
+#include "lag/two_stage_planner.hpp"
 #include "lag/whole_body_reference.hpp"
 
 namespace rh1 {
@@ -38,7 +39,10 @@ struct WalkSetup {
 // planner refuses.
 WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
                         const mjData* initial);
-std::unique_ptr<lag::GaitPlanner> makePlanner(const WalkSetup& setup, const Scenario& scenario);
+// The planner of the scenario's gait; with <gait zmp_correction="on"> its second preview
+// stage works on the multibody ZMP of `lag_model` (which must outlive the planner).
+std::unique_ptr<lag::TwoStagePlanner> makePlanner(const WalkSetup& setup, const Scenario& scenario,
+                                                  const LagModel& lag_model);
 
 // Applies the scenario's <command> events to the planner when their time comes: each replaces
 // the named parameters of every step not yet started (but the closing step), after which the
@@ -46,7 +50,7 @@ std::unique_ptr<lag::GaitPlanner> makePlanner(const WalkSetup& setup, const Scen
 class StepChanges {
  public:
   StepChanges(const WalkSetup& setup, const Scenario& scenario);
-  void applyDue(double t, lag::GaitPlanner& planner);
+  void applyDue(double t, lag::TwoStagePlanner& planner);
 
  private:
   WalkSetup setup_;
@@ -59,17 +63,21 @@ struct WalkPlan {
   std::vector<lag::Configuration> configs;
   std::vector<lag::PlannedJointSample> joints;  // q, q̇, predicted τ per tick
   std::vector<Eigen::Vector2d> zmp_dynamics;    // the ZMP the whole-body motion needs
-  std::optional<lag::PlanViolation> violation;
+  std::optional<lag::PlanViolation> violation;  // the earliest
   std::string violation_where;  // FILE:LINE of the step that breaks the limit
+  // the first of each kind (range, speed, torque, swing-foot clearance), earliest first,
+  // with their FILE:LINE
+  std::vector<lag::PlanViolation> violations;
+  std::vector<std::string> violations_where;
 };
 
 // Plans until the walk is finished or the scenario's duration, whichever comes first.
 WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
                   const mjData* initial, const LagModel& lag_model);
 
-// The plan's failure as a judge's failure: joint_limits (range, speed), torque, or
-// self_collision (the swing foot too near the support foot).
-Failure planFailure(const WalkPlan& plan);
+// The plan's failures as judges' failures, one per kind it breaks: joint_limits (range,
+// speed), torque, or self_collision (the swing foot too near the support foot).
+std::vector<Failure> planFailures(const WalkPlan& plan);
 
 // Plan CSV (DESIGN.md). Throws InputError when the file cannot be written.
 void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotModel& robot);

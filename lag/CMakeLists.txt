@@ -30,5 +30,6 @@ target_sources(lag PRIVATE
   se3.cpp
   spatial_inertia.cpp
   support_torques.cpp
+  two_stage_planner.cpp
   whole_body_reference.cpp
 )

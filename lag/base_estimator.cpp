@@ -1,5 +1,7 @@
 #include "lag/base_estimator.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace lag {
@@ -14,7 +16,7 @@ BaseEstimator::BaseEstimator(const KinematicTree& tree, int imu_body, int left_s
 
 const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen::Matrix3d& R_W_imu,
                                           const FootPose& left, const FootPose& right,
-                                          SupportPhase support) {
+                                          SupportPhase support, double right_share) {
   // one pass of kinematics with the base at the origin: every pose in the base frame B
   Configuration c;
   c.q = q;
@@ -25,20 +27,23 @@ const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen:
   const Eigen::Matrix3d R_B_imu = kin_.X_WL[static_cast<size_t>(imu_body_)].rotation();
   const Eigen::Matrix3d R_WB = R_W_imu * R_B_imu.transpose();
 
-  // position: the supporting soles where the plan put them
-  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
-  int anchors = 0;
-  const FootPose* planned[2] = {&left, &right};
-  for (int s = 0; s < 2; ++s) {
-    const bool on_ground = support == SupportPhase::kDouble ||
-                           (s == 0 && support == SupportPhase::kLeft) ||
-                           (s == 1 && support == SupportPhase::kRight);
-    if (!on_ground) continue;
-    const Eigen::Vector3d p_B_sole = framePose(kin_, tree_.site(sites_[s]).frame).translation();
-    p_WB += planned[s]->p_W - R_WB * p_B_sole;
-    ++anchors;
+  // position: the supporting soles where the plan put them, each weighted by its share of the
+  // load, so the anchor moves over continuously as the weight does (an equal average jumps
+  // when the trailing foot lifts, by as much as the two anchors disagree)
+  double weight[2] = {support == SupportPhase::kRight ? 0.0 : 1.0,
+                      support == SupportPhase::kLeft ? 0.0 : 1.0};
+  if (support == SupportPhase::kDouble) {
+    const double s = right_share >= 0 ? std::min(right_share, 1.0) : 0.5;
+    weight[0] = 1.0 - s;
+    weight[1] = s;
   }
-  p_WB /= anchors;
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  const FootPose* planned[2] = {&left, &right};
+  for (int f = 0; f < 2; ++f) {
+    if (weight[f] == 0) continue;
+    const Eigen::Vector3d p_B_sole = framePose(kin_, tree_.site(sites_[f]).frame).translation();
+    p_WB += weight[f] * (planned[f]->p_W - R_WB * p_B_sole);
+  }
   c.X_WB.linear() = R_WB;
   c.X_WB.translation() = p_WB;
   const Eigen::Vector3d com = R_WB * centerOfMass(tree_, kin_) + p_WB;

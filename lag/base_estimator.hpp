@@ -29,9 +29,11 @@ class BaseEstimator {
                 double dt_s, double velocity_cutoff_hz = 30.0);
 
   // One tick. `R_W_imu`: the IMU's orientation; `left`, `right`: the planned sole poses;
-  // `support`: which of them are on the ground.
+  // `support`: which of them are on the ground; in double support `right_share` (the plan's
+  // GaitSample::right_share) weights them, negative: equally.
   const BaseEstimate& update(const Eigen::VectorXd& q, const Eigen::Matrix3d& R_W_imu,
-                             const FootPose& left, const FootPose& right, SupportPhase support);
+                             const FootPose& left, const FootPose& right, SupportPhase support,
+                             double right_share = -1.0);
   const BaseEstimate& estimate() const { return estimate_; }
 
  private:

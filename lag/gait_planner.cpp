@@ -42,6 +42,17 @@ FootState standing(const FootPose& pose) {
   return state;
 }
 
+// where p lies from the left foot's ZMP point (0) to the right's (1), clamped
+double shareBetween(const FootPose& left, const FootPose& right, const Eigen::Vector2d& p,
+                    double zmp_offset_x) {
+  auto point = [&](const FootPose& f) {
+    return (f.p_W + f.R_W() * Eigen::Vector3d(zmp_offset_x, 0, 0)).head<2>().eval();
+  };
+  const Eigen::Vector2d l = point(left), seg = point(right) - l;
+  if (seg.squaredNorm() < 1e-12) return 0.5;
+  return std::clamp((p - l).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
+}
+
 }  // namespace
 
 double defaultJerkRateWeight(double dt_s) {
@@ -139,6 +150,13 @@ GaitSample GaitPlanner::step() {
   }
   sample.left = stance_is_left ? standing_foot : other;
   sample.right = stance_is_left ? other : standing_foot;
+
+  if (sample.support == SupportPhase::kDouble) {
+    sample.right_share = shareBetween(sample.left.pose, sample.right.pose, window_.front(),
+                                      params_.zmp_offset_x_m);
+  } else {
+    sample.right_share = sample.support == SupportPhase::kRight ? 1.0 : 0.0;
+  }
 
   // the COM: x, y from the preview controller, z following the support
   const QuinticState z = com_z_.at(t);

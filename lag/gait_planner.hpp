@@ -63,6 +63,10 @@ struct GaitSample {
   Eigen::Vector3d a_W_com = Eigen::Vector3d::Zero();    // [m/s²]
   FootState left;                                       // sole centre
   FootState right;
+  // the share of the weight the plan puts on the right foot: 1 / 0 in right / left single
+  // support; with both feet down, where the ZMP reference lies between the feet's ZMP points
+  // (so it reaches 0 or 1 exactly when a foot lifts)
+  double right_share = 0.5;
 };
 
 // Plans the walk tick by tick. The COM's x and y come from the preview controller running at

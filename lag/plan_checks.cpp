@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,6 +78,28 @@ std::optional<PlanViolation> checkJointLimits(const std::vector<PlannedJointSamp
         return found(PlanViolation::Kind::kTorque, j, s.tau[j], limits.nominal_torque[j]);
   }
   return std::nullopt;
+}
+
+std::vector<PlanViolation> firstViolationOfEachKind(const std::vector<PlannedJointSample>& plan,
+                                                    const JointLimits& limits) {
+  std::vector<PlanViolation> out;
+  // the earliest overall, then the earliest of each kind not yet found, by masking the
+  // samples' other quantities: each kind's first tick is found by the same scan
+  for (PlanViolation::Kind kind : {PlanViolation::Kind::kRange, PlanViolation::Kind::kSpeed,
+                                   PlanViolation::Kind::kTorque}) {
+    JointLimits only = limits;
+    const double kNone = std::numeric_limits<double>::infinity();
+    if (kind != PlanViolation::Kind::kRange) {
+      only.lo.setConstant(-kNone);
+      only.hi.setConstant(kNone);
+    }
+    if (kind != PlanViolation::Kind::kSpeed) only.max_speed.setConstant(kNone);
+    if (kind != PlanViolation::Kind::kTorque) only.nominal_torque.setConstant(kNone);
+    if (auto v = checkJointLimits(plan, only)) out.push_back(*v);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const PlanViolation& a, const PlanViolation& b) { return a.t_s < b.t_s; });
+  return out;
 }
 
 PeakUsage peakUsage(const std::vector<PlannedJointSample>& plan, const JointLimits& limits) {

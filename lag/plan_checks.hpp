@@ -47,6 +47,11 @@ struct PlanViolation {
 std::optional<PlanViolation> checkJointLimits(const std::vector<PlannedJointSample>& plan,
                                               const JointLimits& limits);
 
+// The first violation of each kind (range, speed, torque), earliest first: a plan can break
+// several, and each is a different reason to refuse it.
+std::vector<PlanViolation> firstViolationOfEachKind(const std::vector<PlannedJointSample>& plan,
+                                                    const JointLimits& limits);
+
 // The plan's peak use of each kind of limit, to see how near a passing plan comes to breaking
 // one (or how far a failing one is past it): the joint angle nearest its bound (margin < 0:
 // past it), and the peak |value| / limit of speed and of torque.

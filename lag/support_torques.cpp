@@ -26,7 +26,7 @@ FootSites FootSites::fromTree(const KinematicTree& tree) {
 void feedForwardTorques(const KinematicTree& tree, const FootSites& feet,
                         const Configuration& config, const Eigen::VectorXd& v,
                         const Eigen::VectorXd& vd, SupportPhase support, SupportWorkspace& ws,
-                        SupportDynamics& out) {
+                        SupportDynamics& out, double right_share) {
   if (!tree.floating())
     throw std::invalid_argument("feedForwardTorques: the tree's base must be floating");
   forwardKinematics(tree, config, ws.kin);
@@ -46,7 +46,9 @@ void feedForwardTorques(const KinematicTree& tree, const FootSites& feet,
 
   // the right foot's share s
   double s = support == SupportPhase::kRight ? 1.0 : 0.0;
-  if (support == SupportPhase::kDouble) {
+  if (support == SupportPhase::kDouble && right_share >= 0) {
+    s = std::min(right_share, 1.0);
+  } else if (support == SupportPhase::kDouble) {
     s = 0.5;
     const Eigen::Vector3d c = 0.5 * (p_WL + p_WR);
     const Eigen::Vector3d f = W.tail<3>();
@@ -89,14 +91,18 @@ void feedForwardTorques(const KinematicTree& tree, const FootSites& feet,
 
 std::vector<SupportDynamics> supportTorques(const KinematicTree& tree, const FootSites& feet,
                                             const std::vector<Configuration>& motion,
-                                            const std::vector<SupportPhase>& support, double dt_s) {
+                                            const std::vector<SupportPhase>& support, double dt_s,
+                                            const std::vector<double>& right_shares) {
   if (support.size() != motion.size())
     throw std::invalid_argument("supportTorques: one support phase per sample is needed");
+  if (!right_shares.empty() && right_shares.size() != motion.size())
+    throw std::invalid_argument("supportTorques: one right share per sample is needed");
   const MotionRates rates = motionRates(tree, motion, dt_s);
   SupportWorkspace ws;
   std::vector<SupportDynamics> out(motion.size());
   for (size_t k = 0; k < motion.size(); ++k)
-    feedForwardTorques(tree, feet, motion[k], rates.v[k], rates.vd[k], support[k], ws, out[k]);
+    feedForwardTorques(tree, feet, motion[k], rates.v[k], rates.vd[k], support[k], ws, out[k],
+                       right_shares.empty() ? -1.0 : right_shares[k]);
   return out;
 }
 

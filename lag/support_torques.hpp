@@ -51,14 +51,18 @@ struct SupportWorkspace {
 
 // One tick: the torques that make the floating-base tree follow (v, v̇) at `config` on the
 // feet of `support`. Needs a floating-base tree (throws std::invalid_argument otherwise).
+// In double support `right_share` in [0, 1] (the plan's GaitSample::right_share) sets the
+// split; negative: from the wrench's own centre of pressure, as above.
 void feedForwardTorques(const KinematicTree& tree, const FootSites& feet,
                         const Configuration& config, const Eigen::VectorXd& v,
                         const Eigen::VectorXd& vd, SupportPhase support, SupportWorkspace& ws,
-                        SupportDynamics& out);
+                        SupportDynamics& out, double right_share = -1.0);
 
 // A whole planned motion, samples dt_s apart, rates by motionRates().
+// right_shares: one per sample, or empty for the centre-of-pressure split.
 std::vector<SupportDynamics> supportTorques(const KinematicTree& tree, const FootSites& feet,
                                             const std::vector<Configuration>& motion,
-                                            const std::vector<SupportPhase>& support, double dt_s);
+                                            const std::vector<SupportPhase>& support, double dt_s,
+                                            const std::vector<double>& right_shares = {});
 
 }  // namespace lag

@@ -52,11 +52,21 @@ TEST_F(WalkTest, ImpossibleStepIsFailedBeforePhysicsNamingStepAndJoint) {
   const RunResult r = runScenario(s, {});
   EXPECT_FALSE(r.simulated);
   EXPECT_FALSE(r.passed);
-  ASSERT_EQ(r.failures.size(), 1u);
-  EXPECT_EQ(r.failures[0].criterion, "joint_limits");
-  EXPECT_THAT(r.failures[0].detail, ::testing::HasSubstr("walk_step_too_long.xml:"));
-  EXPECT_THAT(r.failures[0].detail, ::testing::HasSubstr("at step "));
-  EXPECT_THAT(r.failures[0].detail, ::testing::ContainsRegex("[lr]_(hip|knee|ankle)_"));
+  // one failure per kind of limit the plan breaks (here speed, range and torque), each
+  // naming the file, its line, the step and the joint
+  ASSERT_GE(r.failures.size(), 1u);
+  ASSERT_LE(r.failures.size(), 3u);
+  bool joint_limits = false;
+  for (const Failure& f : r.failures) {
+    joint_limits = joint_limits || f.criterion == "joint_limits";
+    EXPECT_TRUE(f.criterion == "joint_limits" || f.criterion == "torque") << f.criterion;
+    EXPECT_THAT(f.detail, ::testing::HasSubstr("walk_step_too_long.xml:"));
+    EXPECT_THAT(f.detail, ::testing::HasSubstr("at step "));
+    EXPECT_THAT(f.detail, ::testing::ContainsRegex("[lr]_(hip|knee|ankle)_"));
+  }
+  EXPECT_TRUE(joint_limits);
+  for (size_t i = 1; i < r.failures.size(); ++i)
+    EXPECT_LE(r.failures[i - 1].time, r.failures[i].time);  // earliest first
   EXPECT_EQ(r.metrics.sim_time, 0.0);
   EXPECT_TRUE(r.verdict_ok);
 
@@ -67,7 +77,9 @@ TEST_F(WalkTest, ImpossibleStepIsFailedBeforePhysicsNamingStepAndJoint) {
   const RunResult forced = runScenario(shorter, force);
   EXPECT_TRUE(forced.simulated);
   EXPECT_GT(forced.metrics.sim_time, 0.5);
-  EXPECT_EQ(forced.failures.front().criterion, "joint_limits");
+  ASSERT_GE(forced.failures.size(), r.failures.size());
+  for (size_t i = 0; i < r.failures.size(); ++i)
+    EXPECT_EQ(forced.failures[i].criterion, r.failures[i].criterion);
 }
 
 TEST_F(WalkTest, PlanCsvHasTheContractColumnsAndOneRowPerTick) {
@@ -86,7 +98,10 @@ TEST_F(WalkTest, PlanCsvHasTheContractColumnsAndOneRowPerTick) {
       header.rfind("t,support,zmp_ref_x,zmp_ref_y,com_x,com_y,com_z,com_ddx,com_ddy,lfoot_x", 0),
       0u);
   EXPECT_THAT(header, ::testing::HasSubstr(",rfoot_yaw,q_l_hip_yaw,"));
-  EXPECT_THAT(header, ::testing::EndsWith(",q_r_wrist_roll"));
+  // then the additions: speeds, predicted torques, the dynamics' ZMP
+  EXPECT_THAT(header, ::testing::HasSubstr(",q_r_wrist_roll,qd_l_hip_yaw,"));
+  EXPECT_THAT(header, ::testing::HasSubstr(",qd_r_wrist_roll,tau_l_hip_yaw,"));
+  EXPECT_THAT(header, ::testing::EndsWith(",tau_r_wrist_roll,zmp_dyn_x,zmp_dyn_y"));
   size_t rows = 0;
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, plan.samples.size());

@@ -282,3 +282,32 @@ TEST(GaitPlannerTest, RejectsBadParameters) {
 
 }  // namespace
 }  // namespace lag
+
+namespace lag {
+namespace {
+
+TEST(GaitPlannerTest, RightShareMovesContinuouslyAndIsWholeWhenAFootLifts) {
+  GaitParams params;
+  params.zmp_offset_x_m = -0.03;
+  GaitPlanner planner(params, standingWalk(straightSteps()));
+  GaitSample last = planner.step();
+  double worst_jump = 0;
+  while (!planner.finished()) {
+    const GaitSample s = planner.step();
+    if (s.support == SupportPhase::kLeft) {
+      EXPECT_EQ(s.right_share, 0.0) << s.t_s;
+    } else if (s.support == SupportPhase::kRight) {
+      EXPECT_EQ(s.right_share, 1.0) << s.t_s;
+    }
+    EXPECT_GE(s.right_share, 0.0);
+    EXPECT_LE(s.right_share, 1.0);
+    worst_jump = std::max(worst_jump, std::abs(s.right_share - last.right_share));
+    last = s;
+  }
+  // 0 -> 1 over a 0.2 s double support is 5e-3 a tick; a lift-off must not jump either
+  EXPECT_LT(worst_jump, 0.02);
+  EXPECT_NEAR(last.right_share, 0.5, 1e-3);  // at rest on both feet
+}
+
+}  // namespace
+}  // namespace lag

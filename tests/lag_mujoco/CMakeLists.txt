@@ -6,6 +6,7 @@ add_executable(lag_mujoco_tests
   leg_ik_test.cpp
   mujoco_models.cpp
   plan_checks_test.cpp
+  two_stage_test.cpp
   whole_body_test.cpp
 )
 target_link_libraries(lag_mujoco_tests PRIVATE rh1_app tinyxml2::tinyxml2 GTest::gtest_main)
