@@ -20,6 +20,11 @@ struct SensorState {
   Eigen::Vector3d imu_gyro = Eigen::Vector3d::Zero();  // [rad/s] torso frame
   Eigen::Vector3d imu_acc = Eigen::Vector3d::Zero();   // [m/s^2] torso frame, specific force
   std::array<Eigen::Vector3d, 2> foot_force{}, foot_torque{};  // [N], [N m] left, right; foot frame
+  // [m] foothold localisation: where each sole centre is on the terrain map (on a robot:
+  // vision or a foot-mounted range sensor registering the map to the feet; here the sole
+  // sites). Only terrain following may use it, to re-fit the steps not yet started to the
+  // ground where the feet really are; never balance or state estimation.
+  std::array<Eigen::Vector3d, 2> sole_position_W{};
 };
 
 // What the controller aims at this tick, for telemetry and the judges.

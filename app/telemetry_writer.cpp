@@ -33,7 +33,8 @@ TelemetryWriter::TelemetryWriter(const std::string& path, const RobotModel& robo
          "base_roll,base_pitch,base_yaw,zmp_margin";
   for (const auto& j : robot.joints)
     out << ",q_" << j.name << ",qref_" << j.name << ",qd_" << j.name << ",tau_" << j.name;
-  out << '\n';
+  // beyond DESIGN's columns: where the soles really are (slip, early or late landings)
+  out << ",lsole_x,lsole_y,lsole_z,rsole_x,rsole_y,rsole_z\n";
 }
 
 void TelemetryWriter::row(const mjModel* /*m*/, const mjData* d, const TickSample& s,
@@ -61,6 +62,8 @@ void TelemetryWriter::row(const mjModel* /*m*/, const mjData* d, const TickSampl
     put(out, d->qvel[j.dof_adr]);
     put(out, d->actuator_force[j.actuator_id]);
   }
+  for (int site : robot_.sole_sites)
+    for (int i = 0; i < 3; ++i) put(out, site >= 0 ? d->site_xpos[3 * site + i] : nan);
   out << '\n';
 }
 

@@ -76,6 +76,16 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   const Eigen::VectorXd qd_ref = v.tail(n);
   const lag::GaitSample& plan = sample_[1];
 
+  // a landing: the stance foot of the single support just ended tells how far the feet have
+  // drifted from the plan, and the steps not yet started are fitted to the ground there
+  if (plan.phase.kind == lag::PhaseKind::kDouble &&
+      sample_[0].phase.kind == lag::PhaseKind::kSingle) {
+    const bool left = sample_[0].support == lag::SupportPhase::kLeft;
+    const Eigen::Vector3d& planned = (left ? plan.left : plan.right).pose.p_W;
+    const Eigen::Vector2d drift = (state.sole_position_W[left ? 0 : 1] - planned).head<2>();
+    changes_->landed(drift, *planner_);
+  }
+
   // balance: estimate the COM from encoders and IMU, feed its DCM error back into the ZMP
   // (ankle torques) and the torso tilt into the pelvis target of the leg IK
   const Eigen::Matrix3d R_W_torso = state.imu_quat.normalized().toRotationMatrix();

@@ -39,6 +39,7 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
   w.request.p_W_com0 =
       Eigen::Map<const Eigen::Vector3d>(initial->subtree_com + 3 * robot.root_body);
   w.steps = expandSteps(*s.walk);
+  w.requested_steps = w.steps;
   w.follow_terrain = s.walk->terrain == TerrainMode::kFollow;
   w.sole.half_length = m->geom_size[3 * robot.sole_geoms[0]];
   w.sole.half_width = m->geom_size[3 * robot.sole_geoms[0] + 1];
@@ -82,7 +83,9 @@ void StepChanges::applyDue(double t, lag::TwoStagePlanner& planner) {
   while (next_ < commands_.size() && commands_[next_].at <= t + 1e-9) {
     const lag::StepCommand command = stepCommand(commands_[next_]);
     const size_t started = static_cast<size_t>(planner.numStartedSteps());
-    std::vector<PlannedStep>& steps = setup_.steps;
+    // the command changes what the file asked for; terrain following then fits it again
+    std::vector<PlannedStep>& steps =
+        setup_.follow_terrain ? setup_.requested_steps : setup_.steps;
     for (size_t i = started; i < steps.size(); ++i) {
       if (isClosingStep(steps, i)) continue;
       steps[i].params = lag::applyCommand(steps[i].params, command);
@@ -90,14 +93,55 @@ void StepChanges::applyDue(double t, lag::TwoStagePlanner& planner) {
       if (command.roll) steps[i].roll_given = true;
       if (command.pitch) steps[i].pitch_given = true;
     }
-    if (setup_.follow_terrain)
-      followTerrain(steps, started, setup_.request.left0, setup_.request.right0,
-                    setup_.request.first_swing, setup_.terrain, setup_.sole, setup_.file);
-    std::vector<lag::StepParams> future;
-    for (size_t i = started; i < steps.size(); ++i) future.push_back(steps[i].params);
-    planner.replaceFutureSteps(future);
+    if (setup_.follow_terrain) {
+      refit(planner);
+    } else {
+      std::vector<lag::StepParams> future;
+      for (size_t i = started; i < steps.size(); ++i) future.push_back(steps[i].params);
+      planner.replaceFutureSteps(future);
+    }
     ++next_;
   }
+}
+
+void StepChanges::landed(const Eigen::Vector2d& drift, lag::TwoStagePlanner& planner) {
+  if (!setup_.follow_terrain) return;  // flat ground: a drift changes nothing
+  drift_ = drift;
+  refit(planner);
+}
+
+void StepChanges::refit(lag::TwoStagePlanner& planner) {
+  const size_t started = static_cast<size_t>(planner.numStartedSteps());
+  // the started steps as the planner has them (they only lay out the feet), the rest as asked
+  std::vector<PlannedStep> steps = setup_.requested_steps;
+  for (size_t i = 0; i < started && i < steps.size(); ++i) steps[i] = setup_.steps[i];
+  // the walk's start moved by the drift puts every planned foot where it really is
+  lag::FootPose left0 = setup_.request.left0, right0 = setup_.request.right0;
+  left0.p_W.head<2>() += drift_;
+  right0.p_W.head<2>() += drift_;
+  try {
+    followTerrain(steps, started, left0, right0, setup_.request.first_swing, setup_.terrain,
+                  setup_.sole, setup_.file);
+  } catch (const InputError&) {
+    return;  // no acceptable landing where the feet really are: keep the plan as it is
+  }
+  bool changed = steps.size() != setup_.steps.size();
+  for (size_t i = started; !changed && i < steps.size(); ++i) {
+    const lag::StepParams &a = steps[i].params, &b = setup_.steps[i].params;
+    changed = std::abs(a.lx - b.lx) > 1e-6 || std::abs(a.ly - b.ly) > 1e-6 ||
+              std::abs(a.lz - b.lz) > 1e-6 || std::abs(a.roll - b.roll) > 1e-6 ||
+              std::abs(a.pitch - b.pitch) > 1e-6 || std::abs(a.yaw - b.yaw) > 1e-6;
+  }
+  if (!changed) return;
+  std::vector<lag::StepParams> future;
+  for (size_t i = started; i < steps.size(); ++i) future.push_back(steps[i].params);
+  try {
+    planner.replaceFutureSteps(future);
+  } catch (const std::logic_error&) {
+    return;  // the walk is closing: nothing left to re-fit
+  }
+  setup_.steps = std::move(steps);
+  ++refits_;
 }
 
 WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,

@@ -27,7 +27,8 @@ namespace rh1 {
 struct WalkSetup {
   lag::GaitParams params;
   lag::WalkRequest request;
-  std::vector<PlannedStep> steps;  // with terrain following applied
+  std::vector<PlannedStep> steps;            // with terrain following applied
+  std::vector<PlannedStep> requested_steps;  // as the file asks, before terrain following
   bool follow_terrain = false;
   TerrainHeight terrain;
   SoleSize sole;
@@ -47,13 +48,25 @@ std::unique_ptr<lag::TwoStagePlanner> makePlanner(const WalkSetup& setup, const 
 // Applies the scenario's <command> events to the planner when their time comes: each replaces
 // the named parameters of every step not yet started (but the closing step), after which the
 // terrain under the moved landings is followed again.
+//
+// With terrain following, each landing also re-fits the steps not yet started to the ground
+// where the feet really are: the feet drift from the plan (a few millimetres a step on a
+// slope, where a swing foot touches down early), and a landing fitted to the planned spot
+// would meet a ramp's edge or a stair nosing elsewhere.
 class StepChanges {
  public:
   StepChanges(const WalkSetup& setup, const Scenario& scenario);
   void applyDue(double t, lag::TwoStagePlanner& planner);
+  // a foot has landed; `drift`: where the stance foot really is less where the plan has it
+  void landed(const Eigen::Vector2d& drift, lag::TwoStagePlanner& planner);
+  int refits() const { return refits_; }  // re-fits that changed the plan
 
  private:
+  void refit(lag::TwoStagePlanner& planner);
+
   WalkSetup setup_;
+  Eigen::Vector2d drift_ = Eigen::Vector2d::Zero();
+  int refits_ = 0;
   std::vector<CommandEvent> commands_;
   size_t next_ = 0;
 };

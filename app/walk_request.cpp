@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "app/errors.hpp"
 
@@ -22,6 +23,7 @@ struct RestingPlane {
   double rise_fwd = 0, rise_left = 0;  // slopes along and across the sole
   double unevenness = 0;               // [m] spread of the terrain about the plane
   int contacts = 0;                    // grid points touching it
+  bool one_face = false;               // a half's plane: the sole rests on one face of an edge
 };
 
 // The least-squares plane through the grid rows [i0, i1], raised until no terrain point is
@@ -58,6 +60,7 @@ RestingPlane fitRows(const SoleHeights& g, int i0, int i1) {
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 3; ++j)
       if (g.h[i][j] - plane(i, j) > lift - kContactTolerance) ++p.contacts;
+  p.one_face = i0 > 0 || i1 < 4;
   return p;
 }
 
@@ -66,48 +69,108 @@ RestingPlane fitRows(const SoleHeights& g, int i0, int i1) {
 // ground (across the foot of a ramp the whole-sole plane touches at both ends; across the top
 // of one, a half's plane lies on one face with the edge under the sole, where the whole-sole
 // plane would balance on the edge).
-RestingPlane restingPlane(const SoleHeights& g) {
+RestingPlane restingPlane(const SoleHeights& g, bool convex_edge) {
   const RestingPlane whole = fitRows(g, 0, 4), heel = fitRows(g, 0, 2), toe = fitRows(g, 2, 4);
-  RestingPlane best = whole;
+  // over a convex edge the whole-sole plane rocks on the edge, however many grid points of a
+  // shallow slope lie within the contact tolerance: the sole rests on one face
+  RestingPlane best = convex_edge ? (toe.contacts >= heel.contacts ? toe : heel) : whole;
   for (const RestingPlane* half : {&toe, &heel})
     if (half->contacts > best.contacts) best = *half;
   best.unevenness = whole.unevenness;
   return best;
 }
-// Nearest change of slope under the sole's centre line to the point u [m] along it, or a
-// large number when the ground there is one plane.
-double kinkDistance(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd, double u,
-                    const TerrainHeight& terrain, const SoleSize& sole) {
+
+// Changes of slope under the sole's centre line, by second differences of the terrain 1 cm
+// apart: where they lie along the sole [m], and whether any bends down (a convex edge, as
+// at the top of a ramp; concave ones, as at its foot, bend up).
+struct Edges {
+  std::vector<double> at;
+  bool convex = false;
+};
+Edges edgesUnder(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+                 const TerrainHeight& terrain, const SoleSize& sole) {
   constexpr double kStep = 0.01;       // [m]
   constexpr double kCurvature = 3e-4;  // [m] second difference that marks a kink
-  double nearest = 1e9;
   const int n = static_cast<int>(std::lround(sole.half_length / kStep));
   auto h = [&](int i) {
     const Eigen::Vector2d q = c + (i * kStep) * fwd;
     return terrain(q.x(), q.y());
   };
+  Edges e;
   for (int i = -n + 1; i < n; ++i) {
-    if (std::abs(h(i + 1) - 2 * h(i) + h(i - 1)) > kCurvature)
-      nearest = std::min(nearest, std::abs(i * kStep - u));
+    const double bend = h(i + 1) - 2 * h(i) + h(i - 1);
+    if (std::abs(bend) > kCurvature) e.at.push_back(i * kStep);
+    if (bend < -kCurvature) e.convex = true;
   }
-  return nearest;
+  return e;
 }
 
-// The smallest forward shift of a landing (within ±4 cm) that keeps its ZMP point 3 cm from
-// any change of slope under the sole: a ZMP planned on an edge has no support around it.
+// Terrain heights on the grid under a sole centred at c, heading fwd.
+SoleHeights gridUnder(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+                      const TerrainHeight& terrain, const SoleSize& sole) {
+  const Eigen::Vector2d left(-fwd.y(), fwd.x());
+  SoleHeights grid;
+  for (int i = 0; i < 5; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const double u = (i - 2) * 0.5 * sole.half_length, v = (j - 1) * sole.half_width;
+      const Eigen::Vector2d q = c + u * fwd + v * left;
+      grid.u[i] = u;
+      grid.v[j] = v;
+      grid.h[i][j] = terrain(q.x(), q.y());
+    }
+  }
+  return grid;
+}
+
+// How far the ZMP point (support_point_x along the sole) lies from where the support under it
+// ends [m]. Resting on one face of a convex edge, the support is the part of the sole touching
+// that face (along the centre line, between its first and last bearing points): a ZMP point
+// over the other face has nothing under it. Otherwise the sole bears on the whole of the
+// ground under it and the distance is to the nearest change of slope, whose exact position
+// the plan cannot count on.
+double supportClearance(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+                        const TerrainHeight& terrain, const SoleSize& sole) {
+  constexpr double kStep = 0.01;  // [m]
+  const Edges edges = edgesUnder(c, fwd, terrain, sole);
+  const RestingPlane plane = restingPlane(gridUnder(c, fwd, terrain, sole), edges.convex);
+  if (!plane.one_face) {
+    double nearest = 1e9;
+    for (double u : edges.at) nearest = std::min(nearest, std::abs(u - sole.support_point_x));
+    return nearest;
+  }
+  const int n = static_cast<int>(std::lround(sole.half_length / kStep));
+  double first = 1e9, last = -1e9;
+  for (int i = -n; i <= n; ++i) {
+    const double u = i * kStep;
+    const Eigen::Vector2d q = c + u * fwd;
+    // a tighter tolerance than the grid's: next to a shallow edge the other face stays
+    // within 2 mm of the plane for centimetres, without bearing any load
+    constexpr double kBearing = 5e-4;  // [m]
+    if (terrain(q.x(), q.y()) > plane.height + plane.rise_fwd * u - kBearing) {
+      first = std::min(first, u);
+      last = std::max(last, u);
+    }
+  }
+  return std::min(sole.support_point_x - first, last - sole.support_point_x);
+}
+
+// The smallest forward shift of a landing (within ±6 cm) that keeps its ZMP point 3 cm inside
+// the part of the sole resting on the ground: a ZMP planned at or past an edge of the
+// support has nothing around it to balance with.
 double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level, lag::Side side,
                       const TerrainHeight& terrain, const SoleSize& sole) {
   constexpr double kClearance = 0.03;  // [m]
-  double best_shift = 0, best_distance = -1;
-  for (double shift : {0.0, 0.01, -0.01, 0.02, -0.02, 0.03, -0.03, 0.04, -0.04}) {
+  double best_shift = 0, best_clearance = -1e9;
+  for (double shift :
+       {0.0, 0.01, -0.01, 0.02, -0.02, 0.03, -0.03, 0.04, -0.04, 0.05, -0.05, 0.06, -0.06}) {
     lag::StepParams moved = level;
     moved.lx += shift;
     const lag::FootPose flat = lag::landingPose(support, moved, side);
     const double heading = flat.yaw();
-    const double d = kinkDistance(flat.p_W.head<2>(), {std::cos(heading), std::sin(heading)},
-                                  sole.support_point_x, terrain, sole);
-    if (d >= kClearance) return shift;
-    if (d > best_distance) best_distance = d, best_shift = shift;
+    const double clearance = supportClearance(
+        flat.p_W.head<2>(), {std::cos(heading), std::sin(heading)}, terrain, sole);
+    if (clearance >= kClearance) return shift;
+    if (clearance > best_clearance) best_clearance = clearance, best_shift = shift;
   }
   return best_shift;
 }
@@ -170,20 +233,11 @@ void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::Foo
       if (sole.keep_zmp_from_edges) level.lx += edgeClearShift(support, level, side, terrain, sole);
       p.lx = level.lx;
       const lag::FootPose flat = lag::landingPose(support, level, side);
-      const Eigen::Vector2d c = flat.p_W.head<2>();
       const double heading = flat.yaw();
-      const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading)), left(-fwd.y(), fwd.x());
-      SoleHeights grid;
-      for (int i = 0; i < 5; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          const double u = (i - 2) * 0.5 * sole.half_length, v = (j - 1) * sole.half_width;
-          const Eigen::Vector2d q = c + u * fwd + v * left;
-          grid.u[i] = u;
-          grid.v[j] = v;
-          grid.h[i][j] = terrain(q.x(), q.y());
-        }
-      }
-      const RestingPlane plane = restingPlane(grid);
+      const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading));
+      const SoleHeights grid = gridUnder(flat.p_W.head<2>(), fwd, terrain, sole);
+      const bool convex = edgesUnder(flat.p_W.head<2>(), fwd, terrain, sole).convex;
+      const RestingPlane plane = restingPlane(grid, convex);
       if (plane.unevenness > kMaxUnevenness) {
         throw InputError(
             fileLine(file, steps[n].line),

@@ -135,3 +135,31 @@ TEST(FollowTerrain, LandingIsMovedSoItsZmpPointKeepsClearOfAChangeOfSlope) {
 
 }  // namespace
 }  // namespace rh1
+
+namespace rh1 {
+namespace {
+
+TEST(FollowTerrain, AcrossTheTopOfARampTheZmpPointLiesOnTheFaceTheSoleRestsOn) {
+  // up 5 deg to a flat top from x = 0.2: a landing centred at 0.23 rests on the top face
+  // (heel over the slope, in the air), whose support begins at the edge; its ZMP point,
+  // 4 cm behind the centre, would be 1 cm behind the edge
+  const double t = std::tan(5 * kDeg);
+  auto terrain = [&](double x, double) { return x < 0.2 ? x * t : 0.2 * t; };
+  SoleSize sole;
+  sole.support_point_x = -0.04;
+  sole.keep_zmp_from_edges = true;
+  auto steps = straight(1, 0.23);
+  followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
+  const lag::StepParams& p = steps[0].params;
+  const double zmp_x = p.lx - 0.04;
+  if (std::abs(p.pitch) < 1e-3) {
+    EXPECT_GE(zmp_x - 0.2, 0.03 - 0.01) << "on the top face, lx " << p.lx;  // 1 cm scan
+  } else {
+    EXPECT_GE(0.2 - zmp_x, 0.03 - 0.01) << "on the slope, lx " << p.lx;
+  }
+  EXPECT_LE(std::abs(p.lx - 0.23), 0.06 + 1e-9);
+  EXPECT_NE(p.lx, 0.23);  // it had to move
+}
+
+}  // namespace
+}  // namespace rh1

@@ -153,3 +153,39 @@ TEST_F(WalkTest, ControllerDoesNotReadTheTrueBaseState) {
 
 }  // namespace
 }  // namespace rh1
+
+namespace rh1 {
+namespace {
+
+// On a ramp a drift of the feet re-fits the landings not yet started; on flat ground, or with
+// the feet where the plan has them, nothing changes.
+TEST_F(WalkTest, LandingRefitsTheStepsNotYetStartedToWhereTheFeetAre) {
+  auto refitsAfterDrift = [](const std::string& file, const Eigen::Vector2d& drift) {
+    const Scenario s = parseScenarioFile(kScenarios + file);
+    ModelPtr m = buildWorld(s);
+    const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+    DataPtr d = makeData(m.get());
+    placeRobot(m.get(), d.get(), robot);
+    const LagModel lag_model = buildLagModel(m.get(), s.robot_model);
+    WalkSetup setup = makeWalkSetup(m.get(), robot, s, d.get());
+    auto planner = makePlanner(setup, s, lag_model);
+    StepChanges changes(setup, s);
+    // to the 8th step's double support: on the ramp of ramp_up_5deg (x about 0.7 m)
+    while (planner->numStartedSteps() < 8) planner->step();
+    const std::vector<lag::Footstep> before = planner->footsteps();
+    changes.landed(drift, *planner);
+    const std::vector<lag::Footstep> after = planner->footsteps();
+    double moved = 0;
+    for (size_t i = 10; i < before.size() && i < after.size(); ++i)
+      moved = std::max(moved, (after[i].pose.p_W - before[i].pose.p_W).norm());
+    return std::make_pair(changes.refits(), moved);
+  };
+  const auto ramp = refitsAfterDrift("ramp_up_5deg.xml", {-0.05, 0});
+  EXPECT_EQ(ramp.first, 1);
+  EXPECT_GT(ramp.second, 0.002);  // 5 cm up a 5 deg slope: 4 mm of rise, and the top's shift
+  EXPECT_EQ(refitsAfterDrift("ramp_up_5deg.xml", {0, 0}).first, 0);
+  EXPECT_EQ(refitsAfterDrift("walk_slow.xml", {-0.05, 0}).first, 0);
+}
+
+}  // namespace
+}  // namespace rh1
