@@ -1,10 +1,14 @@
 #include "app/walk_controller.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 namespace rh1 {
 namespace {
+
+// the ankle stabilizer may take an ankle up to this share of its nominal torque
+constexpr double kAnkleTorqueShare = 0.9;
 
 // (v_WB_W, ω_WB_B, q̇) between two configurations dt apart
 Eigen::VectorXd rate(const lag::Configuration& a, const lag::Configuration& b, double dt) {
@@ -97,6 +101,24 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
       lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,
                      plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
                      ff_.F_left[5], ff_.F_right[5], R_W_torso, heading);
+  // stepping: a DCM error that the ankles cannot absorb before touchdown moves the landing
+  // (not on followed terrain: a moved landing would need the terrain under it fitted again)
+  if (plan.phase.kind == lag::PhaseKind::kSingle && !setup_.follow_terrain) {
+    if (adjusted_step_ != plan.phase.step) {
+      adjusted_step_ = plan.phase.step;
+      landing_shift_.setZero();
+    }
+    const Eigen::Vector2d dcm_error =
+        (est.p_W_com + est.v_W_com / omega_ - plan.p_W_com - plan.v_W_com / omega_).head<2>();
+    const bool left_flies = plan.support == lag::SupportPhase::kRight;
+    if (const auto change =
+            lag::landingAdjustment(step_gains_, omega_, dcm_error, planner_->timeToLanding(),
+                                   heading, landing_shift_, left_flies)) {
+      planner_->shiftSwingLanding(*change);
+      landing_shift_ += *change;
+    }
+  }
+
   Eigen::VectorXd q_ref = c.q;
   Eigen::Isometry3d X_WB = c.X_WB;
   X_WB.linear() = stab.R_correction * X_WB.linear();
@@ -108,10 +130,16 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
 
   tau =
       ff_.tau + gains_.kp.cwiseProduct(q_ref - state.q) + gains_.kd.cwiseProduct(qd_ref - state.qd);
+  // the ankle strategy gets only the headroom the ankles have under their rated torque; a
+  // larger balance demand is the stepping strategy's (above)
   const Eigen::Vector2d* ankle[2] = {&stab.ankle_left, &stab.ankle_right};
+  auto addWithin = [&](int j, double extra) {
+    const double cap = kAnkleTorqueShare * robot_.joints[static_cast<size_t>(j)].nominal_torque;
+    tau[j] += std::clamp(extra, std::min(0.0, -cap - tau[j]), std::max(0.0, cap - tau[j]));
+  };
   for (int f = 0; f < 2; ++f) {
-    tau[ankle_pitch_[f]] += (*ankle[f])[0];
-    tau[ankle_roll_[f]] += (*ankle[f])[1];
+    addWithin(ankle_pitch_[f], (*ankle[f])[0]);
+    addWithin(ankle_roll_[f], (*ankle[f])[1]);
   }
 
   reference_.q = q_ref;

@@ -154,9 +154,11 @@ double supportClearance(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
   return std::min(sole.support_point_x - first, last - sole.support_point_x);
 }
 
-// The smallest forward shift of a landing (within ±6 cm) that keeps its ZMP point 3 cm inside
-// the part of the sole resting on the ground: a ZMP planned at or past an edge of the
-// support has nothing around it to balance with.
+// The smallest forward shift of a landing (within ±6 cm) that puts its sole on ground that
+// is one plane within 1 cm (not across a stair edge) and keeps its ZMP point 3 cm inside the
+// ground's support: a ZMP planned at or past an edge of the support has nothing around it to
+// balance with. Without such a shift: the even one with the most clearance, or 0 when none
+// is even (the caller then refuses the landing).
 double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level, lag::Side side,
                       const TerrainHeight& terrain, const SoleSize& sole) {
   constexpr double kClearance = 0.03;  // [m]
@@ -167,8 +169,12 @@ double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level
     moved.lx += shift;
     const lag::FootPose flat = lag::landingPose(support, moved, side);
     const double heading = flat.yaw();
-    const double clearance = supportClearance(
-        flat.p_W.head<2>(), {std::cos(heading), std::sin(heading)}, terrain, sole);
+    const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading));
+    const Edges edges = edgesUnder(flat.p_W.head<2>(), fwd, terrain, sole);
+    const RestingPlane plane =
+        restingPlane(gridUnder(flat.p_W.head<2>(), fwd, terrain, sole), edges.convex);
+    if (plane.unevenness > kMaxUnevenness) continue;
+    const double clearance = supportClearance(flat.p_W.head<2>(), fwd, terrain, sole);
     if (clearance >= kClearance) return shift;
     if (clearance > best_clearance) best_clearance = clearance, best_shift = shift;
   }

@@ -30,6 +30,7 @@ target_sources(lag PRIVATE
   se3.cpp
   spatial_inertia.cpp
   support_torques.cpp
+  step_adjustment.cpp
   two_stage_planner.cpp
   whole_body_reference.cpp
 )

@@ -16,6 +16,12 @@ FootPose landingPose(const FootPose& support, const StepParams& step, Side landi
 
 std::vector<Footstep> planFootsteps(const FootPose& left0, const FootPose& right0, Side first_swing,
                                     const std::vector<StepParams>& steps) {
+  return planFootsteps(left0, right0, first_swing, steps, {});
+}
+
+std::vector<Footstep> planFootsteps(const FootPose& left0, const FootPose& right0, Side first_swing,
+                                    const std::vector<StepParams>& steps,
+                                    const std::vector<Eigen::Vector2d>& landing_shifts) {
   std::vector<Footstep> feet;
   feet.reserve(steps.size() + 2);
 
@@ -25,10 +31,12 @@ std::vector<Footstep> planFootsteps(const FootPose& left0, const FootPose& right
   feet.push_back({first_support, first_support == Side::kLeft ? left0 : right0});
 
   // each landing is placed from the foot it steps over
-  for (const StepParams& step : steps) {
+  for (size_t n = 0; n < steps.size(); ++n) {
     const Footstep& support = feet.back();
     const Side landing_side = opposite(support.side);
-    feet.push_back({landing_side, landingPose(support.pose, step, landing_side)});
+    FootPose landing = landingPose(support.pose, steps[n], landing_side);
+    if (n < landing_shifts.size()) landing.p_W.head<2>() += landing_shifts[n];
+    feet.push_back({landing_side, landing});
   }
   return feet;
 }

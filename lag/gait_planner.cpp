@@ -106,14 +106,41 @@ void GaitPlanner::replaceFutureSteps(std::vector<StepParams> steps) {
 }
 
 FootState GaitPlanner::swingFoot(int step, double t_s) {
-  // one trajectory per step, built when it lifts; its end points never change afterwards
+  // one trajectory per step, built when it lifts; a shifted landing is blended in on top
   if (!swing_ || swing_step_ != step) {
     const std::vector<Footstep>& feet = queue_.footsteps();
     swing_.emplace(feet[step - 1].pose, feet[step + 1].pose, schedule_.singleSupportTime(),
                    params_.swing_height_m);
     swing_step_ = step;
+    blends_.clear();
   }
-  return applyToeOff(swing_->evaluate(t_s), t_s, schedule_.singleSupportTime(), params_.toe_off);
+  FootState flat = swing_->evaluate(t_s);
+  const double T = schedule_.singleSupportTime();
+  for (const LandingBlend& b : blends_) {
+    // 0 -> 1 from the blend's start to landing, with zero rate and curvature at both ends
+    const double span = T - b.from_s;
+    const double u = std::clamp((t_s - b.from_s) / span, 0.0, 1.0);
+    const double s = u * u * u * (10 + u * (-15 + 6 * u));
+    const double ds = (u <= 0 || u >= 1) ? 0.0 : 30 * u * u * (1 - u) * (1 - u) / span;
+    flat.pose.p_W.head<2>() += s * b.shift;
+    flat.v_W.head<2>() += ds * b.shift;
+  }
+  return applyToeOff(flat, t_s, T, params_.toe_off);
+}
+
+void GaitPlanner::shiftSwingLanding(const Eigen::Vector2d& shift) {
+  if (last_phase_.kind != PhaseKind::kSingle)
+    throw std::logic_error("shiftSwingLanding: no foot is flying");
+  const int step = last_phase_.step;
+  swingFoot(step, last_phase_.t_s);  // the trajectory exists before it is blended
+  blends_.push_back({last_phase_.t_s, shift});
+  queue_.shiftLanding(step, shift);
+  rebuild();
+}
+
+double GaitPlanner::timeToLanding() const {
+  if (last_phase_.kind != PhaseKind::kSingle) return 0.0;
+  return last_phase_.duration_s - last_phase_.t_s;
 }
 
 GaitSample GaitPlanner::step() {

@@ -81,6 +81,14 @@ class GaitPlanner {
   // the sample at time(), then moves one tick on
   GaitSample step();
 
+  // In single support: moves the flying foot's landing horizontally by `shift` (and the
+  // steps after it with it); the swing foot blends onto the new landing from where it is,
+  // with its velocity and acceleration continuous. A step that catches a push. Throws
+  // std::logic_error outside single support.
+  void shiftSwingLanding(const Eigen::Vector2d& shift);
+  // [s] time left until the flying foot lands; 0 outside single support
+  double timeToLanding() const;
+
   // Real-time change of the steps not yet started (a step starts when its swing foot lifts).
   // The ZMP reference over the preview window is rebuilt; the COM state is untouched, so its
   // position, velocity and acceleration stay continuous.
@@ -120,6 +128,11 @@ class GaitPlanner {
   Phase last_phase_;                      // of the last sample given out (kStart before the first)
   std::optional<SwingTrajectory> swing_;  // of step swing_step_
   int swing_step_ = 0;
+  struct LandingBlend {
+    double from_s;          // [s] local swing time the blend starts at
+    Eigen::Vector2d shift;  // [m]
+  };
+  std::vector<LandingBlend> blends_;  // of swing_step_
 };
 
 // The whole plan (for `rh1bench plan`): step() until finished(), plus the final resting sample.

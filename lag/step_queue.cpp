@@ -37,13 +37,24 @@ void StepQueue::apply(const StepCommand& command) {
 
 void StepQueue::replaceFuture(std::vector<StepParams> steps) {
   steps_.resize(num_started_);
+  if (landing_shifts_.size() > static_cast<size_t>(num_started_))
+    landing_shifts_.resize(static_cast<size_t>(num_started_));
   steps_.insert(steps_.end(), steps.begin(), steps.end());
+  replan();
+}
+
+void StepQueue::shiftLanding(int step, const Eigen::Vector2d& shift) {
+  if (step < 1 || step > numSteps())
+    throw std::out_of_range("StepQueue::shiftLanding: no such step");
+  if (landing_shifts_.size() < static_cast<size_t>(step))
+    landing_shifts_.resize(static_cast<size_t>(step), Eigen::Vector2d::Zero());
+  landing_shifts_[static_cast<size_t>(step - 1)] += shift;
   replan();
 }
 
 void StepQueue::replan() {
   // the started landings come out the same: the recursion only looks backwards
-  feet_ = planFootsteps(left0_, right0_, first_swing_, steps_);
+  feet_ = planFootsteps(left0_, right0_, first_swing_, steps_, landing_shifts_);
 }
 
 }  // namespace lag

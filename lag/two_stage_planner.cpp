@@ -123,6 +123,11 @@ void TwoStagePlanner::replaceFutureSteps(std::vector<StepParams> steps) {
   if (lookahead_) restartLookahead();
 }
 
+void TwoStagePlanner::shiftSwingLanding(const Eigen::Vector2d& shift) {
+  now_.shiftSwingLanding(shift);
+  if (lookahead_) restartLookahead();
+}
+
 bool TwoStagePlanner::finished() const {
   if (!now_.finished()) return false;
   if (!lookahead_) return true;

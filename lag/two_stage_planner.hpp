@@ -48,6 +48,9 @@ class TwoStagePlanner {
   GaitSample step();
   // GaitPlanner::replaceFutureSteps, then the look-ahead again from now
   void replaceFutureSteps(std::vector<StepParams> steps);
+  // GaitPlanner::shiftSwingLanding, then the look-ahead again from now
+  void shiftSwingLanding(const Eigen::Vector2d& shift);
+  double timeToLanding() const { return now_.timeToLanding(); }
   // the first stage at rest and the correction settled
   bool finished() const;
 

@@ -6,6 +6,7 @@ add_executable(lag_tests
   quintic_test.cpp
   step_queue_test.cpp
   swing_trajectory_test.cpp
+  step_adjustment_test.cpp
   toe_off_test.cpp
   zmp_reference_test.cpp
 )

@@ -1,0 +1,20 @@
+<scenario name="push_lateral" duration="14" version="1" expect="pass">
+  <description>Walking 0.10 m steps, a 50 N shove on the torso for 0.1 s (5 N s) towards the
+    right at mid single support on the right foot, then walking on. The ankles balance up to
+    90 % of their rated torque; the rest of the divergent-component error moves the flying
+    left foot's landing (stepping strategy). 5 N s is the largest impulse in this direction
+    that passes every criterion (5.5 N s: 1.01 x nominal ankle roll, 6 N s: 1.16); 10 N s is survived, 12 N s falls.</description>
+  <gait step_time="0.8" double_support="0.1" toe_off_deg="14" toe_off_lead="0.05"
+        zmp_offset_x="-0.04" swing_height="0.025"/>
+  <walk>
+    <step lx="0.05" ly="0.18"/>
+    <step lx="0.10" ly="0.18" repeat="10"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+  <events>
+    <push at="4.30" body="torso" force="0 -50 0" duration="0.1"/>
+  </events>
+  <criteria fall="forbid" min_zmp_margin="0.005" joint_limits="strict"
+            max_torque_ratio="1.0" max_final_error="0.10"/>
+  <video camera="front"/>
+</scenario>
