@@ -109,3 +109,53 @@ TEST(SupportPolygon, DegenerateHulls) {
 
 }  // namespace
 }  // namespace rh1
+
+namespace rh1 {
+namespace {
+
+// #5's cases: one foot up a 6 cm step, and one foot on a 5 deg slope (each contact's force
+// normal to the surface it stands on), both judged on the horizontal plane at the support
+// height, against the hull of the contact points projected on it.
+TEST(ZmpOnTerrain, FootOnAStepAndFootOnTheFloor) {
+  // left sole on the floor at x = 0, right sole on a 6 cm step at x = 0.3, equal loads
+  auto c = sole(0.0, 0.09, 100, 0.0);
+  for (const auto& r : sole(0.3, -0.09, 100, 0.06)) c.push_back(r);
+  const Zmp z = computeZmp(c);
+  ASSERT_TRUE(z.valid);
+  EXPECT_NEAR(z.height, 0.03, 1e-12);  // load-weighted contact height
+  EXPECT_NEAR(z.p.x(), 0.15, 1e-12);   // vertical forces: the height does not move it
+  EXPECT_NEAR(z.p.y(), 0.0, 1e-12);
+  const std::vector<Vector2d> hull = convexHull(points(c));
+  EXPECT_GT(signedDistance(hull, z.p), 0.1);  // between the feet, well inside their hull
+  // all the load on the step foot: its centre, on the plane of the step
+  for (size_t i = 0; i < 4; ++i) c[i].f_W.z() = 0;
+  const Zmp up = computeZmp(c);
+  EXPECT_NEAR(up.height, 0.06, 1e-12);
+  EXPECT_NEAR(up.p.x(), 0.3, 1e-12);
+  EXPECT_NEAR(up.p.y(), -0.09, 1e-12);
+}
+
+TEST(ZmpOnTerrain, FootOnASlopeWithForcesNormalToIt) {
+  // a sole on a 5 deg ramp rising along +x, centred at (0.5, 0, 0.5 tan 5); 4 corners with
+  // equal forces of 100 N normal to the slope: (−sin 5, 0, cos 5) · 100
+  const double a = 5 * 3.14159265358979323846 / 180, t = std::tan(a);
+  std::vector<PointContact> c;
+  for (double sx : {-0.11, 0.11})
+    for (double sy : {-0.065, 0.065})
+      c.push_back({Vector3d(0.5 + sx * std::cos(a), sy, (0.5 + sx * std::cos(a)) * t),
+                   Vector3d(-100 * std::sin(a), 0, 100 * std::cos(a))});
+  const Zmp z = computeZmp(c);
+  ASSERT_TRUE(z.valid);
+  // plane at the mean height h = 0.5 tan 5; moments about (px, 0, h) vanish:
+  // px = Σ(x fz − (z − h) fx) / Σ fz, and Σ (z − h) fx = 0 by symmetry of the corners
+  EXPECT_NEAR(z.height, 0.5 * t, 1e-12);
+  EXPECT_NEAR(z.p.x(), 0.5, 1e-9);
+  EXPECT_NEAR(z.p.y(), 0.0, 1e-12);
+  // the margin is to the projected sole: its half length shrinks to 0.11 cos 5
+  const std::vector<Vector2d> hull = convexHull(points(c));
+  EXPECT_NEAR(signedDistance(hull, z.p), 0.065, 1e-9);
+  EXPECT_NEAR(signedDistance(hull, Vector2d(0.5 + 0.1, 0)), 0.11 * std::cos(a) - 0.1, 1e-9);
+}
+
+}  // namespace
+}  // namespace rh1
