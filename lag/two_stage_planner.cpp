@@ -1,6 +1,7 @@
 #include "lag/two_stage_planner.hpp"
 
 #include <cmath>
+#include <deque>
 #include <stdexcept>
 #include <utility>
 
@@ -26,7 +27,13 @@ void rateBetween(const Configuration& a, const Configuration& b, double dt, Eige
 }  // namespace
 
 // The first stage one horizon ahead, its whole-body motion, and the second preview stage.
+// The whole-body motion is solved only every kEvery ticks: the multibody ZMP error changes
+// over tens of milliseconds (a swing's acceleration and braking), so it is sampled 10 ms
+// apart, with central differences over those samples, and interpolated linearly between
+// them; that is a tenth of the whole-body solves and inverse dynamics of every tick.
 struct TwoStagePlanner::Lookahead {
+  static constexpr int kEvery = 10;  // [ticks]
+
   Lookahead(const GaitPlanner& first, const WholeBodyModel& m)
       : model(m),
         ahead(first),
@@ -36,27 +43,56 @@ struct TwoStagePlanner::Lookahead {
     second.reset(Eigen::Vector2d::Zero());
   }
 
-  // the multibody ZMP error of the middle of three first-stage samples
-  Eigen::Vector2d error(int middle) {
-    const double dt = ahead.params().dt_s;
-    const Configuration& a = config[(middle + 2) % 3];
-    const Configuration& c = config[middle];
-    const Configuration& b = config[(middle + 1) % 3];
-    rateBetween(a, b, 2 * dt, v);
-    rateBetween(c, b, dt, v_next);
-    rateBetween(a, c, dt, v_prev);
-    vd = (v_next - v_prev) / dt;
-    feedForwardTorques(*model.tree, model.feet, c, v, vd, sample[middle].support, ws, dyn,
-                       sample[middle].right_share);
-    return sample[middle].zmp_ref_W - dyn.cop_W;
+  Eigen::Vector2d errorOf(const GaitSample& s, const Configuration& c) {
+    feedForwardTorques(*model.tree, model.feet, c, v, vd, s.support, ws, dyn, s.right_share);
+    return s.zmp_ref_W - dyn.cop_W;
   }
 
-  // plans the next first-stage sample; returns the error of the one before it
-  Eigen::Vector2d advance() {
+  // the multibody ZMP error at the middle of the three solved samples, kEvery ticks apart
+  Eigen::Vector2d middleError() {
+    const double h = kEvery * ahead.params().dt_s;
+    const int middle = (newest + 2) % 3, oldest = (newest + 1) % 3;
+    const Configuration &a = config[oldest], &c = config[middle], &b = config[newest];
+    rateBetween(a, b, 2 * h, v);
+    rateBetween(c, b, h, v_next);
+    rateBetween(a, c, h, v_prev);
+    vd = (v_next - v_prev) / h;
+    return errorOf(sample[middle], c);
+  }
+
+  // starts the solved samples at `anchor` (whose error is `anchor_error`); errors then
+  // come out for the ticks after it
+  void anchorAt(const GaitSample& anchor, const Eigen::Vector2d& anchor_error) {
+    pending.clear();
+    newest = 0;
+    solved = 1;
+    since = 0;
+    sample[0] = anchor;
+    config[0] = solver.solve(anchor).config;
+    last_error = anchor_error;
+  }
+
+  // one first-stage tick further ahead; every kEvery ticks one more whole-body solve, and
+  // the errors of the kEvery ticks up to the middle solved sample
+  void tick() {
+    const GaitSample s = ahead.step();
+    if (++since < kEvery) return;
+    since = 0;
     newest = (newest + 1) % 3;
-    sample[newest] = ahead.step();
-    config[newest] = solver.solve(sample[newest]).config;
-    return error((newest + 2) % 3);
+    sample[newest] = s;
+    config[newest] = solver.solve(s).config;
+    if (++solved < 3) return;
+    const Eigen::Vector2d e = middleError();
+    for (int j = 1; j <= kEvery; ++j)
+      pending.push_back(last_error + (e - last_error) * (static_cast<double>(j) / kEvery));
+    last_error = e;
+  }
+
+  Eigen::Vector2d next() {
+    while (pending.empty()) tick();
+    const Eigen::Vector2d e = pending.front();
+    pending.pop_front();
+    return e;
   }
 
   WholeBodyModel model;
@@ -64,9 +100,11 @@ struct TwoStagePlanner::Lookahead {
   WholeBodyReferenceSolver solver;
   PreviewController second;
   PreviewWindow errors;  // e(k), ..., e(k + N)
-  GaitSample sample[3];  // a ring of the look-ahead's last three samples
+  std::deque<Eigen::Vector2d> pending;  // errors of the ticks after the window, in order
+  Eigen::Vector2d last_error = Eigen::Vector2d::Zero();
+  GaitSample sample[3];  // the last three solved samples, kEvery ticks apart
   Configuration config[3];
-  int newest = 0;
+  int newest = 0, solved = 0, since = 0;
   SupportWorkspace ws;
   SupportDynamics dyn;
   Eigen::VectorXd v, v_next, v_prev, vd;
@@ -87,21 +125,22 @@ TwoStagePlanner::~TwoStagePlanner() = default;
 void TwoStagePlanner::restartLookahead() {
   Lookahead& la = *lookahead_;
   la.ahead = now_;
-  // the ring starts at the sample before now (the walk's start: now itself, at rest)
-  GaitSample first = have_last_ ? last_ : la.ahead.step();
-  la.newest = 0;
-  la.sample[0] = first;
-  la.config[0] = la.solver.solve(first).config;
-  la.sample[2] = la.sample[0];
-  la.config[2] = la.config[0];
-  if (!have_last_) {
-    // e(0) needs samples 0, 0 (at rest before the start) and 1
-    la.errors.set(0, la.advance());
-  } else {
-    la.advance();  // sample k; its error needs k + 1
-  }
   const int size = la.errors.size();
-  for (int i = have_last_ ? 0 : 1; i < size; ++i) la.errors.set(i, la.advance());
+  if (!have_last_) {
+    // the walk's start, at rest: sample 0's error is the static one, e(0)
+    const GaitSample first = la.ahead.step();
+    const Configuration c = la.solver.solve(first).config;
+    la.v = Eigen::VectorXd::Zero(c.q.size() + 6);
+    la.vd = la.v;
+    const Eigen::Vector2d e0 = la.errorOf(first, c);
+    la.anchorAt(first, e0);
+    la.errors.set(0, e0);
+    for (int i = 1; i < size; ++i) la.errors.set(i, la.next());
+    return;
+  }
+  // from the last sample given out (tick k − 1), its error taken as the window's front
+  la.anchorAt(last_, la.errors.front());
+  for (int i = 0; i < size; ++i) la.errors.set(i, la.next());
 }
 
 GaitSample TwoStagePlanner::step() {
@@ -114,7 +153,7 @@ GaitSample TwoStagePlanner::step() {
   s.v_W_com.head<2>() += la.second.velocity();
   s.a_W_com.head<2>() += la.second.acceleration();
   la.second.update(la.errors.xs(), la.errors.ys());
-  la.errors.push(la.advance());
+  la.errors.push(la.next());
   return s;
 }
 
