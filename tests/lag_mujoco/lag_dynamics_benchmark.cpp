@@ -6,6 +6,7 @@
 
 #include "app/lag_model_adapter.hpp"
 #include "app/robot_model.hpp"
+#include "lag/base_estimator.hpp"
 #include "lag/dynamics.hpp"
 #include "lag/leg_ik.hpp"
 #include "lag/support_torques.hpp"
@@ -27,15 +28,27 @@ const Rh1& rh1Model() {
   return m;
 }
 
+// home, and home with every joint 0.01 rad off: alternating the two, each call recomputes every
+// joint's exponential, as each control tick does
+const lag::Configuration& configuration(long k) {
+  static const lag::Configuration moved = [] {
+    lag::Configuration c = rh1Model().home;
+    c.q.array() += 0.01;
+    return c;
+  }();
+  return k % 2 ? moved : rh1Model().home;
+}
+
 void BM_ForwardKinematics(benchmark::State& state) {
   const Rh1& m = rh1Model();
   lag::TreeKinematics kin;
+  long k = 0;
   for (auto _ : state) {
-    lag::forwardKinematics(m.lag.tree, m.home, kin);
+    lag::forwardKinematics(m.lag.tree, configuration(k++), kin, state.range(0) != 0);
     benchmark::DoNotOptimize(kin.X_WL.back());
   }
 }
-BENCHMARK(BM_ForwardKinematics);
+BENCHMARK(BM_ForwardKinematics)->Arg(0)->Arg(1)->ArgName("with_screws");
 
 void BM_LegIk(benchmark::State& state) {
   const Rh1& m = rh1Model();
@@ -90,8 +103,9 @@ void BM_FeedForwardTorques(benchmark::State& state) {
       state.range(0) ? lag::SupportPhase::kDouble : lag::SupportPhase::kLeft;
   lag::SupportWorkspace ws;
   lag::SupportDynamics out;
+  long k = 0;
   for (auto _ : state) {
-    lag::feedForwardTorques(m.lag.tree, feet, m.home, v, vd, phase, ws, out);
+    lag::feedForwardTorques(m.lag.tree, feet, configuration(k++), v, vd, phase, ws, out);
     benchmark::DoNotOptimize(out.tau.data());
   }
 }
@@ -116,6 +130,24 @@ void BM_WholeBodyReference(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_WholeBodyReference);
+
+// the controller's per-tick state estimate: one pass of kinematics on the measured angles
+void BM_BaseEstimator(benchmark::State& state) {
+  const Rh1& m = rh1Model();
+  const lag::FootSites feet = lag::FootSites::fromTree(m.lag.tree);
+  lag::BaseEstimator estimator(m.lag.tree, m.lag.tree.requireBody("torso"), feet.left, feet.right,
+                               0.001);
+  lag::FootPose left, right;
+  left.p_W = {0.045, 0.09, 0.0};
+  right.p_W = {0.045, -0.09, 0.0};
+  long k = 0;
+  for (auto _ : state) {
+    const lag::BaseEstimate& est = estimator.update(configuration(k++).q, Eigen::Matrix3d::Identity(),
+                                                    left, right, lag::SupportPhase::kDouble);
+    benchmark::DoNotOptimize(est.p_W_com);
+  }
+}
+BENCHMARK(BM_BaseEstimator);
 
 }  // namespace
 
