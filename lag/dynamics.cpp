@@ -97,10 +97,9 @@ void inverseDynamics(const KinematicTree& tree, const TreeKinematics& kin, const
   for (size_t i = 1; i < nb; ++i) {
     const Body& b = tree.body(static_cast<int>(i));
     const size_t p = static_cast<size_t>(b.parent);
-    ws.X_PL[i] = kin.X_WL[p].inverse() * kin.X_WL[i];
-    const Eigen::Isometry3d X_LP = ws.X_PL[i].inverse();
-    ws.V[i] = transformTwist(X_LP, ws.V[p]);
-    ws.Vd[i] = transformTwist(X_LP, ws.Vd[p]);
+    ws.X_PL[i] = composeInverse(kin.X_WL[p], kin.X_WL[i]);
+    ws.V[i] = transformTwistInverse(ws.X_PL[i], ws.V[p]);
+    ws.Vd[i] = transformTwistInverse(ws.X_PL[i], ws.Vd[p]);
     if (b.joint >= 0) {
       const double qd = v[tree.dof(b.joint)], qdd = vd[tree.dof(b.joint)];
       ws.V[i] += b.A_L * qd;

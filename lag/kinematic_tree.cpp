@@ -125,22 +125,22 @@ void forwardKinematics(const KinematicTree& tree, const Configuration& config, T
       // the joint's screw has been carried along by every joint above it
       const RevoluteJoint& j = tree.joint(b.joint);
       if (with_screws)
-        kin.S_W[static_cast<size_t>(b.joint)] = transformTwist(kin.X_WB * P_parent, j.S_B);
+        kin.S_W[static_cast<size_t>(b.joint)] = transformTwist(compose(kin.X_WB, P_parent), j.S_B);
       const size_t k = static_cast<size_t>(b.joint);
       if (!(kin.q_exp[k] == config.q[b.joint])) {
         kin.exp_S[k] = expTwist(j.S_B, config.q[b.joint]);
         kin.q_exp[k] = config.q[b.joint];
       }
-      kin.P_B[i] = P_parent * kin.exp_S[k];
+      kin.P_B[i] = compose(P_parent, kin.exp_S[k]);
     } else {
       kin.P_B[i] = P_parent;
     }
-    kin.X_WL[i] = kin.X_WB * kin.P_B[i] * b.M_BL;
+    kin.X_WL[i] = compose(compose(kin.X_WB, kin.P_B[i]), b.M_BL);
   }
 }
 
 Eigen::Isometry3d framePose(const TreeKinematics& kin, const Frame& frame) {
-  return kin.X_WL[static_cast<size_t>(frame.body)] * frame.X_LF;
+  return compose(kin.X_WL[static_cast<size_t>(frame.body)], frame.X_LF);
 }
 
 void spatialJacobian(const KinematicTree& tree, const TreeKinematics& kin, int body, Jacobian& J) {
@@ -179,7 +179,7 @@ Eigen::Vector3d centerOfMass(const KinematicTree& tree, const TreeKinematics& ki
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int i = 0; i < tree.numBodies(); ++i) {
     const SpatialInertia& I = tree.body(i).inertia;
-    sum += I.mass * (kin.X_WL[static_cast<size_t>(i)] * I.p_LC);
+    sum += I.mass * transformPoint(kin.X_WL[static_cast<size_t>(i)], I.p_LC);
   }
   return sum / tree.totalMass();
 }

@@ -30,12 +30,25 @@ Eigen::Isometry3d expTwist(const Vector6d& S, double theta) {
     X.translation() = v * theta;
     return X;
   }
-  // Modern Robotics eq. 3.88: p = (Iθ + (1 − cos θ)[ω] + (θ − sin θ)[ω]²) v
-  const Eigen::Matrix3d W = skew(w);
-  const Eigen::Matrix3d W2 = W * W;
-  const double s = std::sin(theta), c = std::cos(theta);
-  X.linear() = Eigen::Matrix3d::Identity() + s * W + (1.0 - c) * W2;
-  X.translation() = (theta * Eigen::Matrix3d::Identity() + (1.0 - c) * W + (theta - s) * W2) * v;
+  // Modern Robotics eqs. 3.51 and 3.88, R = 1 + sin θ [ω] + (1 − cos θ)[ω]² and
+  // p = (1θ + (1 − cos θ)[ω] + (θ − sin θ)[ω]²) v, with [ω]² = ωωᵀ − |ω|²·1 written out entry
+  // by entry: the 3×3 products through Eigen cost several times more
+  const double s = std::sin(theta), k = 1.0 - std::cos(theta);
+  const double ww = w.squaredNorm();
+  Eigen::Matrix4d& x = X.matrix();
+  x(0, 0) = 1.0 + k * (w.x() * w.x() - ww);
+  x(1, 1) = 1.0 + k * (w.y() * w.y() - ww);
+  x(2, 2) = 1.0 + k * (w.z() * w.z() - ww);
+  x(0, 1) = k * w.x() * w.y() - s * w.z();
+  x(1, 0) = k * w.x() * w.y() + s * w.z();
+  x(0, 2) = k * w.x() * w.z() + s * w.y();
+  x(2, 0) = k * w.x() * w.z() - s * w.y();
+  x(1, 2) = k * w.y() * w.z() - s * w.x();
+  x(2, 1) = k * w.y() * w.z() + s * w.x();
+  const Eigen::Vector3d w_x_v = w.cross(v);
+  const double wv = w.dot(v);
+  for (int r = 0; r < 3; ++r)
+    x(r, 3) = theta * v[r] + k * w_x_v[r] + (theta - s) * (w[r] * wv - ww * v[r]);
   return X;
 }
 
@@ -50,15 +63,22 @@ Matrix6d adjoint(const Eigen::Isometry3d& X_AB) {
 
 Vector6d transformTwist(const Eigen::Isometry3d& X_AB, const Vector6d& V_B) {
   Vector6d V_A;
-  V_A.head<3>() = X_AB.linear() * V_B.head<3>();
-  V_A.tail<3>() = X_AB.linear() * V_B.tail<3>() + X_AB.translation().cross(V_A.head<3>());
+  V_A.head<3>() = rotate(X_AB, V_B.head<3>());
+  V_A.tail<3>() = rotate(X_AB, V_B.tail<3>()) + X_AB.translation().cross(V_A.head<3>());
   return V_A;
+}
+
+Vector6d transformTwistInverse(const Eigen::Isometry3d& X_AB, const Vector6d& V_A) {
+  Vector6d V_B;
+  V_B.head<3>() = rotateBack(X_AB, V_A.head<3>());
+  V_B.tail<3>() = rotateBack(X_AB, V_A.tail<3>() - X_AB.translation().cross(V_A.head<3>()));
+  return V_B;
 }
 
 Vector6d transformWrench(const Eigen::Isometry3d& X_AB, const Vector6d& F_B) {
   Vector6d F_A;
-  F_A.tail<3>() = X_AB.linear() * F_B.tail<3>();
-  F_A.head<3>() = X_AB.linear() * F_B.head<3>() + X_AB.translation().cross(F_A.tail<3>());
+  F_A.tail<3>() = rotate(X_AB, F_B.tail<3>());
+  F_A.head<3>() = rotate(X_AB, F_B.head<3>()) + X_AB.translation().cross(F_A.tail<3>());
   return F_A;
 }
 

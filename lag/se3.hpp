@@ -47,6 +47,51 @@ Vector6d lieBracket(const Vector6d& V, const Vector6d& W);
 // ad_V^T · F: the dual of lieBracket, the gyroscopic term of the Newton-Euler equations.
 Vector6d lieBracketDual(const Vector6d& V, const Vector6d& F);
 
+// A·B of two rigid motions, a column at a time on the whole 4×4 (B's last row is 0 0 0 1),
+// which vectorizes. Eigen's own Isometry3d product goes through a generic 3×3 block product
+// that it does not inline, at twice the time; forward kinematics is mostly such products.
+inline Eigen::Isometry3d compose(const Eigen::Isometry3d& A, const Eigen::Isometry3d& B) {
+  Eigen::Isometry3d AB;
+  const Eigen::Matrix4d& a = A.matrix();
+  const Eigen::Matrix4d& b = B.matrix();
+  Eigen::Matrix4d& c = AB.matrix();
+  c.col(0) = a.col(0) * b(0, 0) + a.col(1) * b(1, 0) + a.col(2) * b(2, 0);
+  c.col(1) = a.col(0) * b(0, 1) + a.col(1) * b(1, 1) + a.col(2) * b(2, 1);
+  c.col(2) = a.col(0) * b(0, 2) + a.col(1) * b(1, 2) + a.col(2) * b(2, 2);
+  c.col(3) = a.col(0) * b(0, 3) + a.col(1) * b(1, 3) + a.col(2) * b(2, 3) + a.col(3);
+  return AB;
+}
+
+// R·v and Rᵀ·v for X's rotation R, written out: Eigen's product of a 3×3 block of the 4×4 with
+// a vector is not inlined either.
+inline Eigen::Vector3d rotate(const Eigen::Isometry3d& X, const Eigen::Vector3d& v) {
+  const Eigen::Matrix4d& x = X.matrix();
+  return x.col(0).head<3>() * v.x() + x.col(1).head<3>() * v.y() + x.col(2).head<3>() * v.z();
+}
+inline Eigen::Vector3d rotateBack(const Eigen::Isometry3d& X, const Eigen::Vector3d& v) {
+  const Eigen::Matrix4d& x = X.matrix();
+  return {x.col(0).head<3>().dot(v), x.col(1).head<3>().dot(v), x.col(2).head<3>().dot(v)};
+}
+
+// A⁻¹·B without forming A⁻¹: B's pose seen from A, (R_Aᵀ R_B, R_Aᵀ (p_B − p_A)).
+inline Eigen::Isometry3d composeInverse(const Eigen::Isometry3d& A, const Eigen::Isometry3d& B) {
+  Eigen::Isometry3d AB;
+  for (int col = 0; col < 3; ++col) AB.linear().col(col) = rotateBack(A, B.linear().col(col));
+  AB.translation() = rotateBack(A, B.translation() - A.translation());
+  AB.makeAffine();
+  return AB;
+}
+
+// X·p for a point p, on the 4×4's columns like compose().
+inline Eigen::Vector3d transformPoint(const Eigen::Isometry3d& X, const Eigen::Vector3d& p) {
+  const Eigen::Matrix4d& x = X.matrix();
+  const Eigen::Vector4d h = x.col(0) * p.x() + x.col(1) * p.y() + x.col(2) * p.z() + x.col(3);
+  return h.head<3>();
+}
+
+// Ad_{X_AB}⁻¹ · V_A = Ad_{X_BA} · V_A without inverting X_AB: the twist V_A expressed in B.
+Vector6d transformTwistInverse(const Eigen::Isometry3d& X_AB, const Vector6d& V_A);
+
 // Product of exponentials of a serial chain: exp([S_1]θ_1) ··· exp([S_n]θ_n) · M, the screws
 // S_i given in the space frame at θ = 0 and M the end frame's pose at θ = 0.
 Eigen::Isometry3d productOfExponentials(const std::vector<Vector6d>& S,

@@ -199,6 +199,34 @@ TEST(LagScrews, ExpOfTwistIsTheFlowOfItsScrew) {
   EXPECT_LT((lag::skew(AdV.head<3>()) - conj.topLeftCorner<3, 3>()).norm(), 1e-14);
   EXPECT_LT((AdV.tail<3>() - conj.topRightCorner<3, 1>()).norm(), 1e-14);
   EXPECT_LT((lag::transformTwist(X, V) - AdV).norm(), 1e-14);
+  EXPECT_LT((lag::transformTwistInverse(X, AdV) - V).norm(), 1e-14);
+}
+
+TEST(LagScrews, WrittenOutProductsEqualEigens) {
+  // the kinematics' inline products against Eigen's Isometry3d arithmetic
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto randomPose = [&] {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    X.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    return X;
+  };
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Isometry3d A = randomPose(), B = randomPose();
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    EXPECT_LT((lag::compose(A, B).matrix() - (A * B).matrix()).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((lag::composeInverse(A, B).matrix() - (A.inverse() * B).matrix())
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-15);
+    EXPECT_LT((lag::transformPoint(A, p) - A * p).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((lag::rotate(A, p) - A.linear() * p).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((lag::rotateBack(A, p) - A.linear().transpose() * p).cwiseAbs().maxCoeff(), 1e-15);
+    // the last row stays (0 0 0 1): these are still rigid motions
+    EXPECT_EQ(lag::compose(A, B).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+    EXPECT_EQ(lag::composeInverse(A, B).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+  }
 }
 
 }  // namespace
