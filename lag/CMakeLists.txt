@@ -20,12 +20,13 @@ target_include_directories(lag PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(lag PUBLIC Eigen3::Eigen)
 
 # kinematics and dynamics on SE(3): screws, kinematic tree, Lagrangian dynamics, leg IK,
-# whole-body reference, support torques, plan checks
+# moving-part COM, whole-body reference, support torques, plan checks
 target_sources(lag PRIVATE
   dynamics.cpp
   kinematic_tree.cpp
   leg_ik.cpp
   motion_rates.cpp
+  moving_part_com.cpp
   plan_checks.cpp
   se3.cpp
   spatial_inertia.cpp

@@ -2,8 +2,18 @@
 
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace lag {
+namespace {
+
+std::vector<int> legJoints(const WholeBodyLayout& layout) {
+  std::vector<int> joints(layout.left.joints.begin(), layout.left.joints.end());
+  joints.insert(joints.end(), layout.right.joints.begin(), layout.right.joints.end());
+  return joints;
+}
+
+}  // namespace
 
 WholeBodyLayout WholeBodyLayout::fromTree(const KinematicTree& tree) {
   WholeBodyLayout l;
@@ -17,7 +27,10 @@ WholeBodyLayout WholeBodyLayout::fromTree(const KinematicTree& tree) {
 
 WholeBodyReferenceSolver::WholeBodyReferenceSolver(const KinematicTree& tree,
                                                    WholeBodyLayout layout, WholeBodyParams params)
-    : tree_(tree), layout_(std::move(layout)), params_(std::move(params)) {
+    : tree_(tree),
+      layout_(std::move(layout)),
+      params_(std::move(params)),
+      com_(tree, legJoints(layout_)) {
   if (params_.q_nominal.size() == 0) params_.q_nominal = Eigen::VectorXd::Zero(tree.numJoints());
   if (params_.q_nominal.size() != tree.numJoints())
     throw std::invalid_argument("WholeBodyParams::q_nominal needs one angle per tree joint");
@@ -27,8 +40,9 @@ WholeBodyReferenceSolver::WholeBodyReferenceSolver(const KinematicTree& tree,
   Configuration c;
   c.q = params_.q_nominal;
   c.X_WB.setIdentity();
-  forwardKinematics(tree_, c, kin_, /*with_screws=*/false);
-  p_BC_guess_ = centerOfMass(tree_, kin_) - kin_.X_WB.translation();
+  TreeKinematics kin;
+  forwardKinematics(tree_, c, kin, /*with_screws=*/false);
+  p_BC_guess_ = centerOfMass(tree_, kin) - kin.X_WB.translation();
 }
 
 Eigen::Vector3d WholeBodyReferenceSolver::comWithPelvisAt(const Eigen::Vector3d& p_WB,
@@ -38,9 +52,7 @@ Eigen::Vector3d WholeBodyReferenceSolver::comWithPelvisAt(const Eigen::Vector3d&
   ref.right = solveLegIk(tree_, layout_.right, ref.config.X_WB, X_WS_right_);
   setLegAngles(layout_.left, ref.left, ref.config.q);
   setLegAngles(layout_.right, ref.right, ref.config.q);
-  Configuration& c = ref.config;
-  forwardKinematics(tree_, c, kin_, /*with_screws=*/false);
-  return centerOfMass(tree_, kin_);
+  return com_.at(ref.config.X_WB, ref.config.q);
 }
 
 void WholeBodyReferenceSolver::refreshChord(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& c,
@@ -71,6 +83,7 @@ WholeBodyReference WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_co
   const double ahead_m = (rotationZ(heading).transpose() * d_W).x();  // right foot ahead of left
   ref.config.q[layout_.l_shoulder_pitch] -= params_.arm_swing_rad_per_m * ahead_m;
   ref.config.q[layout_.r_shoulder_pitch] += params_.arm_swing_rad_per_m * ahead_m;
+  com_.setPosture(ref.config.q);
 
   // pelvis position: chord-Newton on the model's COM
   Eigen::Vector3d p = p_W_com - ref.config.X_WB.linear() * p_BC_guess_;

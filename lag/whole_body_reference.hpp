@@ -6,7 +6,9 @@
 // - Legs: analytic leg IK (leg_ik.hpp) from the pelvis to each planned sole pose.
 // - Pelvis position: chord-Newton iterations on c(p) = COM of the tree with the pelvis at p
 //   and the legs re-solved: p ← p + K⁻¹·(c* − c(p)), K ≈ ∂c/∂p from finite differences,
-//   kept from call to call and refreshed when an iteration fails to halve the error.
+//   kept from call to call and refreshed when an iteration fails to halve the error. Only the
+//   legs are re-posed in an iteration (moving_part_com.hpp): the upper body's share of the COM
+//   is summed once per solve.
 // - Waist: its nominal angle — the pelvis already carries the heading, so the torso faces it.
 // - Arms: nominal posture, shoulder pitch counter-swinging with the feet's fore-aft
 //   separation (left arm forward when the right foot is ahead).
@@ -19,6 +21,7 @@
 #include "lag/gait_planner.hpp"
 #include "lag/kinematic_tree.hpp"
 #include "lag/leg_ik.hpp"
+#include "lag/moving_part_com.hpp"
 
 namespace lag {
 
@@ -69,7 +72,7 @@ class WholeBodyReferenceSolver {
   const KinematicTree& tree_;
   WholeBodyLayout layout_;
   WholeBodyParams params_;
-  TreeKinematics kin_;
+  MovingPartCom com_;  // the legs move in the iteration; torso, waist and arms hold still
   Eigen::Isometry3d X_WS_left_, X_WS_right_;
   Eigen::Vector3d p_BC_guess_ = Eigen::Vector3d::Zero();  // [m] COM in the pelvis frame, last time
   Eigen::Matrix3d K_inv_ = Eigen::Matrix3d::Identity();   // chord: (∂c/∂p)⁻¹

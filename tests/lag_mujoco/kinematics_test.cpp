@@ -1,12 +1,15 @@
 // lag's forward kinematics and Jacobians on SE(3) against MuJoCo's, on the Rh-1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include <Eigen/Geometry>
 
 #include "app/lag_model_adapter.hpp"
 #include "lag/kinematic_tree.hpp"
+#include "lag/leg_ik.hpp"
+#include "lag/moving_part_com.hpp"
 #include "lag/se3.hpp"
 #include "tests/lag_mujoco/mujoco_models.hpp"
 
@@ -104,6 +107,39 @@ TEST_F(LagKinematics, WorldAlignedJacobianMatchesMjJacBodyAndMjJacSite) {
       ASSERT_LT((J.bottomRows<3>() - jacp).cwiseAbs().maxCoeff(), kTol) << lag_->tree.site(k).name;
     }
   }
+}
+
+TEST_F(LagKinematics, MovingPartComEqualsTheFullKinematicsCom) {
+  // the whole-body reference's COM: legs and base moving, the rest posed once
+  const lag::KinematicTree& tree = lag_->tree;
+  std::vector<int> legs;
+  for (const char* side : {"l_", "r_"})
+    for (const std::string& name : lag::legJointNames(side)) legs.push_back(tree.requireJoint(name));
+  lag::MovingPartCom com(tree, legs);
+  std::mt19937 rng(6);
+  lag::TreeKinematics kin;
+  for (int posture = 0; posture < 10; ++posture) {
+    const lag::Configuration still = randomConfiguration(tree, rng, 0.5);
+    com.setPosture(still.q);
+    for (int trial = 0; trial < 10; ++trial) {
+      // new base pose and leg angles, the other joints as posed
+      lag::Configuration c = randomConfiguration(tree, rng, 0.5);
+      for (int j = 0; j < tree.numJoints(); ++j)
+        if (std::find(legs.begin(), legs.end(), j) == legs.end()) c.q[j] = still.q[j];
+      lag::forwardKinematics(tree, c, kin, /*with_screws=*/false);
+      EXPECT_LT((com.at(c.X_WB, c.q) - lag::centerOfMass(tree, kin)).norm(), 1e-12)
+          << "posture " << posture << " trial " << trial;
+    }
+  }
+  // a fixed base stays where the tree welds it, whatever X_WB says
+  const ModelPtr fixed_model = testing::loadFixedBaseRh1();
+  const LagModel fixed = buildLagModel(fixed_model.get(), "rh1.xml");
+  lag::MovingPartCom fixed_com(fixed.tree, {0, 1, 2});
+  const lag::Configuration c = randomConfiguration(fixed.tree, rng);
+  fixed_com.setPosture(c.q);
+  lag::forwardKinematics(fixed.tree, c, kin, /*with_screws=*/false);
+  EXPECT_LT((fixed_com.at(c.X_WB, c.q) - lag::centerOfMass(fixed.tree, kin)).norm(), 1e-12);
+  EXPECT_THROW(lag::MovingPartCom(tree, {tree.numJoints()}), std::invalid_argument);
 }
 
 // the configuration moved by h along generalized velocity direction e_k (base: translation in

@@ -1,0 +1,66 @@
+#include "lag/moving_part_com.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace lag {
+
+MovingPartCom::MovingPartCom(const KinematicTree& tree, const std::vector<int>& moving_joints)
+    : tree_(tree) {
+  const size_t nb = static_cast<size_t>(tree.numBodies());
+  std::vector<char> moves_joint(static_cast<size_t>(tree.numJoints()), 0);
+  for (const int j : moving_joints) {
+    if (j < 0 || j >= tree.numJoints())
+      throw std::invalid_argument("MovingPartCom: no joint " + std::to_string(j));
+    moves_joint[static_cast<size_t>(j)] = 1;
+  }
+  // a body moves when a moving joint lies between it and the base
+  std::vector<char> moves(nb, 0);
+  p_B_com0_.resize(nb);
+  P_B_.assign(nb, Eigen::Isometry3d::Identity());
+  for (size_t i = 0; i < nb; ++i) {
+    const Body& b = tree.body(static_cast<int>(i));
+    if (i > 0)
+      moves[i] = moves[static_cast<size_t>(b.parent)] ||
+                 (b.joint >= 0 && moves_joint[static_cast<size_t>(b.joint)]);
+    (moves[i] ? moving_bodies_ : still_bodies_).push_back(static_cast<int>(i));
+    p_B_com0_[i] = transformPoint(b.M_BL, b.inertia.p_LC);
+  }
+}
+
+void MovingPartCom::setPosture(const Eigen::VectorXd& q) {
+  if (q.size() != tree_.numJoints())
+    throw std::invalid_argument("MovingPartCom::setPosture: q needs one angle per tree joint");
+  // still bodies have still ancestors only: their poses in the base frame are fixed
+  still_moment_B_.setZero();
+  for (const int i : still_bodies_) {
+    const Body& b = tree_.body(i);
+    const size_t k = static_cast<size_t>(i);
+    if (i > 0) {
+      const Eigen::Isometry3d& P_parent = P_B_[static_cast<size_t>(b.parent)];
+      P_B_[k] = b.joint >= 0 ? compose(P_parent, expTwist(tree_.joint(b.joint).S_B, q[b.joint]))
+                             : P_parent;
+    }
+    still_moment_B_ += b.inertia.mass * transformPoint(P_B_[k], p_B_com0_[k]);
+  }
+  have_posture_ = true;
+}
+
+Eigen::Vector3d MovingPartCom::at(const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q) {
+  if (!have_posture_) throw std::logic_error("MovingPartCom::at: call setPosture first");
+  if (q.size() != tree_.numJoints())
+    throw std::invalid_argument("MovingPartCom::at: q needs one angle per tree joint");
+  Eigen::Vector3d moment_B = still_moment_B_;
+  for (const int i : moving_bodies_) {
+    const Body& b = tree_.body(i);
+    const size_t k = static_cast<size_t>(i);
+    const Eigen::Isometry3d& P_parent = P_B_[static_cast<size_t>(b.parent)];
+    P_B_[k] = b.joint >= 0 ? compose(P_parent, expTwist(tree_.joint(b.joint).S_B, q[b.joint]))
+                           : P_parent;
+    moment_B += b.inertia.mass * transformPoint(P_B_[k], p_B_com0_[k]);
+  }
+  const Eigen::Isometry3d& X = tree_.floating() ? X_WB : tree_.fixedBasePose();  // as FK does
+  return transformPoint(X, moment_B / tree_.totalMass());
+}
+
+}  // namespace lag

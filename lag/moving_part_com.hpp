@@ -1,0 +1,42 @@
+// The centre of mass of a tree whose base pose and a few joints (the moving part) change while
+// the other joints hold still, evaluated many times: the whole-body reference iterates on the
+// pelvis and the legs alone, with the torso, waist and arms fixed within one solve.
+//
+// The bodies no moving joint carries keep one mass-weighted position in the base frame,
+// summed once per posture (setPosture); each at() then poses only the bodies below the moving
+// joints, from the base frame. It equals centerOfMass() after forwardKinematics() up to
+// rounding (tests check 1e-12 m), at a fraction of the cost.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "lag/kinematic_tree.hpp"
+
+namespace lag {
+
+class MovingPartCom {
+ public:
+  // Keeps a reference to `tree`: it must outlive this. Throws std::invalid_argument on a
+  // joint index out of range.
+  MovingPartCom(const KinematicTree& tree, const std::vector<int>& moving_joints);
+
+  // The still bodies' share at the angles of q (n); q's moving angles are not read.
+  void setPosture(const Eigen::VectorXd& q);
+
+  // [m] the whole tree's COM in the world, the base at X_WB, the moving joints at q's angles
+  // and the others as at the last setPosture(). X_WB is ignored when the base is fixed.
+  Eigen::Vector3d at(const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q);
+
+ private:
+  const KinematicTree& tree_;
+  std::vector<int> moving_bodies_, still_bodies_;  // parents before children
+  std::vector<Eigen::Vector3d> p_B_com0_;  // [m] per body: its COM in the base frame at q = 0
+  std::vector<Eigen::Isometry3d> P_B_;     // per body: product of the exponentials up to it
+  Eigen::Vector3d still_moment_B_ = Eigen::Vector3d::Zero();  // [kg·m] Σ m·p_B, still bodies
+  bool have_posture_ = false;
+};
+
+}  // namespace lag
