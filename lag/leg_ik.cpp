@@ -36,11 +36,10 @@ Eigen::Vector3d meetingPoint(const std::vector<Line>& lines, double* miss) {
   return x;
 }
 
-Eigen::Matrix3d rotX(double a) {
-  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()).toRotationMatrix();
-}
-Eigen::Matrix3d rotY(double a) {
-  return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()).toRotationMatrix();
+// (cos, sin) of the angle of the point (x, y); of 0 at the origin, as atan2 has it
+Eigen::Vector2d unitComplex(double x, double y) {
+  const double n = std::sqrt(x * x + y * y);
+  return n > 0 ? Eigen::Vector2d(x / n, y / n) : Eigen::Vector2d(1.0, 0.0);
 }
 
 }  // namespace
@@ -103,19 +102,20 @@ LegChain LegChain::fromTree(const KinematicTree& tree, const std::array<std::str
   return leg;
 }
 
+LegIkTarget legIkTarget(const LegChain& leg, const Eigen::Isometry3d& X_WS) {
+  const Eigen::Isometry3d X_WL = compose(X_WS, leg.sole.X_LF.inverse());  // foot body pose
+  return {transformPoint(X_WL, leg.p_LA), X_WL.linear() * leg.R_BL0.transpose()};
+}
+
 LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
-                       const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS) {
+                       const Eigen::Isometry3d& X_WB, const LegIkTarget& target) {
   LegIkResult out;
   const double a = leg.thigh_m, b = leg.shank_m;
 
-  // foot body pose, ankle and hip centres
-  const Eigen::Isometry3d X_WL = X_WS * leg.sole.X_LF.inverse();
-  const Eigen::Vector3d p_WA = X_WL * leg.p_LA;
-  const Eigen::Vector3d p_WH = X_WB * leg.p_BH;
-  // the foot's rotation from its reference: R = Rz(q1)·Rx(q2)·Ry(q3 + q4 + q5)·Rx(q6)
-  const Eigen::Matrix3d R = X_WB.linear().transpose() * X_WL.linear() * leg.R_BL0.transpose();
-  // ankle → hip in that rotated foot frame: r = Rx(−q6)·(a·Ry(−q4−q5) + b·Ry(−q5))·z
-  const Eigen::Vector3d r = R.transpose() * X_WB.linear().transpose() * (p_WH - p_WA);
+  // ankle → hip in the turned foot frame: r = Rx(−q6)·(a·Ry(−q4−q5) + b·Ry(−q5))·z, where the
+  // foot's turn in the base frame is R = R_WBᵀ·R_WL0 = Rz(q1)·Rx(q2)·Ry(q3 + q4 + q5)·Rx(q6)
+  const Eigen::Vector3d p_WH = transformPoint(X_WB, leg.p_BH);
+  const Eigen::Vector3d r = target.R_WL0.transpose() * (p_WH - target.p_WA);
   const double c = r.norm();
 
   // knee from the triangle hip-knee-ankle (flexion positive)
@@ -126,15 +126,34 @@ LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
     out.reach_error_m = cos_knee > 0 ? c - (a + b) : std::abs(a - b) - c;
   }
   const double q4 = std::acos(cos_knee);
-  // ankle: (r_z' + i·(−r_x)) = (a cos q4 + b + i·a sin q4)·e^{i q5} with r_z' = √(r_y² + r_z²)
-  const double q5 =
-      std::atan2(-r.x(), std::hypot(r.y(), r.z())) - std::atan2(a * std::sin(q4), a * cos_knee + b);
+  const double sin_knee = std::sqrt((1.0 - cos_knee) * (1.0 + cos_knee));  // q4 is in [0, π]
+  // ankle: (r_z' + i·(−r_x)) = (a cos q4 + b + i·a sin q4)·e^{i q5} with r_z' = √(r_y² + r_z²),
+  // so q5 = α − β for α the angle of the left side and β that of the knee's factor
+  const double r_yz = std::hypot(r.y(), r.z());
+  const Eigen::Vector2d knee(a * cos_knee + b, a * sin_knee);
+  const double q5 = std::atan2(-r.x(), r_yz) - std::atan2(knee.y(), knee.x());
   const double q6 = std::atan2(r.y(), r.z());
-  // hip: Rz(q1)·Rx(q2)·Ry(q3) is what remains of R
-  const Eigen::Matrix3d H = R * rotX(q6).transpose() * rotY(q4 + q5).transpose();
-  const double q1 = std::atan2(-H(0, 1), H(1, 1));
-  const double q2 = std::atan2(H(2, 1), std::hypot(H(0, 1), H(1, 1)));
-  const double q3 = std::atan2(-H(2, 0), H(2, 2));
+
+  // hip: H = Rz(q1)·Rx(q2)·Ry(q3) = R·Rx(q6)ᵀ·Ry(q4 + q5)ᵀ. The cosines and sines of q6 and
+  // of q4 + q5 = q4 + α − β come from the sides at hand, as unit complex numbers multiplied,
+  // rather than from four more trigonometric calls; only the five entries of H that the angles
+  // read are formed.
+  const Eigen::Vector2d e6 = unitComplex(r.z(), r.y());              // e^{i q6}
+  const Eigen::Vector2d e_alpha = unitComplex(r_yz, -r.x());         // e^{iα}
+  const Eigen::Vector2d e_beta = unitComplex(knee.x(), knee.y());    // e^{iβ}
+  const double c4a = cos_knee * e_alpha.x() - sin_knee * e_alpha.y();  // e^{i(q4 + α)}
+  const double s4a = cos_knee * e_alpha.y() + sin_knee * e_alpha.x();
+  const double c45 = c4a * e_beta.x() + s4a * e_beta.y();  // e^{i(q4 + q5)} = e^{i(q4 + α)}·e^{−iβ}
+  const double s45 = s4a * e_beta.x() - c4a * e_beta.y();
+  const Eigen::Vector3d R_col1 = rotateBack(X_WB, target.R_WL0.col(1));
+  const Eigen::Vector3d R_col2 = rotateBack(X_WB, target.R_WL0.col(2));
+  const double R20 = X_WB.linear().col(2).dot(target.R_WL0.col(0));
+  const Eigen::Vector3d H_col1 = e6.x() * R_col1 - e6.y() * R_col2;
+  const double M22 = e6.y() * R_col1.z() + e6.x() * R_col2.z();  // (R·Rx(q6)ᵀ)(2, 2)
+  const double H20 = c45 * R20 + s45 * M22, H22 = -s45 * R20 + c45 * M22;
+  const double q1 = std::atan2(-H_col1.x(), H_col1.y());
+  const double q2 = std::atan2(H_col1.z(), std::hypot(H_col1.x(), H_col1.y()));
+  const double q3 = std::atan2(-H20, H22);
 
   const double theta[6] = {q1, q2, q3, q4, q5, q6};
   for (int k = 0; k < 6; ++k) {

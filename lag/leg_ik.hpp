@@ -50,9 +50,22 @@ struct LegIkResult {
   int out_of_range = -1;
 };
 
-// The leg's angles that put the sole frame at X_WS, the base being at X_WB.
+// A sole pose as the IK reads it. The whole-body reference solves the same targets for many
+// pelvis positions, so it prepares them once.
+struct LegIkTarget {
+  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();        // [m] ankle centre, world
+  Eigen::Matrix3d R_WL0 = Eigen::Matrix3d::Identity();  // foot body's turn from q = 0: R_WL·R_BL0ᵀ
+};
+LegIkTarget legIkTarget(const LegChain& leg, const Eigen::Isometry3d& X_WS);
+
+// The leg's angles that put the sole frame at X_WS (prepared as `target`), the base being at
+// X_WB.
 LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
-                       const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS);
+                       const Eigen::Isometry3d& X_WB, const LegIkTarget& target);
+inline LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
+                              const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS) {
+  return solveLegIk(tree, leg, X_WB, legIkTarget(leg, X_WS));
+}
 
 // Writes the six angles into the tree's q.
 void setLegAngles(const LegChain& leg, const LegIkResult& ik, Eigen::VectorXd& q);

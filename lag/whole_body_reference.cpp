@@ -48,8 +48,8 @@ WholeBodyReferenceSolver::WholeBodyReferenceSolver(const KinematicTree& tree,
 Eigen::Vector3d WholeBodyReferenceSolver::comWithPelvisAt(const Eigen::Vector3d& p_WB,
                                                           WholeBodyReference& ref) {
   ref.config.X_WB.translation() = p_WB;
-  ref.left = solveLegIk(tree_, layout_.left, ref.config.X_WB, X_WS_left_);
-  ref.right = solveLegIk(tree_, layout_.right, ref.config.X_WB, X_WS_right_);
+  ref.left = solveLegIk(tree_, layout_.left, ref.config.X_WB, target_left_);
+  ref.right = solveLegIk(tree_, layout_.right, ref.config.X_WB, target_right_);
   setLegAngles(layout_.left, ref.left, ref.config.q);
   setLegAngles(layout_.right, ref.right, ref.config.q);
   return com_.at(ref.config.X_WB, ref.config.q);
@@ -69,8 +69,8 @@ void WholeBodyReferenceSolver::refreshChord(const Eigen::Vector3d& p_WB, const E
 WholeBodyReference WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com,
                                                    const FootPose& left, const FootPose& right) {
   WholeBodyReference ref;
-  X_WS_left_ = left.X_W();
-  X_WS_right_ = right.X_W();
+  target_left_ = legIkTarget(layout_.left, left.X_W());
+  target_right_ = legIkTarget(layout_.right, right.X_W());
 
   // pelvis upright, heading the feet's mean yaw
   const double heading = left.yaw() + 0.5 * wrapAngle(right.yaw() - left.yaw());

@@ -73,7 +73,7 @@ class WholeBodyReferenceSolver {
   WholeBodyLayout layout_;
   WholeBodyParams params_;
   MovingPartCom com_;  // the legs move in the iteration; torso, waist and arms hold still
-  Eigen::Isometry3d X_WS_left_, X_WS_right_;
+  LegIkTarget target_left_, target_right_;  // the planned soles, prepared once per solve
   Eigen::Vector3d p_BC_guess_ = Eigen::Vector3d::Zero();  // [m] COM in the pelvis frame, last time
   Eigen::Matrix3d K_inv_ = Eigen::Matrix3d::Identity();   // chord: (∂c/∂p)⁻¹
   bool have_chord_ = false;
