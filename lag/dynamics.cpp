@@ -76,7 +76,6 @@ void inverseDynamics(const KinematicTree& tree, const TreeKinematics& kin, const
   ws.V.resize(nb);
   ws.Vd.resize(nb);
   ws.F.resize(nb);
-  ws.X_PL.resize(nb);
   tau.resize(nv);
 
   // base: body twist (ω_B, R_WBᵀ v_W) and its rate; gravity enters as an upward acceleration
@@ -97,9 +96,8 @@ void inverseDynamics(const KinematicTree& tree, const TreeKinematics& kin, const
   for (size_t i = 1; i < nb; ++i) {
     const Body& b = tree.body(static_cast<int>(i));
     const size_t p = static_cast<size_t>(b.parent);
-    ws.X_PL[i] = composeInverse(kin.X_WL[p], kin.X_WL[i]);
-    ws.V[i] = transformTwistInverse(ws.X_PL[i], ws.V[p]);
-    ws.Vd[i] = transformTwistInverse(ws.X_PL[i], ws.Vd[p]);
+    ws.V[i] = transformTwistInverse(kin.X_PL[i], ws.V[p]);
+    ws.Vd[i] = transformTwistInverse(kin.X_PL[i], ws.Vd[p]);
     if (b.joint >= 0) {
       const double qd = v[tree.dof(b.joint)], qdd = vd[tree.dof(b.joint)];
       ws.V[i] += b.A_L * qd;
@@ -118,7 +116,7 @@ void inverseDynamics(const KinematicTree& tree, const TreeKinematics& kin, const
       const int d = tree.dof(b.joint);
       tau[d] = b.A_L.dot(ws.F[i]) + tree.joint(b.joint).armature * vd[d];
     }
-    ws.F[static_cast<size_t>(b.parent)] += transformWrench(ws.X_PL[i], ws.F[i]);
+    ws.F[static_cast<size_t>(b.parent)] += transformWrench(kin.X_PL[i], ws.F[i]);
   }
   if (tree.floating()) {
     tau.head<3>() = R_WB * ws.F[0].tail<3>();  // world-axes force on the base

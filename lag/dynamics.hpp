@@ -24,8 +24,7 @@ namespace lag {
 
 // Scratch space of the recursions, reused from call to call (no allocation once sized).
 struct DynamicsWorkspace {
-  std::vector<Vector6d> V, Vd, F;       // per body: twist, its rate, wrench; body frame
-  std::vector<Eigen::Isometry3d> X_PL;  // per body: pose in its parent's frame
+  std::vector<Vector6d> V, Vd, F;  // per body: twist, its rate, wrench; body frame
   Eigen::Matrix<double, 6, Eigen::Dynamic> J, GJ;
   std::vector<int> cols;
 };

@@ -40,6 +40,7 @@ int KinematicTree::addBody(const std::string& name, int parent, const Eigen::Iso
   b.name = name;
   b.parent = parent;
   b.M_BL = M_BL;
+  b.M_PL = composeInverse(bodies_[static_cast<size_t>(parent)].M_BL, M_BL);
   b.inertia = inertia;
   bodies_.push_back(b);
   total_mass_ += inertia.mass;
@@ -106,36 +107,33 @@ void forwardKinematics(const KinematicTree& tree, const Configuration& config, T
                                 " angles, the tree " + std::to_string(tree.numJoints()) +
                                 " joints");
   const size_t nb = static_cast<size_t>(tree.numBodies());
-  kin.P_B.resize(nb);
+  kin.X_PL.resize(nb);
   kin.X_WL.resize(nb);
   const size_t nj = static_cast<size_t>(tree.numJoints());
   kin.S_W.resize(nj);
-  if (kin.q_exp.size() != nj) {
-    kin.q_exp.assign(nj, std::numeric_limits<double>::quiet_NaN());  // NaN: never computed
-    kin.exp_S.resize(nj);
-  }
+  if (kin.q_last.size() != nj)
+    kin.q_last.assign(nj, std::numeric_limits<double>::quiet_NaN());  // NaN: never computed
   kin.X_WB = tree.floating() ? config.X_WB : tree.fixedBasePose();
 
-  kin.P_B[0].setIdentity();
+  kin.X_PL[0] = kin.X_WB;
   kin.X_WL[0] = kin.X_WB;
   for (size_t i = 1; i < nb; ++i) {
     const Body& b = tree.body(static_cast<int>(i));
-    const Eigen::Isometry3d& P_parent = kin.P_B[static_cast<size_t>(b.parent)];
     if (b.joint >= 0) {
-      // the joint's screw has been carried along by every joint above it
-      const RevoluteJoint& j = tree.joint(b.joint);
-      if (with_screws)
-        kin.S_W[static_cast<size_t>(b.joint)] = transformTwist(compose(kin.X_WB, P_parent), j.S_B);
       const size_t k = static_cast<size_t>(b.joint);
-      if (!(kin.q_exp[k] == config.q[b.joint])) {
-        kin.exp_S[k] = expTwist(j.S_B, config.q[b.joint]);
-        kin.q_exp[k] = config.q[b.joint];
+      const double q = config.q[b.joint];
+      if (!(kin.q_last[k] == q)) {
+        kin.X_PL[i] = compose(b.M_PL, expTwist(b.A_L, q));
+        kin.q_last[k] = q;
       }
-      kin.P_B[i] = compose(P_parent, kin.exp_S[k]);
     } else {
-      kin.P_B[i] = P_parent;
+      kin.X_PL[i] = b.M_PL;
     }
-    kin.X_WL[i] = compose(compose(kin.X_WB, kin.P_B[i]), b.M_BL);
+    kin.X_WL[i] = compose(kin.X_WL[static_cast<size_t>(b.parent)], kin.X_PL[i]);
+    // the joint's screw, carried along by every joint above it, is its body-frame twist seen
+    // from the world
+    if (with_screws && b.joint >= 0)
+      kin.S_W[static_cast<size_t>(b.joint)] = transformTwist(kin.X_WL[i], b.A_L);
   }
 }
 

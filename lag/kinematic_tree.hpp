@@ -38,6 +38,7 @@ struct Body {
   int parent = -1;  // -1 for the base
   int joint = -1;   // the revolute joint between it and its parent; -1 = welded
   Eigen::Isometry3d M_BL = Eigen::Isometry3d::Identity();  // pose in the base frame at q = 0
+  Eigen::Isometry3d M_PL = Eigen::Isometry3d::Identity();  // pose in its parent's frame, q = 0
   SpatialInertia inertia;                                  // in the body frame
   Vector6d A_L = Vector6d::Zero();  // its joint's unit twist in its own frame (constant)
 };
@@ -116,18 +117,19 @@ class KinematicTree {
 // that the Jacobians, the COM and the dynamics read.
 struct TreeKinematics {
   Eigen::Isometry3d X_WB = Eigen::Isometry3d::Identity();
-  std::vector<Eigen::Isometry3d> P_B;   // per body: the product of the exponentials up to it
+  std::vector<Eigen::Isometry3d> X_PL;  // per body: its pose in its parent's (the base: in W)
   std::vector<Eigen::Isometry3d> X_WL;  // per body: its pose in the world
   std::vector<Vector6d> S_W;            // per joint: its unit twist now, world frame
-  // per joint: exp([S_B] q) for the angle it was last computed at. Most calls move only some
-  // joints (the whole-body reference iterates on the legs alone), so the rest are reused.
-  std::vector<double> q_exp;
-  std::vector<Eigen::Isometry3d> exp_S;
+  // per joint: the angle its body's X_PL was last computed at. Most calls move only some joints
+  // (the waist, elbows and most arm joints hold still while walking), so the rest are reused.
+  std::vector<double> q_last;
 };
 
-// Forward kinematics by the product of exponentials, X_WL = X_WB · Π exp([S_j]q_j) · M_BL.
+// Forward kinematics by the product of exponentials, X_WL = X_WB · Π exp([S_j]q_j) · M_BL,
+// evaluated link by link as X_WL = X_WP · M_PL · exp([A_L]q) (the same product regrouped:
+// two rigid-motion products per body instead of three, and X_PL left for Newton-Euler).
 // `with_screws` false skips the world-frame joint screws S_W (needed only by Jacobians and
-// dynamics): poses and the COM cost about a third less.
+// dynamics).
 void forwardKinematics(const KinematicTree& tree, const Configuration& config, TreeKinematics& kin,
                        bool with_screws = true);
 
