@@ -73,54 +73,76 @@ void inverseDynamics(const KinematicTree& tree, const TreeKinematics& kin, const
     throw std::invalid_argument("inverseDynamics: v and v̇ need nv = " + std::to_string(nv) +
                                 " entries");
   const size_t nb = static_cast<size_t>(tree.numBodies());
-  ws.V.resize(nb);
-  ws.Vd.resize(nb);
-  ws.F.resize(nb);
+  ws.body.resize(nb);
   tau.resize(nv);
 
   // base: body twist (ω_B, R_WBᵀ v_W) and its rate; gravity enters as an upward acceleration
   // of the base, so that every body feels it through the forward pass
-  const Eigen::Matrix3d& R_WB = kin.X_WB.linear();
-  const Eigen::Vector3d g_B = R_WB.transpose() * tree.gravity_W;
+  const Eigen::Vector3d g_B = rotateBack(kin.X_WB, tree.gravity_W);
+  DynamicsWorkspace::BodyState& base = ws.body[0];
   if (tree.floating()) {
-    const Eigen::Vector3d w_B = v.segment<3>(3);
-    const Eigen::Vector3d v_B = R_WB.transpose() * v.head<3>();
-    ws.V[0] << w_B, v_B;
-    ws.Vd[0] << vd.segment<3>(3), R_WB.transpose() * vd.head<3>() - w_B.cross(v_B) - g_B;
+    base.w = v.segment<3>(3);
+    base.v = rotateBack(kin.X_WB, v.head<3>());
+    base.wd = vd.segment<3>(3);
+    base.vd = rotateBack(kin.X_WB, vd.head<3>()) - base.w.cross(base.v) - g_B;
   } else {
-    ws.V[0].setZero();
-    ws.Vd[0] << Eigen::Vector3d::Zero(), -g_B;
+    base.w.setZero();
+    base.v.setZero();
+    base.wd.setZero();
+    base.vd = -g_B;
   }
 
-  // forward pass: twists and their rates, each in its body's frame
+  // forward pass: twists and their rates, each in its body's frame (Ad_{X_PL}⁻¹, then the
+  // joint's own twist A and its rate [V, A]·q̇ + A·q̈)
   for (size_t i = 1; i < nb; ++i) {
     const Body& b = tree.body(static_cast<int>(i));
-    const size_t p = static_cast<size_t>(b.parent);
-    ws.V[i] = transformTwistInverse(kin.X_PL[i], ws.V[p]);
-    ws.Vd[i] = transformTwistInverse(kin.X_PL[i], ws.Vd[p]);
+    const Eigen::Isometry3d& X = kin.X_PL[i];
+    const Eigen::Vector3d t = X.translation();
+    const DynamicsWorkspace::BodyState& P = ws.body[static_cast<size_t>(b.parent)];
+    DynamicsWorkspace::BodyState& B = ws.body[i];
+    B.w = rotateBack(X, P.w);
+    B.v = rotateBack(X, P.v - t.cross(P.w));
+    B.wd = rotateBack(X, P.wd);
+    B.vd = rotateBack(X, P.vd - t.cross(P.wd));
     if (b.joint >= 0) {
       const double qd = v[tree.dof(b.joint)], qdd = vd[tree.dof(b.joint)];
-      ws.V[i] += b.A_L * qd;
-      ws.Vd[i] += lieBracket(ws.V[i], b.A_L) * qd + b.A_L * qdd;
+      const Eigen::Vector3d a_w = b.A_L.head<3>(), a_v = b.A_L.tail<3>();
+      B.w += a_w * qd;
+      B.v += a_v * qd;
+      B.wd += B.w.cross(a_w) * qd + a_w * qdd;
+      B.vd += (B.w.cross(a_v) + B.v.cross(a_w)) * qd + a_v * qdd;
     }
   }
-  // Newton-Euler of each body: F = G·V̇ − ad_Vᵀ(G·V)
+  // Newton-Euler of each body: F = G·V̇ − ad_Vᵀ(G·V), G·V being the momentum (h_w, h_v)
   for (size_t i = 0; i < nb; ++i) {
     const SpatialInertia& I = tree.body(static_cast<int>(i)).inertia;
-    ws.F[i] = I.momentum(ws.Vd[i]) - lieBracketDual(ws.V[i], I.momentum(ws.V[i]));
+    DynamicsWorkspace::BodyState& B = ws.body[i];
+    const Eigen::Vector3d h_v = I.mass * (B.v + B.w.cross(I.p_LC));
+    const Eigen::Vector3d h_w = I.I_C * B.w + I.p_LC.cross(h_v);
+    const Eigen::Vector3d hd_v = I.mass * (B.vd + B.wd.cross(I.p_LC));
+    const Eigen::Vector3d hd_w = I.I_C * B.wd + I.p_LC.cross(hd_v);
+    B.m = hd_w + B.w.cross(h_w) + B.v.cross(h_v);
+    B.f = hd_v + B.w.cross(h_v);
   }
   // backward pass: each body's wrench is what its joint must carry, children included
   for (size_t i = nb - 1; i >= 1; --i) {
     const Body& b = tree.body(static_cast<int>(i));
+    const DynamicsWorkspace::BodyState& B = ws.body[i];
     if (b.joint >= 0) {
       const int d = tree.dof(b.joint);
-      tau[d] = b.A_L.dot(ws.F[i]) + tree.joint(b.joint).armature * vd[d];
+      tau[d] = b.A_L.head<3>().dot(B.m) + b.A_L.tail<3>().dot(B.f) +
+               tree.joint(b.joint).armature * vd[d];
     }
-    ws.F[static_cast<size_t>(b.parent)] += transformWrench(kin.X_PL[i], ws.F[i]);
+    // the wrench carried into the parent's frame: Ad_{X_PL}⁻ᵀ
+    const Eigen::Isometry3d& X = kin.X_PL[i];
+    DynamicsWorkspace::BodyState& P = ws.body[static_cast<size_t>(b.parent)];
+    const Eigen::Vector3d f_P = rotate(X, B.f);
+    P.f += f_P;
+    P.m += rotate(X, B.m) + X.translation().cross(f_P);
   }
   if (tree.floating()) {
-    tau.head<3>() = R_WB * ws.F[0].tail<3>();  // world-axes force on the base
-    tau.segment<3>(3) = ws.F[0].head<3>();     // base-axes moment about its origin
+    tau.head<3>() = rotate(kin.X_WB, base.f);  // world-axes force on the base
+    tau.segment<3>(3) = base.m;                // base-axes moment about its origin
   }
 }
 

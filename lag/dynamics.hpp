@@ -24,7 +24,13 @@ namespace lag {
 
 // Scratch space of the recursions, reused from call to call (no allocation once sized).
 struct DynamicsWorkspace {
-  std::vector<Vector6d> V, Vd, F;  // per body: twist, its rate, wrench; body frame
+  // one body in its own frame: twist (ω, v), its rate, and wrench (m, f) as 3-vector halves.
+  // Kept apart on purpose: Eigen writes a 6-vector's halves with overlapping packet stores that
+  // the next read cannot forward, and the recursion stalls on them.
+  struct BodyState {
+    Eigen::Vector3d w, v, wd, vd, m, f;
+  };
+  std::vector<BodyState> body;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J, GJ;
   std::vector<int> cols;
 };
