@@ -70,6 +70,7 @@ int KinematicTree::addRevoluteJoint(int body, const std::string& name,
   joints_.push_back(j);
   b.joint = numJoints() - 1;
   b.A_L = transformTwist(b.M_BL.inverse(), j.S_B);
+  b.X_PL_of_q = RevoluteMotion(b.A_L, b.M_PL);
   return b.joint;
 }
 
@@ -123,7 +124,7 @@ void forwardKinematics(const KinematicTree& tree, const Configuration& config, T
       const size_t k = static_cast<size_t>(b.joint);
       const double q = config.q[b.joint];
       if (!(kin.q_last[k] == q)) {
-        kin.X_PL[i] = compose(b.M_PL, expTwist(b.A_L, q));
+        kin.X_PL[i] = b.X_PL_of_q(q);
         kin.q_last[k] = q;
       }
     } else {

@@ -41,6 +41,7 @@ struct Body {
   Eigen::Isometry3d M_PL = Eigen::Isometry3d::Identity();  // pose in its parent's frame, q = 0
   SpatialInertia inertia;                                  // in the body frame
   Vector6d A_L = Vector6d::Zero();  // its joint's unit twist in its own frame (constant)
+  RevoluteMotion X_PL_of_q;         // its pose in its parent's frame, M_PL·exp([A_L]q), of q
 };
 
 // A frame rigidly attached to a body: a site, or the body frame itself.

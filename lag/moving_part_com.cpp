@@ -4,6 +4,13 @@
 #include <string>
 
 namespace lag {
+namespace {
+
+Eigen::Isometry3d poseInParent(const Body& b, const Eigen::VectorXd& q) {
+  return b.joint >= 0 ? b.X_PL_of_q(q[b.joint]) : b.M_PL;
+}
+
+}  // namespace
 
 MovingPartCom::MovingPartCom(const KinematicTree& tree, const std::vector<int>& moving_joints)
     : tree_(tree) {
@@ -16,15 +23,13 @@ MovingPartCom::MovingPartCom(const KinematicTree& tree, const std::vector<int>& 
   }
   // a body moves when a moving joint lies between it and the base
   std::vector<char> moves(nb, 0);
-  p_B_com0_.resize(nb);
-  P_B_.assign(nb, Eigen::Isometry3d::Identity());
+  X_BL_.assign(nb, Eigen::Isometry3d::Identity());
   for (size_t i = 0; i < nb; ++i) {
     const Body& b = tree.body(static_cast<int>(i));
     if (i > 0)
       moves[i] = moves[static_cast<size_t>(b.parent)] ||
                  (b.joint >= 0 && moves_joint[static_cast<size_t>(b.joint)]);
     (moves[i] ? moving_bodies_ : still_bodies_).push_back(static_cast<int>(i));
-    p_B_com0_[i] = transformPoint(b.M_BL, b.inertia.p_LC);
   }
 }
 
@@ -36,12 +41,8 @@ void MovingPartCom::setPosture(const Eigen::VectorXd& q) {
   for (const int i : still_bodies_) {
     const Body& b = tree_.body(i);
     const size_t k = static_cast<size_t>(i);
-    if (i > 0) {
-      const Eigen::Isometry3d& P_parent = P_B_[static_cast<size_t>(b.parent)];
-      P_B_[k] = b.joint >= 0 ? compose(P_parent, expTwist(tree_.joint(b.joint).S_B, q[b.joint]))
-                             : P_parent;
-    }
-    still_moment_B_ += b.inertia.mass * transformPoint(P_B_[k], p_B_com0_[k]);
+    if (i > 0) X_BL_[k] = compose(X_BL_[static_cast<size_t>(b.parent)], poseInParent(b, q));
+    still_moment_B_ += b.inertia.mass * transformPoint(X_BL_[k], b.inertia.p_LC);
   }
   have_posture_ = true;
 }
@@ -54,10 +55,8 @@ Eigen::Vector3d MovingPartCom::at(const Eigen::Isometry3d& X_WB, const Eigen::Ve
   for (const int i : moving_bodies_) {
     const Body& b = tree_.body(i);
     const size_t k = static_cast<size_t>(i);
-    const Eigen::Isometry3d& P_parent = P_B_[static_cast<size_t>(b.parent)];
-    P_B_[k] = b.joint >= 0 ? compose(P_parent, expTwist(tree_.joint(b.joint).S_B, q[b.joint]))
-                           : P_parent;
-    moment_B += b.inertia.mass * transformPoint(P_B_[k], p_B_com0_[k]);
+    X_BL_[k] = compose(X_BL_[static_cast<size_t>(b.parent)], poseInParent(b, q));
+    moment_B += b.inertia.mass * transformPoint(X_BL_[k], b.inertia.p_LC);
   }
   const Eigen::Isometry3d& X = tree_.floating() ? X_WB : tree_.fixedBasePose();  // as FK does
   return transformPoint(X, moment_B / tree_.totalMass());

@@ -33,8 +33,7 @@ class MovingPartCom {
  private:
   const KinematicTree& tree_;
   std::vector<int> moving_bodies_, still_bodies_;  // parents before children
-  std::vector<Eigen::Vector3d> p_B_com0_;  // [m] per body: its COM in the base frame at q = 0
-  std::vector<Eigen::Isometry3d> P_B_;     // per body: product of the exponentials up to it
+  std::vector<Eigen::Isometry3d> X_BL_;            // per body: its pose in the base frame
   Eigen::Vector3d still_moment_B_ = Eigen::Vector3d::Zero();  // [kg·m] Σ m·p_B, still bodies
   bool have_posture_ = false;
 };

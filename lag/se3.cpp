@@ -52,6 +52,26 @@ Eigen::Isometry3d expTwist(const Vector6d& S, double theta) {
   return X;
 }
 
+RevoluteMotion::RevoluteMotion(const Vector6d& S, const Eigen::Isometry3d& M) {
+  const Eigen::Vector3d w = S.head<3>(), v = S.tail<3>();
+  if (std::abs(w.norm() - 1.0) > 1e-12)
+    throw std::invalid_argument("RevoluteMotion: the screw's axis must be a unit vector");
+  const Eigen::Matrix3d R = M.linear(), W = skew(w), W2 = W * W;
+  const Eigen::Vector3d u = w.cross(v);
+  C0_ = M.matrix().topRows<3>();
+  C1_ << R * W, -R * (W * u);
+  C2_ << R * W2, -R * (W2 * u);
+  C3_ << Eigen::Matrix3d::Zero(), R * (w.dot(v) * w);
+}
+
+Eigen::Isometry3d RevoluteMotion::operator()(double theta) const {
+  const double s = std::sin(theta), k = 1.0 - std::cos(theta);
+  Eigen::Isometry3d X;
+  X.matrix().topRows<3>() = C0_ + s * C1_ + k * C2_ + theta * C3_;
+  X.matrix().row(3) << 0.0, 0.0, 0.0, 1.0;
+  return X;
+}
+
 Matrix6d adjoint(const Eigen::Isometry3d& X_AB) {
   const Eigen::Matrix3d R = X_AB.linear();
   Matrix6d Ad = Matrix6d::Zero();

@@ -259,6 +259,16 @@ TEST(LagScrews, WrittenOutProductsEqualEigens) {
     EXPECT_LT((lag::transformPoint(A, p) - A * p).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_LT((lag::rotate(A, p) - A.linear() * p).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_LT((lag::rotateBack(A, p) - A.linear().transpose() * p).cwiseAbs().maxCoeff(), 1e-15);
+    // a joint's prepared motion M·exp([S]θ) against the exponential, for any axis and angle
+    const Eigen::Vector3d w = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    lag::Vector6d S;
+    S << w, Eigen::Vector3d(u(rng), u(rng), u(rng));  // any pitch, not only pure turns
+    const double theta = 4.0 * u(rng);
+    EXPECT_LT((lag::RevoluteMotion(S, A)(theta).matrix() - (A * lag::expTwist(S, theta)).matrix())
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-14);
+    EXPECT_EQ(lag::RevoluteMotion(S, A)(theta).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
     // the last row stays (0 0 0 1): these are still rigid motions
     EXPECT_EQ(lag::compose(A, B).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
     EXPECT_EQ(lag::composeInverse(A, B).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
