@@ -60,10 +60,10 @@ Judges::Judges(const mjModel* m, const RobotModel& robot, const Criteria& criter
       weight_(robot.mass * std::abs(m->opt.gravity[2])),
       standing_base_height_(standing_base_height),
       start_base_xy_(start_base_xy),
-      torque_sq_sum_(robot.joints.size(), 0.0) {
+      torque_sq_sum_(robot.joints.size(), 0.0),
+      torque_peak_(robot.joints.size(), 0.0) {
   metrics_.min_zmp_margin = kNaN;
   metrics_.zmp_margin_p01 = kNaN;
-  for (const auto& j : robot.joints) metrics_.torque_ratio[j.name] = 0;
 }
 
 bool Judges::hasFailed(const std::string& criterion) const {
@@ -195,8 +195,7 @@ void Judges::checkJoints(const mjModel* /*m*/, const mjData* d) {
     }
     const double torque_ratio = std::abs(d->actuator_force[j.actuator_id]) / j.nominal_torque;
     torque_sq_sum_[i] += torque_ratio * torque_ratio;
-    double& peak = metrics_.torque_ratio[j.name];
-    if (torque_ratio > peak) peak = torque_ratio;
+    torque_peak_[i] = std::max(torque_peak_[i], torque_ratio);
     if (torque_ratio > metrics_.max_torque_ratio) {
       metrics_.max_torque_ratio = torque_ratio;
       torque_grew = true;
@@ -294,6 +293,7 @@ Metrics Judges::finish(const mjData* d, const Eigen::Vector2d& planned_base_xy, 
   }
   out.final_error = (base - planned_base_xy).norm();
   for (size_t i = 0; i < robot_.joints.size(); ++i) {
+    out.torque_ratio[robot_.joints[i].name] = torque_peak_[i];
     out.torque_rms_ratio[robot_.joints[i].name] =
         ticks_ > 0 ? std::sqrt(torque_sq_sum_[i] / static_cast<double>(ticks_)) : 0;
   }

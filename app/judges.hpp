@@ -73,6 +73,7 @@ class Judges {
   Metrics metrics_;
   std::vector<double> margins_;
   std::vector<double> torque_sq_sum_;
+  std::vector<double> torque_peak_;  // per joint, robot order; into the by-name map at finish()
   long ticks_ = 0;
   bool unhealthy_ = false;
   std::vector<Failure> failures_;
