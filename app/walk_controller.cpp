@@ -6,15 +6,15 @@
 namespace rh1 {
 namespace {
 
-// (v_WB_W, ω_WB_B, q̇) between two configurations dt apart
-Eigen::VectorXd rate(const lag::Configuration& a, const lag::Configuration& b, double dt) {
+// (v_WB_W, ω_WB_B, q̇) between two configurations dt apart, into v (sized once, then reused)
+void rate(const lag::Configuration& a, const lag::Configuration& b, double dt,
+          Eigen::VectorXd& v) {
   const int n = static_cast<int>(a.q.size());
-  Eigen::VectorXd v(6 + n);
+  v.resize(6 + n);
   v.head<3>() = (b.X_WB.translation() - a.X_WB.translation()) / dt;
   const Eigen::AngleAxisd turn(a.X_WB.rotation().transpose() * b.X_WB.rotation());
   v.segment<3>(3) = turn.angle() * turn.axis() / dt;
   v.tail(n) = (b.q - a.q) / dt;
-  return v;
 }
 
 }  // namespace
@@ -59,20 +59,21 @@ void WalkController::advance() {
   sample_[1] = sample_[2];
   changes_->applyDue(planner_->time(), *planner_);
   if (!planner_->finished()) sample_[2] = planner_->step();
-  const lag::WholeBodyReference ref = solver_->solve(sample_[2]);
-  config_[2] = ref.config;
+  solver_->solve(sample_[2], whole_body_);
+  config_[2] = whole_body_.config;
 }
 
 void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) {
   if (tick_++ > 0) advance();
   const lag::Configuration& c = config_[1];
-  const Eigen::VectorXd v = rate(config_[0], config_[2], 2 * dt_);
-  const Eigen::VectorXd vd =
-      (rate(config_[1], config_[2], dt_) - rate(config_[0], config_[1], dt_)) / dt_;
-  lag::feedForwardTorques(lag_.tree, sites_, c, v, vd, sample_[1].support, ws_, ff_);
+  rate(config_[0], config_[2], 2 * dt_, v_);
+  rate(config_[0], config_[1], dt_, v_before_);
+  rate(config_[1], config_[2], dt_, v_after_);
+  vd_ = (v_after_ - v_before_) / dt_;
+  lag::feedForwardTorques(lag_.tree, sites_, c, v_, vd_, sample_[1].support, ws_, ff_);
 
   const long n = static_cast<long>(robot_.joints.size());
-  const Eigen::VectorXd qd_ref = v.tail(n);
+  const auto qd_ref = v_.tail(n);
   const lag::GaitSample& plan = sample_[1];
 
   // balance: estimate the COM from encoders and IMU, feed its DCM error back into the ZMP
@@ -85,7 +86,8 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
       lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,
                      plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
                      ff_.F_left[5], ff_.F_right[5], R_W_torso, heading);
-  Eigen::VectorXd q_ref = c.q;
+  Eigen::VectorXd& q_ref = reference_.q;
+  q_ref = c.q;
   Eigen::Isometry3d X_WB = c.X_WB;
   X_WB.linear() = stab.R_correction * X_WB.linear();
   const lag::WholeBodyLayout& layout = solver_->layout();
@@ -102,7 +104,6 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
     tau[ankle_roll_[f]] += (*ankle[f])[1];
   }
 
-  reference_.q = q_ref;
   const lag::GaitSchedule& schedule = planner_->schedule();
   reference_.walk_begin_s = schedule.startDuration();
   reference_.walk_end_s = schedule.startDuration() + schedule.numSteps() * schedule.stepTime() -

@@ -16,7 +16,8 @@ const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen:
                                           const FootPose& left, const FootPose& right,
                                           SupportPhase support) {
   // one pass of kinematics with the base at the origin: every pose in the base frame B
-  Configuration c;
+  // (into the estimate's own configuration: no allocation once sized)
+  Configuration& c = estimate_.config;
   c.q = q;
   c.X_WB = Eigen::Isometry3d::Identity();
   forwardKinematics(tree_, c, kin_, /*with_screws=*/false);
@@ -48,7 +49,6 @@ const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen:
     estimate_.v_W_com += alpha_ * (raw - estimate_.v_W_com);
   }
   started_ = true;
-  estimate_.config = c;
   estimate_.p_W_com = com;
   return estimate_;
 }

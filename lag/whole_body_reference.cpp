@@ -69,6 +69,13 @@ void WholeBodyReferenceSolver::refreshChord(const Eigen::Vector3d& p_WB, const E
 WholeBodyReference WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com,
                                                    const FootPose& left, const FootPose& right) {
   WholeBodyReference ref;
+  solve(p_W_com, left, right, ref);
+  return ref;
+}
+
+void WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com, const FootPose& left,
+                                     const FootPose& right, WholeBodyReference& ref) {
+  ref.iterations = 0;
   target_left_ = legIkTarget(layout_.left, left.X_W());
   target_right_ = legIkTarget(layout_.right, right.X_W());
 
@@ -104,7 +111,6 @@ WholeBodyReference WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_co
   ref.com_error_m = error;
   ref.converged = error <= params_.com_tolerance_m;
   p_BC_guess_ = ref.config.X_WB.linear().transpose() * (c - p);
-  return ref;
 }
 
 }  // namespace lag

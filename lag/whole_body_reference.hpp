@@ -62,6 +62,12 @@ class WholeBodyReferenceSolver {
   WholeBodyReference solve(const GaitSample& sample) {
     return solve(sample.p_W_com, sample.left.pose, sample.right.pose);
   }
+  // The same into `ref`, reusing its storage: no allocation once sized (the controller's tick).
+  void solve(const Eigen::Vector3d& p_W_com, const FootPose& left, const FootPose& right,
+             WholeBodyReference& ref);
+  void solve(const GaitSample& sample, WholeBodyReference& ref) {
+    solve(sample.p_W_com, sample.left.pose, sample.right.pose, ref);
+  }
 
   const WholeBodyLayout& layout() const { return layout_; }
 
