@@ -7,8 +7,7 @@ namespace rh1 {
 namespace {
 
 // (v_WB_W, ω_WB_B, q̇) between two configurations dt apart, into v (sized once, then reused)
-void rate(const lag::Configuration& a, const lag::Configuration& b, double dt,
-          Eigen::VectorXd& v) {
+void rate(const lag::Configuration& a, const lag::Configuration& b, double dt, Eigen::VectorXd& v) {
   const int n = static_cast<int>(a.q.size());
   v.resize(6 + n);
   v.head<3>() = (b.X_WB.translation() - a.X_WB.translation()) / dt;

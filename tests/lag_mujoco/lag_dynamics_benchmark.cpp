@@ -142,8 +142,8 @@ void BM_BaseEstimator(benchmark::State& state) {
   right.p_W = {0.045, -0.09, 0.0};
   long k = 0;
   for (auto _ : state) {
-    const lag::BaseEstimate& est = estimator.update(configuration(k++).q, Eigen::Matrix3d::Identity(),
-                                                    left, right, lag::SupportPhase::kDouble);
+    const lag::BaseEstimate& est = estimator.update(
+        configuration(k++).q, Eigen::Matrix3d::Identity(), left, right, lag::SupportPhase::kDouble);
     benchmark::DoNotOptimize(est.p_W_com);
   }
 }
