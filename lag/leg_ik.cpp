@@ -107,42 +107,53 @@ LegIkTarget legIkTarget(const LegChain& leg, const Eigen::Isometry3d& X_WS) {
   return {transformPoint(X_WL, leg.p_LA), X_WL.linear() * leg.R_BL0.transpose()};
 }
 
-LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
-                       const Eigen::Isometry3d& X_WB, const LegIkTarget& target) {
-  LegIkResult out;
+namespace {
+
+// The IK short of its angles: the sides and the hip rotation's entries that fix them.
+struct LegIkGeometry {
+  Eigen::Vector3d r;  // [m] ankle → hip in the turned foot frame
+  double r_yz = 0.0;  // [m] √(r_y² + r_z²)
+  double cos_knee = 1.0, sin_knee = 0.0;
+  Eigen::Vector2d knee;                                          // (a cos q4 + b, a sin q4)
+  double H01 = 0.0, H11 = 1.0, H21 = 0.0, H20 = 0.0, H22 = 1.0;  // of Rz(q1)·Rx(q2)·Ry(q3)
+  bool reachable = true;
+  double reach_error_m = 0.0;
+};
+
+LegIkGeometry legIkGeometry(const LegChain& leg, const Eigen::Isometry3d& X_WB,
+                            const LegIkTarget& target) {
+  LegIkGeometry g;
   const double a = leg.thigh_m, b = leg.shank_m;
 
   // ankle → hip in the turned foot frame: r = Rx(−q6)·(a·Ry(−q4−q5) + b·Ry(−q5))·z, where the
   // foot's turn in the base frame is R = R_WBᵀ·R_WL0 = Rz(q1)·Rx(q2)·Ry(q3 + q4 + q5)·Rx(q6)
   const Eigen::Vector3d p_WH = transformPoint(X_WB, leg.p_BH);
-  const Eigen::Vector3d r = target.R_WL0.transpose() * (p_WH - target.p_WA);
+  g.r = target.R_WL0.transpose() * (p_WH - target.p_WA);
+  const Eigen::Vector3d& r = g.r;
   const double c = r.norm();
 
   // knee from the triangle hip-knee-ankle (flexion positive)
-  double cos_knee = (c * c - a * a - b * b) / (2 * a * b);
-  if (std::abs(cos_knee) > 1.0) {
-    out.reachable = false;
-    cos_knee = std::clamp(cos_knee, -1.0, 1.0);
-    out.reach_error_m = cos_knee > 0 ? c - (a + b) : std::abs(a - b) - c;
+  g.cos_knee = (c * c - a * a - b * b) / (2 * a * b);
+  if (std::abs(g.cos_knee) > 1.0) {
+    g.reachable = false;
+    g.cos_knee = std::clamp(g.cos_knee, -1.0, 1.0);
+    g.reach_error_m = g.cos_knee > 0 ? c - (a + b) : std::abs(a - b) - c;
   }
-  const double q4 = std::acos(cos_knee);
-  const double sin_knee = std::sqrt((1.0 - cos_knee) * (1.0 + cos_knee));  // q4 is in [0, π]
+  g.sin_knee = std::sqrt((1.0 - g.cos_knee) * (1.0 + g.cos_knee));  // q4 is in [0, π]
   // ankle: (r_z' + i·(−r_x)) = (a cos q4 + b + i·a sin q4)·e^{i q5} with r_z' = √(r_y² + r_z²),
   // so q5 = α − β for α the angle of the left side and β that of the knee's factor
-  const double r_yz = std::hypot(r.y(), r.z());
-  const Eigen::Vector2d knee(a * cos_knee + b, a * sin_knee);
-  const double q5 = std::atan2(-r.x(), r_yz) - std::atan2(knee.y(), knee.x());
-  const double q6 = std::atan2(r.y(), r.z());
+  g.r_yz = std::hypot(r.y(), r.z());
+  g.knee = Eigen::Vector2d(a * g.cos_knee + b, a * g.sin_knee);
 
   // hip: H = Rz(q1)·Rx(q2)·Ry(q3) = R·Rx(q6)ᵀ·Ry(q4 + q5)ᵀ. The cosines and sines of q6 and
   // of q4 + q5 = q4 + α − β come from the sides at hand, as unit complex numbers multiplied,
   // rather than from four more trigonometric calls; only the five entries of H that the angles
   // read are formed.
-  const Eigen::Vector2d e6 = unitComplex(r.z(), r.y());              // e^{i q6}
-  const Eigen::Vector2d e_alpha = unitComplex(r_yz, -r.x());         // e^{iα}
-  const Eigen::Vector2d e_beta = unitComplex(knee.x(), knee.y());    // e^{iβ}
-  const double c4a = cos_knee * e_alpha.x() - sin_knee * e_alpha.y();  // e^{i(q4 + α)}
-  const double s4a = cos_knee * e_alpha.y() + sin_knee * e_alpha.x();
+  const Eigen::Vector2d e6 = unitComplex(r.z(), r.y());                    // e^{i q6}
+  const Eigen::Vector2d e_alpha = unitComplex(g.r_yz, -r.x());             // e^{iα}
+  const Eigen::Vector2d e_beta = unitComplex(g.knee.x(), g.knee.y());      // e^{iβ}
+  const double c4a = g.cos_knee * e_alpha.x() - g.sin_knee * e_alpha.y();  // e^{i(q4 + α)}
+  const double s4a = g.cos_knee * e_alpha.y() + g.sin_knee * e_alpha.x();
   const double c45 = c4a * e_beta.x() + s4a * e_beta.y();  // e^{i(q4 + q5)} = e^{i(q4 + α)}·e^{−iβ}
   const double s45 = s4a * e_beta.x() - c4a * e_beta.y();
   const Eigen::Vector3d R_col1 = rotateBack(X_WB, target.R_WL0.col(1));
@@ -150,10 +161,28 @@ LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
   const double R20 = X_WB.linear().col(2).dot(target.R_WL0.col(0));
   const Eigen::Vector3d H_col1 = e6.x() * R_col1 - e6.y() * R_col2;
   const double M22 = e6.y() * R_col1.z() + e6.x() * R_col2.z();  // (R·Rx(q6)ᵀ)(2, 2)
-  const double H20 = c45 * R20 + s45 * M22, H22 = -s45 * R20 + c45 * M22;
-  const double q1 = std::atan2(-H_col1.x(), H_col1.y());
-  const double q2 = std::atan2(H_col1.z(), std::hypot(H_col1.x(), H_col1.y()));
-  const double q3 = std::atan2(-H20, H22);
+  g.H01 = H_col1.x();
+  g.H11 = H_col1.y();
+  g.H21 = H_col1.z();
+  g.H20 = c45 * R20 + s45 * M22;
+  g.H22 = -s45 * R20 + c45 * M22;
+  return g;
+}
+
+}  // namespace
+
+LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
+                       const Eigen::Isometry3d& X_WB, const LegIkTarget& target) {
+  const LegIkGeometry g = legIkGeometry(leg, X_WB, target);
+  LegIkResult out;
+  out.reachable = g.reachable;
+  out.reach_error_m = g.reach_error_m;
+  const double q1 = std::atan2(-g.H01, g.H11);
+  const double q2 = std::atan2(g.H21, std::hypot(g.H01, g.H11));
+  const double q3 = std::atan2(-g.H20, g.H22);
+  const double q4 = std::acos(g.cos_knee);
+  const double q5 = std::atan2(-g.r.x(), g.r_yz) - std::atan2(g.knee.y(), g.knee.x());
+  const double q6 = std::atan2(g.r.y(), g.r.z());
 
   const double theta[6] = {q1, q2, q3, q4, q5, q6};
   for (int k = 0; k < 6; ++k) {
@@ -163,6 +192,23 @@ LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
       out.out_of_range = k;
   }
   return out;
+}
+
+void legJointCosSin(const LegChain& leg, const Eigen::Isometry3d& X_WB, const LegIkTarget& target,
+                    std::vector<Eigen::Vector2d>& cos_sin) {
+  const LegIkGeometry g = legIkGeometry(leg, X_WB, target);
+  // e^{iθ} of each angle solveLegIk takes the atan2 of, and e^{i(α − β)} for the ankle pitch
+  const Eigen::Vector2d e_alpha = unitComplex(g.r_yz, -g.r.x());
+  const Eigen::Vector2d e_beta = unitComplex(g.knee.x(), g.knee.y());
+  const Eigen::Vector2d e[6] = {unitComplex(g.H11, -g.H01),
+                                unitComplex(std::sqrt(g.H01 * g.H01 + g.H11 * g.H11), g.H21),
+                                unitComplex(g.H22, -g.H20),
+                                {g.cos_knee, g.sin_knee},
+                                {e_alpha.x() * e_beta.x() + e_alpha.y() * e_beta.y(),
+                                 e_alpha.y() * e_beta.x() - e_alpha.x() * e_beta.y()},
+                                unitComplex(g.r.z(), g.r.y())};
+  for (int k = 0; k < 6; ++k)
+    cos_sin[static_cast<size_t>(leg.joints[k])] = {e[k].x(), leg.sign[k] * e[k].y()};
 }
 
 void setLegAngles(const LegChain& leg, const LegIkResult& ik, Eigen::VectorXd& q) {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -53,7 +54,7 @@ struct LegIkResult {
 // A sole pose as the IK reads it. The whole-body reference solves the same targets for many
 // pelvis positions, so it prepares them once.
 struct LegIkTarget {
-  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();        // [m] ankle centre, world
+  Eigen::Vector3d p_WA = Eigen::Vector3d::Zero();       // [m] ankle centre, world
   Eigen::Matrix3d R_WL0 = Eigen::Matrix3d::Identity();  // foot body's turn from q = 0: R_WL·R_BL0ᵀ
 };
 LegIkTarget legIkTarget(const LegChain& leg, const Eigen::Isometry3d& X_WS);
@@ -66,6 +67,12 @@ inline LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
                               const Eigen::Isometry3d& X_WB, const Eigen::Isometry3d& X_WS) {
   return solveLegIk(tree, leg, X_WB, legIkTarget(leg, X_WS));
 }
+
+// The cosine and sine of each of the six angles solveLegIk() would return, without the inverse
+// trigonometric functions that cost most of it: into cos_sin[joint] (size n, tree joint order).
+// The whole-body reference's COM iterations need only these (RevoluteMotion::at).
+void legJointCosSin(const LegChain& leg, const Eigen::Isometry3d& X_WB, const LegIkTarget& target,
+                    std::vector<Eigen::Vector2d>& cos_sin);
 
 // Writes the six angles into the tree's q.
 void setLegAngles(const LegChain& leg, const LegIkResult& ik, Eigen::VectorXd& q);

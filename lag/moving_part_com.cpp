@@ -47,19 +47,36 @@ void MovingPartCom::setPosture(const Eigen::VectorXd& q) {
   have_posture_ = true;
 }
 
-Eigen::Vector3d MovingPartCom::at(const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q) {
+template <class PoseInParent>
+Eigen::Vector3d MovingPartCom::comWith(const Eigen::Isometry3d& X_WB,
+                                       const PoseInParent& pose_in_parent) {
   if (!have_posture_) throw std::logic_error("MovingPartCom::at: call setPosture first");
-  if (q.size() != tree_.numJoints())
-    throw std::invalid_argument("MovingPartCom::at: q needs one angle per tree joint");
   Eigen::Vector3d moment_B = still_moment_B_;
   for (const int i : moving_bodies_) {
     const Body& b = tree_.body(i);
     const size_t k = static_cast<size_t>(i);
-    X_BL_[k] = compose(X_BL_[static_cast<size_t>(b.parent)], poseInParent(b, q));
+    X_BL_[k] = compose(X_BL_[static_cast<size_t>(b.parent)], pose_in_parent(b));
     moment_B += b.inertia.mass * transformPoint(X_BL_[k], b.inertia.p_LC);
   }
   const Eigen::Isometry3d& X = tree_.floating() ? X_WB : tree_.fixedBasePose();  // as FK does
   return transformPoint(X, moment_B / tree_.totalMass());
+}
+
+Eigen::Vector3d MovingPartCom::at(const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q) {
+  if (q.size() != tree_.numJoints())
+    throw std::invalid_argument("MovingPartCom::at: q needs one angle per tree joint");
+  return comWith(X_WB, [&](const Body& b) { return poseInParent(b, q); });
+}
+
+Eigen::Vector3d MovingPartCom::at(const Eigen::Isometry3d& X_WB,
+                                  const std::vector<Eigen::Vector2d>& cos_sin) {
+  if (static_cast<int>(cos_sin.size()) != tree_.numJoints())
+    throw std::invalid_argument("MovingPartCom::at: cos_sin needs one entry per tree joint");
+  return comWith(X_WB, [&](const Body& b) {
+    if (b.joint < 0) return b.M_PL;
+    const Eigen::Vector2d& e = cos_sin[static_cast<size_t>(b.joint)];
+    return b.X_PL_of_q.at(e.x(), e.y());
+  });
 }
 
 }  // namespace lag

@@ -29,8 +29,15 @@ class MovingPartCom {
   // [m] the whole tree's COM in the world, the base at X_WB, the moving joints at q's angles
   // and the others as at the last setPosture(). X_WB is ignored when the base is fixed.
   Eigen::Vector3d at(const Eigen::Isometry3d& X_WB, const Eigen::VectorXd& q);
+  // The same with the moving joints given by their angles' cosines and sines, cos_sin[joint]
+  // (tree joint order, size n; only the moving joints' entries are read).
+  Eigen::Vector3d at(const Eigen::Isometry3d& X_WB, const std::vector<Eigen::Vector2d>& cos_sin);
 
  private:
+  // the COM with each moving body's pose in its parent from pose_in_parent(body)
+  template <class PoseInParent>
+  Eigen::Vector3d comWith(const Eigen::Isometry3d& X_WB, const PoseInParent& pose_in_parent);
+
   const KinematicTree& tree_;
   std::vector<int> moving_bodies_, still_bodies_;  // parents before children
   std::vector<Eigen::Isometry3d> X_BL_;            // per body: its pose in the base frame

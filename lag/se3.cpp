@@ -54,20 +54,18 @@ Eigen::Isometry3d expTwist(const Vector6d& S, double theta) {
 
 RevoluteMotion::RevoluteMotion(const Vector6d& S, const Eigen::Isometry3d& M) {
   const Eigen::Vector3d w = S.head<3>(), v = S.tail<3>();
-  if (std::abs(w.norm() - 1.0) > 1e-12)
-    throw std::invalid_argument("RevoluteMotion: the screw's axis must be a unit vector");
+  if (std::abs(w.norm() - 1.0) > 1e-12 || std::abs(w.dot(v)) > 1e-12 * (1.0 + v.norm()))
+    throw std::invalid_argument("RevoluteMotion: the screw must be a unit turn (|ω| = 1, ω·v = 0)");
   const Eigen::Matrix3d R = M.linear(), W = skew(w), W2 = W * W;
   const Eigen::Vector3d u = w.cross(v);
   C0_ = M.matrix().topRows<3>();
   C1_ << R * W, -R * (W * u);
   C2_ << R * W2, -R * (W2 * u);
-  C3_ << Eigen::Matrix3d::Zero(), R * (w.dot(v) * w);
 }
 
-Eigen::Isometry3d RevoluteMotion::operator()(double theta) const {
-  const double s = std::sin(theta), k = 1.0 - std::cos(theta);
+Eigen::Isometry3d RevoluteMotion::at(double cos_theta, double sin_theta) const {
   Eigen::Isometry3d X;
-  X.matrix().topRows<3>() = C0_ + s * C1_ + k * C2_ + theta * C3_;
+  X.matrix().topRows<3>() = C0_ + sin_theta * C1_ + (1.0 - cos_theta) * C2_;
   X.matrix().row(3) << 0.0, 0.0, 0.0, 1.0;
   return X;
 }

@@ -7,6 +7,7 @@
 // the pose of frame B in frame A (maps B coordinates to A coordinates).
 #pragma once
 
+#include <cmath>
 #include <vector>
 
 #include <Eigen/Core>
@@ -30,23 +31,25 @@ Eigen::Vector3d logRotation(const Eigen::Matrix3d& R);
 // prismatic when ω = 0 and |v| = 1 (θ in m).
 Eigen::Isometry3d expTwist(const Vector6d& S, double theta);
 
-// M·exp([S]θ) for one revolute unit screw S = (ω, v), |ω| = 1, and a fixed pose M, for many θ.
-// MR eqs. 3.51 and 3.88 regroup, with u = ω × v and h = (ω·v)ω, to
-//   exp([S]θ) = (1 + sin θ [ω] + (1 − cos θ)[ω]²,  −sin θ [ω]u − (1 − cos θ)[ω]²u + θ h),
-// affine in (sin θ, 1 − cos θ, θ): M·exp([S]θ) = C₀ + sin θ C₁ + (1 − cos θ) C₂ + θ C₃ with
-// constant 3×4 blocks, so a joint's pose costs a sine, a cosine and 36 multiply-adds instead
-// of an exponential and a product.
+// M·exp([S]θ) for a revolute joint's screw S = (ω, v) (|ω| = 1, zero pitch: ω·v = 0) and a
+// fixed pose M, for many θ. MR eqs. 3.51 and 3.88 regroup, with u = ω × v, to
+//   exp([S]θ) = (1 + sin θ [ω] + (1 − cos θ)[ω]²,  −sin θ [ω]u − (1 − cos θ)[ω]²u),
+// affine in (sin θ, 1 − cos θ): M·exp([S]θ) = C₀ + sin θ C₁ + (1 − cos θ) C₂ with constant 3×4
+// blocks, so a joint's pose costs a sine, a cosine and 24 multiply-adds instead of an
+// exponential and a product.
 class RevoluteMotion {
  public:
   RevoluteMotion() = default;  // a welded joint: M (the identity) for every θ
-  // throws std::invalid_argument unless |ω| = 1
+  // throws std::invalid_argument unless |ω| = 1 and ω·v = 0
   explicit RevoluteMotion(const Vector6d& S,
                           const Eigen::Isometry3d& M = Eigen::Isometry3d::Identity());
-  Eigen::Isometry3d operator()(double theta) const;
+  Eigen::Isometry3d operator()(double theta) const { return at(std::cos(theta), std::sin(theta)); }
+  // the same from the angle's cosine and sine, for a caller that has them without the angle
+  Eigen::Isometry3d at(double cos_theta, double sin_theta) const;
 
  private:
   using Block = Eigen::Matrix<double, 3, 4>;
-  Block C0_ = Block::Identity(), C1_ = Block::Zero(), C2_ = Block::Zero(), C3_ = Block::Zero();
+  Block C0_ = Block::Identity(), C1_ = Block::Zero(), C2_ = Block::Zero();
 };
 
 // The 6×6 adjoint Ad_X of X = X_AB: V_A = Ad_X · V_B.

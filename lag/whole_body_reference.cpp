@@ -30,7 +30,8 @@ WholeBodyReferenceSolver::WholeBodyReferenceSolver(const KinematicTree& tree,
     : tree_(tree),
       layout_(std::move(layout)),
       params_(std::move(params)),
-      com_(tree, legJoints(layout_)) {
+      com_(tree, legJoints(layout_)),
+      leg_cos_sin_(static_cast<size_t>(tree.numJoints()), Eigen::Vector2d(1.0, 0.0)) {
   if (params_.q_nominal.size() == 0) params_.q_nominal = Eigen::VectorXd::Zero(tree.numJoints());
   if (params_.q_nominal.size() != tree.numJoints())
     throw std::invalid_argument("WholeBodyParams::q_nominal needs one angle per tree joint");
@@ -47,12 +48,11 @@ WholeBodyReferenceSolver::WholeBodyReferenceSolver(const KinematicTree& tree,
 
 Eigen::Vector3d WholeBodyReferenceSolver::comWithPelvisAt(const Eigen::Vector3d& p_WB,
                                                           WholeBodyReference& ref) {
+  // the COM needs the leg joints' cosines and sines only: the angles wait for the final pelvis
   ref.config.X_WB.translation() = p_WB;
-  ref.left = solveLegIk(tree_, layout_.left, ref.config.X_WB, target_left_);
-  ref.right = solveLegIk(tree_, layout_.right, ref.config.X_WB, target_right_);
-  setLegAngles(layout_.left, ref.left, ref.config.q);
-  setLegAngles(layout_.right, ref.right, ref.config.q);
-  return com_.at(ref.config.X_WB, ref.config.q);
+  legJointCosSin(layout_.left, ref.config.X_WB, target_left_, leg_cos_sin_);
+  legJointCosSin(layout_.right, ref.config.X_WB, target_right_, leg_cos_sin_);
+  return com_.at(ref.config.X_WB, leg_cos_sin_);
 }
 
 void WholeBodyReferenceSolver::refreshChord(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& c,
@@ -107,6 +107,11 @@ void WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com, const FootP
     c = c_next;
     error = error_next;
   }
+  // the legs' angles at the final pelvis position (where the last evaluation put it)
+  ref.left = solveLegIk(tree_, layout_.left, ref.config.X_WB, target_left_);
+  ref.right = solveLegIk(tree_, layout_.right, ref.config.X_WB, target_right_);
+  setLegAngles(layout_.left, ref.left, ref.config.q);
+  setLegAngles(layout_.right, ref.right, ref.config.q);
   ref.p_W_com = c;
   ref.com_error_m = error;
   ref.converged = error <= params_.com_tolerance_m;

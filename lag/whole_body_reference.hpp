@@ -7,12 +7,15 @@
 // - Pelvis position: chord-Newton iterations on c(p) = COM of the tree with the pelvis at p
 //   and the legs re-solved: p ← p + K⁻¹·(c* − c(p)), K ≈ ∂c/∂p from finite differences,
 //   kept from call to call and refreshed when an iteration fails to halve the error. Only the
-//   legs are re-posed in an iteration (moving_part_com.hpp): the upper body's share of the COM
-//   is summed once per solve.
+//   legs are re-posed in an iteration (moving_part_com.hpp), from their joints' cosines and
+//   sines (legJointCosSin): the upper body's share of the COM is summed once per solve, and the
+//   leg angles are solved once, at the final pelvis position.
 // - Waist: its nominal angle — the pelvis already carries the heading, so the torso faces it.
 // - Arms: nominal posture, shoulder pitch counter-swinging with the feet's fore-aft
 //   separation (left arm forward when the right foot is ahead).
 #pragma once
+
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -79,7 +82,8 @@ class WholeBodyReferenceSolver {
   WholeBodyLayout layout_;
   WholeBodyParams params_;
   MovingPartCom com_;  // the legs move in the iteration; torso, waist and arms hold still
-  LegIkTarget target_left_, target_right_;  // the planned soles, prepared once per solve
+  std::vector<Eigen::Vector2d> leg_cos_sin_;  // per tree joint: (cos, sin) of its leg angle
+  LegIkTarget target_left_, target_right_;    // the planned soles, prepared once per solve
   Eigen::Vector3d p_BC_guess_ = Eigen::Vector3d::Zero();  // [m] COM in the pelvis frame, last time
   Eigen::Matrix3d K_inv_ = Eigen::Matrix3d::Identity();   // chord: (∂c/∂p)⁻¹
   bool have_chord_ = false;

@@ -114,7 +114,8 @@ TEST_F(LagKinematics, MovingPartComEqualsTheFullKinematicsCom) {
   const lag::KinematicTree& tree = lag_->tree;
   std::vector<int> legs;
   for (const char* side : {"l_", "r_"})
-    for (const std::string& name : lag::legJointNames(side)) legs.push_back(tree.requireJoint(name));
+    for (const std::string& name : lag::legJointNames(side))
+      legs.push_back(tree.requireJoint(name));
   lag::MovingPartCom com(tree, legs);
   std::mt19937 rng(6);
   lag::TreeKinematics kin;
@@ -252,23 +253,26 @@ TEST(LagScrews, WrittenOutProductsEqualEigens) {
     const Eigen::Isometry3d A = randomPose(), B = randomPose();
     const Eigen::Vector3d p(u(rng), u(rng), u(rng));
     EXPECT_LT((lag::compose(A, B).matrix() - (A * B).matrix()).cwiseAbs().maxCoeff(), 1e-15);
-    EXPECT_LT((lag::composeInverse(A, B).matrix() - (A.inverse() * B).matrix())
-                  .cwiseAbs()
-                  .maxCoeff(),
-              1e-15);
+    EXPECT_LT(
+        (lag::composeInverse(A, B).matrix() - (A.inverse() * B).matrix()).cwiseAbs().maxCoeff(),
+        1e-15);
     EXPECT_LT((lag::transformPoint(A, p) - A * p).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_LT((lag::rotate(A, p) - A.linear() * p).cwiseAbs().maxCoeff(), 1e-15);
     EXPECT_LT((lag::rotateBack(A, p) - A.linear().transpose() * p).cwiseAbs().maxCoeff(), 1e-15);
     // a joint's prepared motion M·exp([S]θ) against the exponential, for any axis and angle
     const Eigen::Vector3d w = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
     lag::Vector6d S;
-    S << w, Eigen::Vector3d(u(rng), u(rng), u(rng));  // any pitch, not only pure turns
+    S << w, Eigen::Vector3d(u(rng), u(rng), u(rng)).cross(w);  // a turn about a line
     const double theta = 4.0 * u(rng);
     EXPECT_LT((lag::RevoluteMotion(S, A)(theta).matrix() - (A * lag::expTwist(S, theta)).matrix())
                   .cwiseAbs()
                   .maxCoeff(),
               1e-14);
     EXPECT_EQ(lag::RevoluteMotion(S, A)(theta).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+    EXPECT_EQ(lag::RevoluteMotion(S, A).at(std::cos(theta), std::sin(theta)).matrix(),
+              lag::RevoluteMotion(S, A)(theta).matrix());
+    S.tail<3>() += 0.1 * w;  // a screw with pitch is no joint's turn
+    EXPECT_THROW(lag::RevoluteMotion{S}, std::invalid_argument);
     // the last row stays (0 0 0 1): these are still rigid motions
     EXPECT_EQ(lag::compose(A, B).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
     EXPECT_EQ(lag::composeInverse(A, B).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));

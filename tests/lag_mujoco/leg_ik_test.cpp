@@ -130,6 +130,29 @@ TEST_F(LegIk, NamesTheJointOutOfRange) {
   EXPECT_NEAR(ik.q[0], 25 * kDeg, 1e-12);  // not clamped
 }
 
+TEST_F(LegIk, CosinesAndSinesAreThoseOfTheAngles) {
+  // what the whole-body reference's COM iterations read instead of the angles
+  std::mt19937 rng(23);
+  std::vector<Eigen::Vector2d> cos_sin(static_cast<size_t>(tree().numJoints()));
+  for (int trial = 0; trial < 200; ++trial) {
+    lag::Configuration c = testing::randomConfiguration(tree(), rng, 0.3);
+    for (const lag::LegChain& leg : legs_) {
+      // out of reach too: the clamped knee and the leg pointed at the target
+      const Eigen::Isometry3d X_WS =
+          Eigen::Translation3d(Eigen::Vector3d(testing::randomVector(3, 0.05, rng))) *
+          solePose(c, leg);
+      const lag::LegIkTarget target = lag::legIkTarget(leg, X_WS);
+      const lag::LegIkResult ik = lag::solveLegIk(tree(), leg, c.X_WB, target);
+      lag::legJointCosSin(leg, c.X_WB, target, cos_sin);
+      for (int k = 0; k < 6; ++k) {
+        const Eigen::Vector2d& e = cos_sin[static_cast<size_t>(leg.joints[k])];
+        EXPECT_NEAR(e.x(), std::cos(ik.q[k]), 1e-12) << "trial " << trial << " joint " << k;
+        EXPECT_NEAR(e.y(), std::sin(ik.q[k]), 1e-12) << "trial " << trial << " joint " << k;
+      }
+    }
+  }
+}
+
 TEST(LegIkGeometry, RejectsALegWhoseHipAxesDoNotMeet) {
   // a hand-built leg whose hip roll axis passes 1 cm below the hip yaw axis' pitch point
   const lag::SpatialInertia link{1.0, Eigen::Vector3d::Zero(), Eigen::Matrix3d::Identity() * 1e-3};
