@@ -85,14 +85,16 @@ inline Eigen::Isometry3d compose(const Eigen::Isometry3d& A, const Eigen::Isomet
 }
 
 // R·v and Rᵀ·v for X's rotation R, written out: Eigen's product of a 3×3 block of the 4×4 with
-// a vector is not inlined either.
+// a vector is not inlined either, and as plain scalar code these are (GCC inlines them).
 inline Eigen::Vector3d rotate(const Eigen::Isometry3d& X, const Eigen::Vector3d& v) {
-  const Eigen::Matrix4d& x = X.matrix();
-  return x.col(0).head<3>() * v.x() + x.col(1).head<3>() * v.y() + x.col(2).head<3>() * v.z();
+  const double* x = X.data();  // column-major 4×4
+  return {x[0] * v.x() + x[4] * v.y() + x[8] * v.z(), x[1] * v.x() + x[5] * v.y() + x[9] * v.z(),
+          x[2] * v.x() + x[6] * v.y() + x[10] * v.z()};
 }
 inline Eigen::Vector3d rotateBack(const Eigen::Isometry3d& X, const Eigen::Vector3d& v) {
-  const Eigen::Matrix4d& x = X.matrix();
-  return {x.col(0).head<3>().dot(v), x.col(1).head<3>().dot(v), x.col(2).head<3>().dot(v)};
+  const double* x = X.data();
+  return {x[0] * v.x() + x[1] * v.y() + x[2] * v.z(), x[4] * v.x() + x[5] * v.y() + x[6] * v.z(),
+          x[8] * v.x() + x[9] * v.y() + x[10] * v.z()};
 }
 
 // A⁻¹·B without forming A⁻¹: B's pose seen from A, (R_Aᵀ R_B, R_Aᵀ (p_B − p_A)).
@@ -104,11 +106,12 @@ inline Eigen::Isometry3d composeInverse(const Eigen::Isometry3d& A, const Eigen:
   return AB;
 }
 
-// X·p for a point p, on the 4×4's columns like compose().
+// X·p for a point p, written out like rotate().
 inline Eigen::Vector3d transformPoint(const Eigen::Isometry3d& X, const Eigen::Vector3d& p) {
-  const Eigen::Matrix4d& x = X.matrix();
-  const Eigen::Vector4d h = x.col(0) * p.x() + x.col(1) * p.y() + x.col(2) * p.z() + x.col(3);
-  return h.head<3>();
+  const double* x = X.data();
+  return {x[0] * p.x() + x[4] * p.y() + x[8] * p.z() + x[12],
+          x[1] * p.x() + x[5] * p.y() + x[9] * p.z() + x[13],
+          x[2] * p.x() + x[6] * p.y() + x[10] * p.z() + x[14]};
 }
 
 // Ad_{X_AB}⁻¹ · V_A = Ad_{X_BA} · V_A without inverting X_AB: the twist V_A expressed in B.
