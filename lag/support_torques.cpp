@@ -17,6 +17,23 @@ Matrix6d shiftToBase(const Eigen::Vector3d& d_BF_W) {
   return A;
 }
 
+// τ −= J_footᵀ·F for the wrench F = (m, f) at p_WF (world axes): each joint between the foot and
+// the base takes its world screw's share of F moved to the world origin, S_W·(m + p_WF × f, f).
+// The same as the world-aligned Jacobian's transpose, without forming its 6 × nv.
+void subtractFootWrench(const KinematicTree& tree, const TreeKinematics& kin, int foot_body,
+                        const Eigen::Vector3d& p_WF, const Vector6d& F, Eigen::VectorXd& tau) {
+  const Eigen::Vector3d f = F.tail<3>();
+  const Eigen::Vector3d m_O = F.head<3>() + p_WF.cross(f);
+  for (int b = foot_body; b > 0; b = tree.body(b).parent) {
+    const Body& body = tree.body(b);
+    if (body.joint < 0) continue;
+    const Eigen::Isometry3d& X = kin.X_WL[static_cast<size_t>(b)];
+    const Eigen::Vector3d w = rotate(X, body.A_L.head<3>());
+    const Eigen::Vector3d v = rotate(X, body.A_L.tail<3>()) + X.translation().cross(w);
+    tau[body.joint] -= w.dot(m_O) + v.dot(f);
+  }
+}
+
 }  // namespace
 
 FootSites FootSites::fromTree(const KinematicTree& tree) {
@@ -29,7 +46,7 @@ void feedForwardTorques(const KinematicTree& tree, const FootSites& feet,
                         SupportDynamics& out) {
   if (!tree.floating())
     throw std::invalid_argument("feedForwardTorques: the tree's base must be floating");
-  forwardKinematics(tree, config, ws.kin);
+  forwardKinematics(tree, config, ws.kin, /*with_screws=*/false);
   inverseDynamics(tree, ws.kin, v, vd, ws.dyn, ws.generalized);
 
   // the total contact wrench about the base origin, world axes, from the base rows
@@ -70,14 +87,8 @@ void feedForwardTorques(const KinematicTree& tree, const FootSites& feet,
   // joint rows: τ = ID − Σ J_footᵀ F_foot, plus what the damping takes
   const int n = tree.numJoints(), nb = tree.baseDofs();
   out.tau = ws.generalized.tail(n);
-  if (wl > 0) {
-    worldAlignedJacobian(tree, ws.kin, fl, ws.J_left);
-    out.tau.noalias() -= ws.J_left.rightCols(n).transpose() * out.F_left;
-  }
-  if (wr > 0) {
-    worldAlignedJacobian(tree, ws.kin, fr, ws.J_right);
-    out.tau.noalias() -= ws.J_right.rightCols(n).transpose() * out.F_right;
-  }
+  if (wl > 0) subtractFootWrench(tree, ws.kin, fl.body, p_WL, out.F_left, out.tau);
+  if (wr > 0) subtractFootWrench(tree, ws.kin, fr.body, p_WR, out.F_right, out.tau);
   for (int j = 0; j < n; ++j) out.tau[j] += tree.joint(j).damping * v[nb + j];
 }
 

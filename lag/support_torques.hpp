@@ -40,7 +40,6 @@ struct SupportDynamics {
 struct SupportWorkspace {
   TreeKinematics kin;
   DynamicsWorkspace dyn;
-  Jacobian J_left, J_right;
   Eigen::VectorXd generalized;
 };
 
