@@ -1,5 +1,6 @@
 #include "lag/moving_part_com.hpp"
 
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,8 @@ MovingPartCom::MovingPartCom(const KinematicTree& tree, const std::vector<int>& 
   // a body moves when a moving joint lies between it and the base
   std::vector<char> moves(nb, 0);
   X_BL_.assign(nb, Eigen::Isometry3d::Identity());
+  X_PL_.resize(nb);
+  q_last_.assign(nb, std::numeric_limits<double>::quiet_NaN());
   for (size_t i = 0; i < nb; ++i) {
     const Body& b = tree.body(static_cast<int>(i));
     if (i > 0)
@@ -41,7 +44,14 @@ void MovingPartCom::setPosture(const Eigen::VectorXd& q) {
   for (const int i : still_bodies_) {
     const Body& b = tree_.body(i);
     const size_t k = static_cast<size_t>(i);
-    if (i > 0) X_BL_[k] = compose(X_BL_[static_cast<size_t>(b.parent)], poseInParent(b, q));
+    if (i > 0) {
+      const double q_b = b.joint >= 0 ? q[b.joint] : 0.0;
+      if (!(q_last_[k] == q_b)) {
+        X_PL_[k] = poseInParent(b, q);
+        q_last_[k] = q_b;
+      }
+      X_BL_[k] = compose(X_BL_[static_cast<size_t>(b.parent)], X_PL_[k]);
+    }
     still_moment_B_ += b.inertia.mass * transformPoint(X_BL_[k], b.inertia.p_LC);
   }
   have_posture_ = true;

@@ -41,6 +41,10 @@ class MovingPartCom {
   const KinematicTree& tree_;
   std::vector<int> moving_bodies_, still_bodies_;  // parents before children
   std::vector<Eigen::Isometry3d> X_BL_;            // per body: its pose in the base frame
+  // per still body: its pose in its parent and the angle it was computed at (NaN: not yet);
+  // from one posture to the next only the shoulders' swing changes
+  std::vector<Eigen::Isometry3d> X_PL_;
+  std::vector<double> q_last_;
   Eigen::Vector3d still_moment_B_ = Eigen::Vector3d::Zero();  // [kg·m] Σ m·p_B, still bodies
   bool have_posture_ = false;
 };

@@ -132,14 +132,21 @@ TEST_F(LagKinematics, MovingPartComEqualsTheFullKinematicsCom) {
           << "posture " << posture << " trial " << trial;
     }
   }
+  // a new posture that moves one still joint only: the others' cached poses stay right
+  lag::Configuration c = randomConfiguration(tree, rng, 0.5);
+  com.setPosture(c.q);
+  c.q[tree.requireJoint("l_shoulder_pitch")] += 0.3;
+  com.setPosture(c.q);
+  lag::forwardKinematics(tree, c, kin, /*with_screws=*/false);
+  EXPECT_LT((com.at(c.X_WB, c.q) - lag::centerOfMass(tree, kin)).norm(), 1e-12);
   // a fixed base stays where the tree welds it, whatever X_WB says
   const ModelPtr fixed_model = testing::loadFixedBaseRh1();
   const LagModel fixed = buildLagModel(fixed_model.get(), "rh1.xml");
   lag::MovingPartCom fixed_com(fixed.tree, {0, 1, 2});
-  const lag::Configuration c = randomConfiguration(fixed.tree, rng);
-  fixed_com.setPosture(c.q);
-  lag::forwardKinematics(fixed.tree, c, kin, /*with_screws=*/false);
-  EXPECT_LT((fixed_com.at(c.X_WB, c.q) - lag::centerOfMass(fixed.tree, kin)).norm(), 1e-12);
+  const lag::Configuration f = randomConfiguration(fixed.tree, rng);
+  fixed_com.setPosture(f.q);
+  lag::forwardKinematics(fixed.tree, f, kin, /*with_screws=*/false);
+  EXPECT_LT((fixed_com.at(f.X_WB, f.q) - lag::centerOfMass(fixed.tree, kin)).norm(), 1e-12);
   EXPECT_THROW(lag::MovingPartCom(tree, {tree.numJoints()}), std::invalid_argument);
 }
 
