@@ -118,9 +118,9 @@ void inverseDynamics(const KinematicTree& tree, const TreeKinematics& kin, const
     const SpatialInertia& I = tree.body(static_cast<int>(i)).inertia;
     DynamicsWorkspace::BodyState& B = ws.body[i];
     const Eigen::Vector3d h_v = I.mass * (B.v + B.w.cross(I.p_LC));
-    const Eigen::Vector3d h_w = I.I_C * B.w + I.p_LC.cross(h_v);
+    const Eigen::Vector3d h_w = matVec(I.I_C, B.w) + I.p_LC.cross(h_v);
     const Eigen::Vector3d hd_v = I.mass * (B.vd + B.wd.cross(I.p_LC));
-    const Eigen::Vector3d hd_w = I.I_C * B.wd + I.p_LC.cross(hd_v);
+    const Eigen::Vector3d hd_w = matVec(I.I_C, B.wd) + I.p_LC.cross(hd_v);
     B.m = hd_w + B.w.cross(h_w) + B.v.cross(h_v);
     B.f = hd_v + B.w.cross(h_v);
   }

@@ -97,6 +97,13 @@ inline Eigen::Vector3d rotateBack(const Eigen::Isometry3d& X, const Eigen::Vecto
           x[8] * v.x() + x[9] * v.y() + x[10] * v.z()};
 }
 
+// M·v for a 3×3 M, written out like rotate() (Eigen's product is called out of line).
+inline Eigen::Vector3d matVec(const Eigen::Matrix3d& M, const Eigen::Vector3d& v) {
+  const double* m = M.data();  // column-major
+  return {m[0] * v.x() + m[3] * v.y() + m[6] * v.z(), m[1] * v.x() + m[4] * v.y() + m[7] * v.z(),
+          m[2] * v.x() + m[5] * v.y() + m[8] * v.z()};
+}
+
 // A⁻¹·B without forming A⁻¹: B's pose seen from A, (R_Aᵀ R_B, R_Aᵀ (p_B − p_A)).
 inline Eigen::Isometry3d composeInverse(const Eigen::Isometry3d& A, const Eigen::Isometry3d& B) {
   Eigen::Isometry3d AB;
