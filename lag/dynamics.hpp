@@ -35,11 +35,12 @@ struct DynamicsWorkspace {
   std::vector<int> cols;
 };
 
-// M(q), nv × nv, from forwardKinematics' output.
+// M(q), nv × nv, from forwardKinematics' output (with its screws).
 void massMatrix(const KinematicTree& tree, const TreeKinematics& kin, DynamicsWorkspace& ws,
                 Eigen::MatrixXd& M);
 
-// τ = M(q)·v̇ + C(q, v)·v + N(q) by Newton-Euler (armature·q̈ included).
+// τ = M(q)·v̇ + C(q, v)·v + N(q) by Newton-Euler (armature·q̈ included); reads the link poses
+// X_PL and the base pose of forwardKinematics, not the screws.
 void inverseDynamics(const KinematicTree& tree, const TreeKinematics& kin, const Eigen::VectorXd& v,
                      const Eigen::VectorXd& vd, DynamicsWorkspace& ws, Eigen::VectorXd& tau);
 

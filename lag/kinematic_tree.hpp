@@ -129,8 +129,8 @@ struct TreeKinematics {
 // Forward kinematics by the product of exponentials, X_WL = X_WB · Π exp([S_j]q_j) · M_BL,
 // evaluated link by link as X_WL = X_WP · M_PL · exp([A_L]q) (the same product regrouped:
 // two rigid-motion products per body instead of three, and X_PL left for Newton-Euler).
-// `with_screws` false skips the world-frame joint screws S_W (needed only by Jacobians and
-// dynamics).
+// `with_screws` false skips the world-frame joint screws S_W (needed only by the Jacobians and
+// the mass matrix; Newton-Euler reads X_PL).
 void forwardKinematics(const KinematicTree& tree, const Configuration& config, TreeKinematics& kin,
                        bool with_screws = true);
 
