@@ -24,17 +24,23 @@ namespace lag {
 
 // Scratch space of the recursions, reused from call to call (no allocation once sized).
 struct DynamicsWorkspace {
-  std::vector<Vector6d> V, Vd, F;       // per body: twist, its rate, wrench; body frame
-  std::vector<Eigen::Isometry3d> X_PL;  // per body: pose in its parent's frame
+  // one body in its own frame: twist (ω, v), its rate, and wrench (m, f) as 3-vector halves.
+  // Kept apart on purpose: Eigen writes a 6-vector's halves with overlapping packet stores that
+  // the next read cannot forward, and the recursion stalls on them.
+  struct BodyState {
+    Eigen::Vector3d w, v, wd, vd, m, f;
+  };
+  std::vector<BodyState> body;
   Eigen::Matrix<double, 6, Eigen::Dynamic> J, GJ;
   std::vector<int> cols;
 };
 
-// M(q), nv × nv, from forwardKinematics' output.
+// M(q), nv × nv, from forwardKinematics' output (with its screws).
 void massMatrix(const KinematicTree& tree, const TreeKinematics& kin, DynamicsWorkspace& ws,
                 Eigen::MatrixXd& M);
 
-// τ = M(q)·v̇ + C(q, v)·v + N(q) by Newton-Euler (armature·q̈ included).
+// τ = M(q)·v̇ + C(q, v)·v + N(q) by Newton-Euler (armature·q̈ included); reads the link poses
+// X_PL and the base pose of forwardKinematics, not the screws.
 void inverseDynamics(const KinematicTree& tree, const TreeKinematics& kin, const Eigen::VectorXd& v,
                      const Eigen::VectorXd& vd, DynamicsWorkspace& ws, Eigen::VectorXd& tau);
 

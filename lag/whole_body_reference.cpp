@@ -2,8 +2,18 @@
 
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 namespace lag {
+namespace {
+
+std::vector<int> legJoints(const WholeBodyLayout& layout) {
+  std::vector<int> joints(layout.left.joints.begin(), layout.left.joints.end());
+  joints.insert(joints.end(), layout.right.joints.begin(), layout.right.joints.end());
+  return joints;
+}
+
+}  // namespace
 
 WholeBodyLayout WholeBodyLayout::fromTree(const KinematicTree& tree) {
   WholeBodyLayout l;
@@ -17,7 +27,11 @@ WholeBodyLayout WholeBodyLayout::fromTree(const KinematicTree& tree) {
 
 WholeBodyReferenceSolver::WholeBodyReferenceSolver(const KinematicTree& tree,
                                                    WholeBodyLayout layout, WholeBodyParams params)
-    : tree_(tree), layout_(std::move(layout)), params_(std::move(params)) {
+    : tree_(tree),
+      layout_(std::move(layout)),
+      params_(std::move(params)),
+      com_(tree, legJoints(layout_)),
+      leg_cos_sin_(static_cast<size_t>(tree.numJoints()), Eigen::Vector2d(1.0, 0.0)) {
   if (params_.q_nominal.size() == 0) params_.q_nominal = Eigen::VectorXd::Zero(tree.numJoints());
   if (params_.q_nominal.size() != tree.numJoints())
     throw std::invalid_argument("WholeBodyParams::q_nominal needs one angle per tree joint");
@@ -27,20 +41,18 @@ WholeBodyReferenceSolver::WholeBodyReferenceSolver(const KinematicTree& tree,
   Configuration c;
   c.q = params_.q_nominal;
   c.X_WB.setIdentity();
-  forwardKinematics(tree_, c, kin_, /*with_screws=*/false);
-  p_BC_guess_ = centerOfMass(tree_, kin_) - kin_.X_WB.translation();
+  TreeKinematics kin;
+  forwardKinematics(tree_, c, kin, /*with_screws=*/false);
+  p_BC_guess_ = centerOfMass(tree_, kin) - kin.X_WB.translation();
 }
 
 Eigen::Vector3d WholeBodyReferenceSolver::comWithPelvisAt(const Eigen::Vector3d& p_WB,
                                                           WholeBodyReference& ref) {
+  // the COM needs the leg joints' cosines and sines only: the angles wait for the final pelvis
   ref.config.X_WB.translation() = p_WB;
-  ref.left = solveLegIk(tree_, layout_.left, ref.config.X_WB, X_WS_left_);
-  ref.right = solveLegIk(tree_, layout_.right, ref.config.X_WB, X_WS_right_);
-  setLegAngles(layout_.left, ref.left, ref.config.q);
-  setLegAngles(layout_.right, ref.right, ref.config.q);
-  Configuration& c = ref.config;
-  forwardKinematics(tree_, c, kin_, /*with_screws=*/false);
-  return centerOfMass(tree_, kin_);
+  legJointCosSin(layout_.left, ref.config.X_WB, target_left_, leg_cos_sin_);
+  legJointCosSin(layout_.right, ref.config.X_WB, target_right_, leg_cos_sin_);
+  return com_.at(ref.config.X_WB, leg_cos_sin_);
 }
 
 void WholeBodyReferenceSolver::refreshChord(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& c,
@@ -57,8 +69,15 @@ void WholeBodyReferenceSolver::refreshChord(const Eigen::Vector3d& p_WB, const E
 WholeBodyReference WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com,
                                                    const FootPose& left, const FootPose& right) {
   WholeBodyReference ref;
-  X_WS_left_ = left.X_W();
-  X_WS_right_ = right.X_W();
+  solve(p_W_com, left, right, ref);
+  return ref;
+}
+
+void WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com, const FootPose& left,
+                                     const FootPose& right, WholeBodyReference& ref) {
+  ref.iterations = 0;
+  target_left_ = legIkTarget(layout_.left, left.X_W());
+  target_right_ = legIkTarget(layout_.right, right.X_W());
 
   // pelvis upright, heading the feet's mean yaw
   const double heading = left.yaw() + 0.5 * wrapAngle(right.yaw() - left.yaw());
@@ -71,6 +90,7 @@ WholeBodyReference WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_co
   const double ahead_m = (rotationZ(heading).transpose() * d_W).x();  // right foot ahead of left
   ref.config.q[layout_.l_shoulder_pitch] -= params_.arm_swing_rad_per_m * ahead_m;
   ref.config.q[layout_.r_shoulder_pitch] += params_.arm_swing_rad_per_m * ahead_m;
+  com_.setPosture(ref.config.q);
 
   // pelvis position: chord-Newton on the model's COM
   Eigen::Vector3d p = p_W_com - ref.config.X_WB.linear() * p_BC_guess_;
@@ -87,11 +107,15 @@ WholeBodyReference WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_co
     c = c_next;
     error = error_next;
   }
+  // the legs' angles at the final pelvis position (where the last evaluation put it)
+  ref.left = solveLegIk(tree_, layout_.left, ref.config.X_WB, target_left_);
+  ref.right = solveLegIk(tree_, layout_.right, ref.config.X_WB, target_right_);
+  setLegAngles(layout_.left, ref.left, ref.config.q);
+  setLegAngles(layout_.right, ref.right, ref.config.q);
   ref.p_W_com = c;
   ref.com_error_m = error;
   ref.converged = error <= params_.com_tolerance_m;
   p_BC_guess_ = ref.config.X_WB.linear().transpose() * (c - p);
-  return ref;
 }
 
 }  // namespace lag

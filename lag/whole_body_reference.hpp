@@ -6,11 +6,16 @@
 // - Legs: analytic leg IK (leg_ik.hpp) from the pelvis to each planned sole pose.
 // - Pelvis position: chord-Newton iterations on c(p) = COM of the tree with the pelvis at p
 //   and the legs re-solved: p ← p + K⁻¹·(c* − c(p)), K ≈ ∂c/∂p from finite differences,
-//   kept from call to call and refreshed when an iteration fails to halve the error.
+//   kept from call to call and refreshed when an iteration fails to halve the error. Only the
+//   legs are re-posed in an iteration (moving_part_com.hpp), from their joints' cosines and
+//   sines (legJointCosSin): the upper body's share of the COM is summed once per solve, and the
+//   leg angles are solved once, at the final pelvis position.
 // - Waist: its nominal angle — the pelvis already carries the heading, so the torso faces it.
 // - Arms: nominal posture, shoulder pitch counter-swinging with the feet's fore-aft
 //   separation (left arm forward when the right foot is ahead).
 #pragma once
+
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -19,6 +24,7 @@
 #include "lag/gait_planner.hpp"
 #include "lag/kinematic_tree.hpp"
 #include "lag/leg_ik.hpp"
+#include "lag/moving_part_com.hpp"
 
 namespace lag {
 
@@ -59,6 +65,12 @@ class WholeBodyReferenceSolver {
   WholeBodyReference solve(const GaitSample& sample) {
     return solve(sample.p_W_com, sample.left.pose, sample.right.pose);
   }
+  // The same into `ref`, reusing its storage: no allocation once sized (the controller's tick).
+  void solve(const Eigen::Vector3d& p_W_com, const FootPose& left, const FootPose& right,
+             WholeBodyReference& ref);
+  void solve(const GaitSample& sample, WholeBodyReference& ref) {
+    solve(sample.p_W_com, sample.left.pose, sample.right.pose, ref);
+  }
 
   const WholeBodyLayout& layout() const { return layout_; }
 
@@ -69,8 +81,9 @@ class WholeBodyReferenceSolver {
   const KinematicTree& tree_;
   WholeBodyLayout layout_;
   WholeBodyParams params_;
-  TreeKinematics kin_;
-  Eigen::Isometry3d X_WS_left_, X_WS_right_;
+  MovingPartCom com_;  // the legs move in the iteration; torso, waist and arms hold still
+  std::vector<Eigen::Vector2d> leg_cos_sin_;  // per tree joint: (cos, sin) of its leg angle
+  LegIkTarget target_left_, target_right_;    // the planned soles, prepared once per solve
   Eigen::Vector3d p_BC_guess_ = Eigen::Vector3d::Zero();  // [m] COM in the pelvis frame, last time
   Eigen::Matrix3d K_inv_ = Eigen::Matrix3d::Identity();   // chord: (∂c/∂p)⁻¹
   bool have_chord_ = false;

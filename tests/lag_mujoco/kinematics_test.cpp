@@ -1,12 +1,15 @@
 // lag's forward kinematics and Jacobians on SE(3) against MuJoCo's, on the Rh-1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include <Eigen/Geometry>
 
 #include "app/lag_model_adapter.hpp"
 #include "lag/kinematic_tree.hpp"
+#include "lag/leg_ik.hpp"
+#include "lag/moving_part_com.hpp"
 #include "lag/se3.hpp"
 #include "tests/lag_mujoco/mujoco_models.hpp"
 
@@ -106,6 +109,47 @@ TEST_F(LagKinematics, WorldAlignedJacobianMatchesMjJacBodyAndMjJacSite) {
   }
 }
 
+TEST_F(LagKinematics, MovingPartComEqualsTheFullKinematicsCom) {
+  // the whole-body reference's COM: legs and base moving, the rest posed once
+  const lag::KinematicTree& tree = lag_->tree;
+  std::vector<int> legs;
+  for (const char* side : {"l_", "r_"})
+    for (const std::string& name : lag::legJointNames(side))
+      legs.push_back(tree.requireJoint(name));
+  lag::MovingPartCom com(tree, legs);
+  std::mt19937 rng(6);
+  lag::TreeKinematics kin;
+  for (int posture = 0; posture < 10; ++posture) {
+    const lag::Configuration still = randomConfiguration(tree, rng, 0.5);
+    com.setPosture(still.q);
+    for (int trial = 0; trial < 10; ++trial) {
+      // new base pose and leg angles, the other joints as posed
+      lag::Configuration c = randomConfiguration(tree, rng, 0.5);
+      for (int j = 0; j < tree.numJoints(); ++j)
+        if (std::find(legs.begin(), legs.end(), j) == legs.end()) c.q[j] = still.q[j];
+      lag::forwardKinematics(tree, c, kin, /*with_screws=*/false);
+      EXPECT_LT((com.at(c.X_WB, c.q) - lag::centerOfMass(tree, kin)).norm(), 1e-12)
+          << "posture " << posture << " trial " << trial;
+    }
+  }
+  // a new posture that moves one still joint only: the others' cached poses stay right
+  lag::Configuration c = randomConfiguration(tree, rng, 0.5);
+  com.setPosture(c.q);
+  c.q[tree.requireJoint("l_shoulder_pitch")] += 0.3;
+  com.setPosture(c.q);
+  lag::forwardKinematics(tree, c, kin, /*with_screws=*/false);
+  EXPECT_LT((com.at(c.X_WB, c.q) - lag::centerOfMass(tree, kin)).norm(), 1e-12);
+  // a fixed base stays where the tree welds it, whatever X_WB says
+  const ModelPtr fixed_model = testing::loadFixedBaseRh1();
+  const LagModel fixed = buildLagModel(fixed_model.get(), "rh1.xml");
+  lag::MovingPartCom fixed_com(fixed.tree, {0, 1, 2});
+  const lag::Configuration f = randomConfiguration(fixed.tree, rng);
+  fixed_com.setPosture(f.q);
+  lag::forwardKinematics(fixed.tree, f, kin, /*with_screws=*/false);
+  EXPECT_LT((fixed_com.at(f.X_WB, f.q) - lag::centerOfMass(fixed.tree, kin)).norm(), 1e-12);
+  EXPECT_THROW(lag::MovingPartCom(tree, {tree.numJoints()}), std::invalid_argument);
+}
+
 // the configuration moved by h along generalized velocity direction e_k (base: translation in
 // world axes, rotation about base axes, as v is defined)
 lag::Configuration displaced(const lag::KinematicTree& tree, const lag::Configuration& c, int k,
@@ -199,6 +243,47 @@ TEST(LagScrews, ExpOfTwistIsTheFlowOfItsScrew) {
   EXPECT_LT((lag::skew(AdV.head<3>()) - conj.topLeftCorner<3, 3>()).norm(), 1e-14);
   EXPECT_LT((AdV.tail<3>() - conj.topRightCorner<3, 1>()).norm(), 1e-14);
   EXPECT_LT((lag::transformTwist(X, V) - AdV).norm(), 1e-14);
+  EXPECT_LT((lag::transformTwistInverse(X, AdV) - V).norm(), 1e-14);
+}
+
+TEST(LagScrews, WrittenOutProductsEqualEigens) {
+  // the kinematics' inline products against Eigen's Isometry3d arithmetic
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto randomPose = [&] {
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::Quaterniond(u(rng), u(rng), u(rng), u(rng)).normalized().toRotationMatrix();
+    X.translation() = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    return X;
+  };
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::Isometry3d A = randomPose(), B = randomPose();
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    EXPECT_LT((lag::compose(A, B).matrix() - (A * B).matrix()).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT(
+        (lag::composeInverse(A, B).matrix() - (A.inverse() * B).matrix()).cwiseAbs().maxCoeff(),
+        1e-15);
+    EXPECT_LT((lag::transformPoint(A, p) - A * p).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((lag::rotate(A, p) - A.linear() * p).cwiseAbs().maxCoeff(), 1e-15);
+    EXPECT_LT((lag::rotateBack(A, p) - A.linear().transpose() * p).cwiseAbs().maxCoeff(), 1e-15);
+    // a joint's prepared motion M·exp([S]θ) against the exponential, for any axis and angle
+    const Eigen::Vector3d w = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+    lag::Vector6d S;
+    S << w, Eigen::Vector3d(u(rng), u(rng), u(rng)).cross(w);  // a turn about a line
+    const double theta = 4.0 * u(rng);
+    EXPECT_LT((lag::RevoluteMotion(S, A)(theta).matrix() - (A * lag::expTwist(S, theta)).matrix())
+                  .cwiseAbs()
+                  .maxCoeff(),
+              1e-14);
+    EXPECT_EQ(lag::RevoluteMotion(S, A)(theta).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+    EXPECT_EQ(lag::RevoluteMotion(S, A).at(std::cos(theta), std::sin(theta)).matrix(),
+              lag::RevoluteMotion(S, A)(theta).matrix());
+    S.tail<3>() += 0.1 * w;  // a screw with pitch is no joint's turn
+    EXPECT_THROW(lag::RevoluteMotion{S}, std::invalid_argument);
+    // the last row stays (0 0 0 1): these are still rigid motions
+    EXPECT_EQ(lag::compose(A, B).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+    EXPECT_EQ(lag::composeInverse(A, B).matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+  }
 }
 
 }  // namespace
