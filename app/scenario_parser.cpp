@@ -228,8 +228,9 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
     r.fail("attribute 'toe_off_peak' must come before 'toe_off_end' in the swing");
   g.toe_off_lead = r.number("toe_off_lead", 0.0, 5.0, g.toe_off_lead);
   if (g.toe_off_lead > g.double_support)
-    r.fail("attribute 'toe_off_lead' must not be longer than 'double_support' (the heel rises "
-           "while both feet stand)");
+    r.fail(
+        "attribute 'toe_off_lead' must not be longer than 'double_support' (the heel rises "
+        "while both feet stand)");
   g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
   g.zmp_correction = r.choice("zmp_correction", {"on", "off"}, "on") == "on";
   g.line = e->GetLineNum();

@@ -19,7 +19,8 @@ void readSensors(const mjModel* /*m*/, const mjData* d, const RobotModel& robot,
   for (int f = 0; f < 2; ++f) {
     out.foot_force[f] = Eigen::Map<const Eigen::Vector3d>(s + robot.foot_force_adr[f]);
     out.foot_torque[f] = Eigen::Map<const Eigen::Vector3d>(s + robot.foot_torque_adr[f]);
-    out.sole_position_W[f] = Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * robot.sole_sites[f]);
+    out.sole_position_W[f] =
+        Eigen::Map<const Eigen::Vector3d>(d->site_xpos + 3 * robot.sole_sites[f]);
   }
 }
 

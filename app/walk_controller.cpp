@@ -93,9 +93,8 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   // balance: estimate the COM from encoders and IMU, feed its DCM error back into the ZMP
   // (ankle torques) and the torso tilt into the pelvis target of the leg IK
   const Eigen::Matrix3d R_W_torso = state.imu_quat.normalized().toRotationMatrix();
-  const lag::BaseEstimate& est =
-      estimator_->update(state.q, R_W_torso, plan.left.pose, plan.right.pose, plan.support,
-                         plan.right_share);
+  const lag::BaseEstimate& est = estimator_->update(
+      state.q, R_W_torso, plan.left.pose, plan.right.pose, plan.support, plan.right_share);
   const double heading = std::atan2(c.X_WB.rotation()(1, 0), c.X_WB.rotation()(0, 0));
   const lag::StabilizerOutput stab =
       lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,

@@ -20,8 +20,8 @@
 #include "lag/base_estimator.hpp"
 #include "lag/dcm_stabilizer.hpp"
 #include "lag/step_adjustment.hpp"
-#include "lag/two_stage_planner.hpp"
 #include "lag/support_torques.hpp"
+#include "lag/two_stage_planner.hpp"
 #include "lag/whole_body_reference.hpp"
 
 namespace rh1 {
@@ -64,7 +64,7 @@ class WalkController : public Controller {
   std::unique_ptr<lag::BaseEstimator> estimator_;
   lag::StabilizerGains stabilizer_gains_;
   lag::StepAdjustmentGains step_gains_;
-  int adjusted_step_ = 0;                            // the step whose landing was moved
+  int adjusted_step_ = 0;                                    // the step whose landing was moved
   Eigen::Vector2d landing_shift_ = Eigen::Vector2d::Zero();  // [m] and by how much
   double omega_ = 0;                    // [1/s] natural frequency of the cart-table, sqrt(g / Zc)
   int ankle_pitch_[2], ankle_roll_[2];  // joint indices, left and right

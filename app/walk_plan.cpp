@@ -62,8 +62,9 @@ std::unique_ptr<lag::TwoStagePlanner> makePlanner(const WalkSetup& setup, const 
                                                   const LagModel& lag_model) {
   std::optional<lag::WholeBodyModel> whole_body;
   if (s.gait.zmp_correction) {
-    whole_body = lag::WholeBodyModel{&lag_model.tree, lag::WholeBodyLayout::fromTree(lag_model.tree),
-                                     setup.whole_body, lag::FootSites::fromTree(lag_model.tree)};
+    whole_body =
+        lag::WholeBodyModel{&lag_model.tree, lag::WholeBodyLayout::fromTree(lag_model.tree),
+                            setup.whole_body, lag::FootSites::fromTree(lag_model.tree)};
   }
   try {
     return std::make_unique<lag::TwoStagePlanner>(setup.params, setup.request, whole_body);
@@ -84,8 +85,7 @@ void StepChanges::applyDue(double t, lag::TwoStagePlanner& planner) {
     const lag::StepCommand command = stepCommand(commands_[next_]);
     const size_t started = static_cast<size_t>(planner.numStartedSteps());
     // the command changes what the file asked for; terrain following then fits it again
-    std::vector<PlannedStep>& steps =
-        setup_.follow_terrain ? setup_.requested_steps : setup_.steps;
+    std::vector<PlannedStep>& steps = setup_.follow_terrain ? setup_.requested_steps : setup_.steps;
     for (size_t i = started; i < steps.size(); ++i) {
       if (isClosingStep(steps, i)) continue;
       steps[i].params = lag::applyCommand(steps[i].params, command);
@@ -184,10 +184,9 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
             lag::checkSwingFootClearance(plan.samples, soleRectangle(m, robot, s.robot_model)))
       plan.violations.push_back(*clash);
   }
-  std::stable_sort(plan.violations.begin(), plan.violations.end(),
-                   [](const lag::PlanViolation& a, const lag::PlanViolation& b) {
-                     return a.t_s < b.t_s;
-                   });
+  std::stable_sort(
+      plan.violations.begin(), plan.violations.end(),
+      [](const lag::PlanViolation& a, const lag::PlanViolation& b) { return a.t_s < b.t_s; });
   for (const lag::PlanViolation& v : plan.violations) {
     const int step = v.step;
     const int line = step >= 1 && step <= static_cast<int>(setup.steps.size())

@@ -87,8 +87,8 @@ struct Edges {
   std::vector<double> at;
   bool convex = false;
 };
-Edges edgesUnder(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
-                 const TerrainHeight& terrain, const SoleSize& sole) {
+Edges edgesUnder(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd, const TerrainHeight& terrain,
+                 const SoleSize& sole) {
   constexpr double kStep = 0.01;       // [m]
   constexpr double kCurvature = 3e-4;  // [m] second difference that marks a kink
   const int n = static_cast<int>(std::lround(sole.half_length / kStep));

@@ -172,15 +172,14 @@ GaitSample GaitPlanner::step() {
   const double to_lift_s = phase.duration_s - phase.t_s;
   if (before_lift && older + 1 <= schedule_.numSteps() && params_.toe_off.lead_s > 0 &&
       to_lift_s < params_.toe_off.lead_s) {
-    standing_foot =
-        applyToeOff(stance, -to_lift_s, schedule_.singleSupportTime(), params_.toe_off);
+    standing_foot = applyToeOff(stance, -to_lift_s, schedule_.singleSupportTime(), params_.toe_off);
   }
   sample.left = stance_is_left ? standing_foot : other;
   sample.right = stance_is_left ? other : standing_foot;
 
   if (sample.support == SupportPhase::kDouble) {
-    sample.right_share = shareBetween(sample.left.pose, sample.right.pose, window_.front(),
-                                      params_.zmp_offset_x_m);
+    sample.right_share =
+        shareBetween(sample.left.pose, sample.right.pose, window_.front(), params_.zmp_offset_x_m);
   } else {
     sample.right_share = sample.support == SupportPhase::kRight ? 1.0 : 0.0;
   }

@@ -85,8 +85,8 @@ std::vector<PlanViolation> firstViolationOfEachKind(const std::vector<PlannedJoi
   std::vector<PlanViolation> out;
   // the earliest overall, then the earliest of each kind not yet found, by masking the
   // samples' other quantities: each kind's first tick is found by the same scan
-  for (PlanViolation::Kind kind : {PlanViolation::Kind::kRange, PlanViolation::Kind::kSpeed,
-                                   PlanViolation::Kind::kTorque}) {
+  for (PlanViolation::Kind kind :
+       {PlanViolation::Kind::kRange, PlanViolation::Kind::kSpeed, PlanViolation::Kind::kTorque}) {
     JointLimits only = limits;
     const double kNone = std::numeric_limits<double>::infinity();
     if (kind != PlanViolation::Kind::kRange) {
@@ -112,8 +112,8 @@ PeakUsage peakUsage(const std::vector<PlannedJointSample>& plan, const JointLimi
                   const PlannedJointSample& s, Eigen::Index j, double value, double limit) {
     if (ratio <= peak_ratio) return;
     peak_ratio = ratio;
-    peak = PlanViolation{peak.kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)], value,
-                         limit};
+    peak =
+        PlanViolation{peak.kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)], value, limit};
   };
   for (const PlannedJointSample& s : plan) {
     for (Eigen::Index j = 0; j < n && j < s.q.size(); ++j) {
@@ -121,8 +121,9 @@ PeakUsage peakUsage(const std::vector<PlannedJointSample>& plan, const JointLimi
       const double margin = std::min(to_hi, to_lo);
       if (margin < u.range_margin_rad) {
         u.range_margin_rad = margin;
-        u.range = PlanViolation{u.range.kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)],
-                                s.q[j], to_hi < to_lo ? limits.hi[j] : limits.lo[j]};
+        u.range = PlanViolation{u.range.kind, s.step,
+                                s.t_s,        limits.names[static_cast<size_t>(j)],
+                                s.q[j],       to_hi < to_lo ? limits.hi[j] : limits.lo[j]};
       }
       if (j < s.qd.size() && limits.max_speed[j] > 0)
         keep(u.speed, u.speed_ratio, std::abs(s.qd[j]) / limits.max_speed[j], s, j, s.qd[j],

@@ -17,7 +17,7 @@ std::optional<Eigen::Vector2d> landingAdjustment(const StepAdjustmentGains& g, d
   // in the heading frame: x forward, y left; outward is +y for the left foot
   const double c = std::cos(heading), s = std::sin(heading);
   Eigen::Vector2d local = g.gain * Eigen::Vector2d(c * at_touchdown.x() + s * at_touchdown.y(),
-                                                  -s * at_touchdown.x() + c * at_touchdown.y());
+                                                   -s * at_touchdown.x() + c * at_touchdown.y());
   local.x() = std::clamp(local.x(), -g.max_forward_m, g.max_forward_m);
   const double out = swing_is_left ? 1.0 : -1.0;
   local.y() = out * std::clamp(out * local.y(), -g.max_inward_m, g.max_outward_m);

@@ -99,7 +99,7 @@ struct TwoStagePlanner::Lookahead {
   GaitPlanner ahead;
   WholeBodyReferenceSolver solver;
   PreviewController second;
-  PreviewWindow errors;  // e(k), ..., e(k + N)
+  PreviewWindow errors;                 // e(k), ..., e(k + N)
   std::deque<Eigen::Vector2d> pending;  // errors of the ticks after the window, in order
   Eigen::Vector2d last_error = Eigen::Vector2d::Zero();
   GaitSample sample[3];  // the last three solved samples, kEvery ticks apart

@@ -67,9 +67,9 @@ class TwoStagePlanner {
   struct Lookahead;
   void restartLookahead();
 
-  GaitPlanner now_;                      // the first stage at time()
+  GaitPlanner now_;                       // the first stage at time()
   std::unique_ptr<Lookahead> lookahead_;  // null: no second stage
-  GaitSample last_;                      // the first stage's last sample given out
+  GaitSample last_;                       // the first stage's last sample given out
   bool have_last_ = false;
 };
 

@@ -82,7 +82,8 @@ TEST(ToeOff, PlannerRaisesTheTrailingHeelInTheDoubleSupportBeforeItsSwing) {
     }
     EXPECT_EQ(s.support, SupportPhase::kDouble) << s.t_s;
     if (s.right.pose.rpy.y() > 1e-6) ++heel_up_ticks;
-    const Eigen::Vector3d toe_now = s.right.pose.p_W + s.right.pose.R_W() * Eigen::Vector3d(0.11, 0, 0);
+    const Eigen::Vector3d toe_now =
+        s.right.pose.p_W + s.right.pose.R_W() * Eigen::Vector3d(0.11, 0, 0);
     EXPECT_LT((toe_now - (feet[1].pose.p_W + Eigen::Vector3d(0.11, 0, 0))).norm(), 1e-9);
   }
   EXPECT_GT(heel_up_ticks, 90);

@@ -65,8 +65,8 @@ class TwoStage : public ::testing::Test {
       support.push_back(s.support);
       shares.push_back(s.right_share);
     }
-    const auto dyn = lag::supportTorques(lag_->tree, whole_body_.feet, motion, support,
-                                         gait_.dt_s, shares);
+    const auto dyn =
+        lag::supportTorques(lag_->tree, whole_body_.feet, motion, support, gait_.dt_s, shares);
     double worst = 0;
     for (size_t k = 1; k + 1 < samples.size(); ++k)
       worst = std::max(worst, (samples[k].zmp_ref_W - dyn[k].cop_W).norm());
@@ -84,7 +84,7 @@ class TwoStage : public ::testing::Test {
 TEST_F(TwoStage, SecondStageBringsTheMultibodyZmpOntoTheReference) {
   const double first = worstMultibodyZmpError(plan(std::nullopt));
   const double both = worstMultibodyZmpError(plan(whole_body_));
-  EXPECT_GT(first, 0.06);        // the cart-table alone: 6-9 cm off
+  EXPECT_GT(first, 0.06);         // the cart-table alone: 6-9 cm off
   EXPECT_LT(both, 0.35 * first);  // corrected
   RecordProperty("first_stage_mm", static_cast<int>(first * 1000));
   RecordProperty("two_stage_mm", static_cast<int>(both * 1000));
@@ -116,7 +116,8 @@ TEST_F(TwoStage, StepChangeKeepsTheCorrectedComContinuous) {
     }
     const lag::GaitSample s = planner.step();
     // a tick's move against what its velocity allows, and the change of velocity
-    worst_jump = std::max(worst_jump, (s.p_W_com - last.p_W_com - gait_.dt_s * last.v_W_com).norm());
+    worst_jump =
+        std::max(worst_jump, (s.p_W_com - last.p_W_com - gait_.dt_s * last.v_W_com).norm());
     worst_speed_jump = std::max(worst_speed_jump, (s.v_W_com - last.v_W_com).norm());
     last = s;
   }
