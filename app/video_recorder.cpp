@@ -1,5 +1,6 @@
 #include "app/video_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <condition_variable>
 #include <cstdio>
@@ -162,6 +163,23 @@ struct VideoRecorder::Impl {
       const auto& b = f.hull[(i + 1) % f.hull.size()];
       const mjtNum pa[3] = {a.x(), a.y(), ground + 0.003}, pb[3] = {b.x(), b.y(), ground + 0.003};
       render::addConnector(scene, mjGEOM_LINE, 3, pa, pb, yellow);
+    }
+    // pushes: an arrow along the applied force that ends 30 cm short of the body's centre of
+    // mass (clear of the torso and arms), 1 cm per 2 N (at most 0.8 m): when and where a
+    // shove lands
+    const float orange[4] = {1.0f, 0.45f, 0.0f, 1};
+    for (int b = 1; b < m->nbody; ++b) {
+      const mjtNum* force = f.data->xfrc_applied + 6 * b;
+      const double magnitude = mju_norm3(force);
+      if (magnitude < 1e-9) continue;
+      const double length = std::min(0.8, magnitude / 200.0), gap = 0.3;
+      const mjtNum* com = f.data->xipos + 3 * b;
+      mjtNum from[3], to[3];
+      for (int k = 0; k < 3; ++k) {
+        to[k] = com[k] - force[k] / magnitude * gap;
+        from[k] = to[k] - force[k] / magnitude * length;
+      }
+      render::addConnector(scene, mjGEOM_ARROW, 0.03, from, to, orange);
     }
     for (const auto& s : f.footsteps) {
       const mjtNum p[3] = {s[0], s[1], s[2] + 0.002};
