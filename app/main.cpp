@@ -180,11 +180,11 @@ int planCommand(const std::string& file, const std::string& csv) {
     if (!csv.empty()) writePlanCsv(csv, plan, robot);
     const double t_end = plan.samples.empty() ? 0 : plan.samples.back().t_s;
     std::cout << s.name << ": planned " << plan.samples.size() << " ticks (" << t_end << " s)";
-    std::cout << (plan.violation
+    std::cout << (!plan.violations.empty()
                       ? ", breaks a limit\n"
                       : ", within every joint range, speed and nominal torque; swing foot clear\n");
     printPeakUsage(plan, robot, lag_model);
-    if (!plan.violation) return kOk;
+    if (plan.violations.empty()) return kOk;
     for (size_t i = 0; i < plan.violations.size(); ++i)
       printError(plan.violations_where[i], plan.violations[i].message());
     return kFailed;

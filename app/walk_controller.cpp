@@ -4,21 +4,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lag/motion_rates.hpp"
+
 namespace rh1 {
 namespace {
 
 // the ankle stabilizer may take an ankle up to this share of its nominal torque
 constexpr double kAnkleTorqueShare = 0.9;
-
-// (v_WB_W, ω_WB_B, q̇) between two configurations dt apart, into v (sized once, then reused)
-void rate(const lag::Configuration& a, const lag::Configuration& b, double dt, Eigen::VectorXd& v) {
-  const int n = static_cast<int>(a.q.size());
-  v.resize(6 + n);
-  v.head<3>() = (b.X_WB.translation() - a.X_WB.translation()) / dt;
-  const Eigen::AngleAxisd turn(a.X_WB.rotation().transpose() * b.X_WB.rotation());
-  v.segment<3>(3) = turn.angle() * turn.axis() / dt;
-  v.tail(n) = (b.q - a.q) / dt;
-}
 
 }  // namespace
 
@@ -69,10 +61,7 @@ void WalkController::advance() {
 void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) {
   if (tick_++ > 0) advance();
   const lag::Configuration& c = config_[1];
-  rate(config_[0], config_[2], 2 * dt_, v_);
-  rate(config_[0], config_[1], dt_, v_before_);
-  rate(config_[1], config_[2], dt_, v_after_);
-  vd_ = (v_after_ - v_before_) / dt_;
+  lag::centralRates(config_[0], config_[1], config_[2], dt_, v_, vd_);
   lag::feedForwardTorques(lag_.tree, sites_, c, v_, vd_, sample_[1].support, ws_, ff_,
                           sample_[1].right_share);
 

@@ -55,7 +55,7 @@ class WalkController : public Controller {
   lag::Configuration config_[3];
   lag::GaitSample sample_[3];
   lag::WholeBodyReference whole_body_;           // the latest solve (k+1), its storage reused
-  Eigen::VectorXd v_, v_before_, v_after_, vd_;  // rates of the reference, reused tick to tick
+  Eigen::VectorXd v_, vd_;  // rates of the reference, reused tick to tick
   lag::SupportWorkspace ws_;
   lag::SupportDynamics ff_;
   ControlReference reference_;

@@ -194,10 +194,6 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
                          : (s.walk ? s.walk->line : 0);
     plan.violations_where.push_back(fileLine(s.file, line));
   }
-  if (!plan.violations.empty()) {
-    plan.violation = plan.violations.front();
-    plan.violation_where = plan.violations_where.front();
-  }
   return plan;
 }
 

@@ -76,8 +76,6 @@ struct WalkPlan {
   std::vector<lag::Configuration> configs;
   std::vector<lag::PlannedJointSample> joints;  // q, q̇, predicted τ per tick
   std::vector<Eigen::Vector2d> zmp_dynamics;    // the ZMP the whole-body motion needs
-  std::optional<lag::PlanViolation> violation;  // the earliest
-  std::string violation_where;                  // FILE:LINE of the step that breaks the limit
   // the first of each kind (range, speed, torque, swing-foot clearance), earliest first,
   // with their FILE:LINE
   std::vector<lag::PlanViolation> violations;

@@ -122,20 +122,34 @@ SoleHeights gridUnder(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
   return grid;
 }
 
+// The ground under a sole centred at c, heading fwd: the changes of slope, and the plane the
+// sole comes to rest on.
+struct Ground {
+  Edges edges;
+  RestingPlane plane;
+};
+Ground groundUnder(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+                   const TerrainHeight& terrain, const SoleSize& sole) {
+  Ground g;
+  g.edges = edgesUnder(c, fwd, terrain, sole);
+  g.plane = restingPlane(gridUnder(c, fwd, terrain, sole), g.edges.convex);
+  return g;
+}
+
 // How far the ZMP point (support_point_x along the sole) lies from where the support under it
 // ends [m]. Resting on one face of a convex edge, the support is the part of the sole touching
 // that face (along the centre line, between its first and last bearing points): a ZMP point
 // over the other face has nothing under it. Otherwise the sole bears on the whole of the
 // ground under it and the distance is to the nearest change of slope, whose exact position
 // the plan cannot count on.
-double supportClearance(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+double supportClearance(const Ground& ground, const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
                         const TerrainHeight& terrain, const SoleSize& sole) {
   constexpr double kStep = 0.01;  // [m]
-  const Edges edges = edgesUnder(c, fwd, terrain, sole);
-  const RestingPlane plane = restingPlane(gridUnder(c, fwd, terrain, sole), edges.convex);
+  const RestingPlane& plane = ground.plane;
   if (!plane.one_face) {
     double nearest = 1e9;
-    for (double u : edges.at) nearest = std::min(nearest, std::abs(u - sole.support_point_x));
+    for (double u : ground.edges.at)
+      nearest = std::min(nearest, std::abs(u - sole.support_point_x));
     return nearest;
   }
   const int n = static_cast<int>(std::lround(sole.half_length / kStep));
@@ -170,11 +184,9 @@ double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level
     const lag::FootPose flat = lag::landingPose(support, moved, side);
     const double heading = flat.yaw();
     const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading));
-    const Edges edges = edgesUnder(flat.p_W.head<2>(), fwd, terrain, sole);
-    const RestingPlane plane =
-        restingPlane(gridUnder(flat.p_W.head<2>(), fwd, terrain, sole), edges.convex);
-    if (plane.unevenness > kMaxUnevenness) continue;
-    const double clearance = supportClearance(flat.p_W.head<2>(), fwd, terrain, sole);
+    const Ground ground = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole);
+    if (ground.plane.unevenness > kMaxUnevenness) continue;
+    const double clearance = supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
     if (clearance >= kClearance) return shift;
     if (clearance > best_clearance) best_clearance = clearance, best_shift = shift;
   }
@@ -241,9 +253,7 @@ void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::Foo
       const lag::FootPose flat = lag::landingPose(support, level, side);
       const double heading = flat.yaw();
       const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading));
-      const SoleHeights grid = gridUnder(flat.p_W.head<2>(), fwd, terrain, sole);
-      const bool convex = edgesUnder(flat.p_W.head<2>(), fwd, terrain, sole).convex;
-      const RestingPlane plane = restingPlane(grid, convex);
+      const RestingPlane plane = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole).plane;
       if (plane.unevenness > kMaxUnevenness) {
         throw InputError(
             fileLine(file, steps[n].line),

@@ -7,11 +7,6 @@
 namespace lag {
 namespace {
 
-// "at rest" for finished(): well inside the bench's 1 mm / 1 mm/s final checks
-constexpr double kRestPosition_m = 1e-4;
-constexpr double kRestVelocity_mps = 1e-4;
-constexpr double kRestAcceleration_mps2 = 1e-3;
-
 const GaitParams& validated(const GaitParams& p) {
   if (!(p.dt_s > 0.0)) throw std::invalid_argument("gait: dt must be > 0");
   if (!(p.double_support_s > 0.0)) throw std::invalid_argument("gait: double_support must be > 0");
@@ -117,23 +112,22 @@ FootState GaitPlanner::swingFoot(int step, double t_s) {
   FootState flat = swing_->evaluate(t_s);
   const double T = schedule_.singleSupportTime();
   for (const LandingBlend& b : blends_) {
-    // 0 -> 1 from the blend's start to landing, with zero rate and curvature at both ends
-    const double span = T - b.from_s;
-    const double u = std::clamp((t_s - b.from_s) / span, 0.0, 1.0);
-    const double s = u * u * u * (10 + u * (-15 + 6 * u));
-    const double ds = (u <= 0 || u >= 1) ? 0.0 : 30 * u * u * (1 - u) * (1 - u) / span;
-    flat.pose.p_W.head<2>() += s * b.shift;
-    flat.v_W.head<2>() += ds * b.shift;
+    const QuinticState s = b.share.evaluate(t_s - b.from_s);
+    flat.pose.p_W.head<2>() += s.pos * b.shift;
+    flat.v_W.head<2>() += s.vel * b.shift;
   }
   return applyToeOff(flat, t_s, T, params_.toe_off);
 }
 
 void GaitPlanner::shiftSwingLanding(const Eigen::Vector2d& shift) {
-  if (last_phase_.kind != PhaseKind::kSingle)
+  if (last_phase_.kind != PhaseKind::kSingle || timeToLanding() <= 0)
     throw std::logic_error("shiftSwingLanding: no foot is flying");
   const int step = last_phase_.step;
   swingFoot(step, last_phase_.t_s);  // the trajectory exists before it is blended
-  blends_.push_back({last_phase_.t_s, shift});
+  // 0 -> 1 from now to landing, at rest at both ends
+  blends_.push_back(
+      {last_phase_.t_s, shift,
+       Quintic(schedule_.singleSupportTime() - last_phase_.t_s, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0})});
   queue_.shiftLanding(step, shift);
   rebuild();
 }

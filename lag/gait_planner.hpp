@@ -12,6 +12,7 @@
 #include "lag/gait_schedule.hpp"
 #include "lag/preview_control.hpp"
 #include "lag/preview_window.hpp"
+#include "lag/quintic.hpp"
 #include "lag/step_queue.hpp"
 #include "lag/swing_trajectory.hpp"
 #include "lag/toe_off.hpp"
@@ -68,6 +69,12 @@ struct GaitSample {
   // (so it reaches 0 or 1 exactly when a foot lifts)
   double right_share = 0.5;
 };
+
+// "At rest" for finished() (here and in TwoStagePlanner): well inside the bench's 1 mm and
+// 1 mm/s final checks.
+inline constexpr double kRestPosition_m = 1e-4;
+inline constexpr double kRestVelocity_mps = 1e-4;
+inline constexpr double kRestAcceleration_mps2 = 1e-3;
 
 // Plans the walk tick by tick. The COM's x and y come from the preview controller running at
 // the planner tick dt over a window of preview_s / dt ZMP reference samples, refilled whenever
@@ -131,6 +138,7 @@ class GaitPlanner {
   struct LandingBlend {
     double from_s;          // [s] local swing time the blend starts at
     Eigen::Vector2d shift;  // [m]
+    Quintic share;          // of the shift, 0 -> 1 from from_s to landing
   };
   std::vector<LandingBlend> blends_;  // of swing_step_
 };

@@ -19,19 +19,11 @@ MotionRates motionRates(const KinematicTree& tree, const std::vector<Configurati
     const Configuration &a = motion[k - 1], &b = motion[k], &c = motion[k + 1];
     Eigen::VectorXd& v = out.v[k];
     Eigen::VectorXd& vd = out.vd[k];
-    v.tail(tree.numJoints()) = (c.q - a.q) / (2 * dt_s);
-    vd.tail(tree.numJoints()) = (c.q - 2 * b.q + a.q) / (dt_s * dt_s);
     if (nb == 6) {
-      const Eigen::Vector3d pa = a.X_WB.translation(), pb = b.X_WB.translation(),
-                            pc = c.X_WB.translation();
-      v.head<3>() = (pc - pa) / (2 * dt_s);
-      vd.head<3>() = (pc - 2 * pb + pa) / (dt_s * dt_s);
-      // rotation to the next and from the previous sample, in the base frame at b
-      const Eigen::Matrix3d& R = b.X_WB.linear();
-      const Eigen::Vector3d fwd = logRotation(R.transpose() * c.X_WB.linear());
-      const Eigen::Vector3d back = logRotation(a.X_WB.linear().transpose() * R);
-      v.segment<3>(3) = (fwd + back) / (2 * dt_s);
-      vd.segment<3>(3) = (fwd - back) / (dt_s * dt_s);
+      centralRates(a, b, c, dt_s, v, vd);
+    } else {
+      v = (c.q - a.q) / (2 * dt_s);
+      vd = (c.q - 2 * b.q + a.q) / (dt_s * dt_s);
     }
   }
   out.v[0] = out.v[1];
@@ -39,6 +31,25 @@ MotionRates motionRates(const KinematicTree& tree, const std::vector<Configurati
   out.v[n - 1] = out.v[n - 2];
   out.vd[n - 1] = out.vd[n - 2];
   return out;
+}
+
+void centralRates(const Configuration& a, const Configuration& b, const Configuration& c,
+                  double dt_s, Eigen::VectorXd& v, Eigen::VectorXd& vd) {
+  const Eigen::Index n = b.q.size();
+  v.resize(6 + n);
+  vd.resize(6 + n);
+  v.tail(n) = (c.q - a.q) / (2 * dt_s);
+  vd.tail(n) = (c.q - 2 * b.q + a.q) / (dt_s * dt_s);
+  const Eigen::Vector3d pa = a.X_WB.translation(), pb = b.X_WB.translation(),
+                        pc = c.X_WB.translation();
+  v.head<3>() = (pc - pa) / (2 * dt_s);
+  vd.head<3>() = (pc - 2 * pb + pa) / (dt_s * dt_s);
+  // rotation to the next and from the previous sample, in the base frame at b
+  const Eigen::Matrix3d& R = b.X_WB.linear();
+  const Eigen::Vector3d fwd = logRotation(R.transpose() * c.X_WB.linear());
+  const Eigen::Vector3d back = logRotation(a.X_WB.linear().transpose() * R);
+  v.segment<3>(3) = (fwd + back) / (2 * dt_s);
+  vd.segment<3>(3) = (fwd - back) / (dt_s * dt_s);
 }
 
 }  // namespace lag

@@ -22,4 +22,9 @@ struct MotionRates {
 MotionRates motionRates(const KinematicTree& tree, const std::vector<Configuration>& motion,
                         double dt_s);
 
+// The same central differences at b, between a (dt_s before) and c (dt_s after), into v and
+// v̇ (sized on first use, then reused: no allocation in a control tick). Floating base.
+void centralRates(const Configuration& a, const Configuration& b, const Configuration& c,
+                  double dt_s, Eigen::VectorXd& v, Eigen::VectorXd& vd);
+
 }  // namespace lag

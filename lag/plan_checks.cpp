@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -54,52 +53,51 @@ std::string PlanViolation::message() const {
   return out.str();
 }
 
-std::optional<PlanViolation> checkJointLimits(const std::vector<PlannedJointSample>& plan,
-                                              const JointLimits& limits) {
+std::vector<PlanViolation> firstViolationOfEachKind(const std::vector<PlannedJointSample>& plan,
+                                                    const JointLimits& limits) {
   const Eigen::Index n = static_cast<Eigen::Index>(limits.names.size());
   if (limits.lo.size() != n || limits.hi.size() != n || limits.max_speed.size() != n ||
       limits.nominal_torque.size() != n)
     throw std::invalid_argument("checkJointLimits: every limit needs one entry per joint");
+  // one scan in time order; a kind is recorded the first time it is broken, so the list
+  // comes out earliest first (within a tick: range, then speed, then torque)
+  std::vector<PlanViolation> out;
+  bool range = false, speed = false, torque = false;
   for (const PlannedJointSample& s : plan) {
     if (s.q.size() != n || s.qd.size() != n || (s.tau.size() != 0 && s.tau.size() != n))
       throw std::invalid_argument("checkJointLimits: a sample's size is not the joints'");
     auto found = [&](PlanViolation::Kind kind, Eigen::Index j, double value, double limit) {
-      return PlanViolation{kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)], value, limit};
+      out.push_back({kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)], value, limit});
     };
-    for (Eigen::Index j = 0; j < n; ++j) {
-      if (s.q[j] < limits.lo[j]) return found(PlanViolation::Kind::kRange, j, s.q[j], limits.lo[j]);
-      if (s.q[j] > limits.hi[j]) return found(PlanViolation::Kind::kRange, j, s.q[j], limits.hi[j]);
+    for (Eigen::Index j = 0; j < n && !range; ++j) {
+      if (s.q[j] < limits.lo[j] || s.q[j] > limits.hi[j]) {
+        found(PlanViolation::Kind::kRange, j, s.q[j],
+              s.q[j] < limits.lo[j] ? limits.lo[j] : limits.hi[j]);
+        range = true;
+      }
     }
-    for (Eigen::Index j = 0; j < n; ++j)
-      if (std::abs(s.qd[j]) > limits.max_speed[j])
-        return found(PlanViolation::Kind::kSpeed, j, s.qd[j], limits.max_speed[j]);
-    for (Eigen::Index j = 0; j < s.tau.size(); ++j)
-      if (std::abs(s.tau[j]) > limits.nominal_torque[j])
-        return found(PlanViolation::Kind::kTorque, j, s.tau[j], limits.nominal_torque[j]);
+    for (Eigen::Index j = 0; j < n && !speed; ++j) {
+      if (std::abs(s.qd[j]) > limits.max_speed[j]) {
+        found(PlanViolation::Kind::kSpeed, j, s.qd[j], limits.max_speed[j]);
+        speed = true;
+      }
+    }
+    for (Eigen::Index j = 0; j < s.tau.size() && !torque; ++j) {
+      if (std::abs(s.tau[j]) > limits.nominal_torque[j]) {
+        found(PlanViolation::Kind::kTorque, j, s.tau[j], limits.nominal_torque[j]);
+        torque = true;
+      }
+    }
+    if (range && speed && torque) break;
   }
-  return std::nullopt;
+  return out;
 }
 
-std::vector<PlanViolation> firstViolationOfEachKind(const std::vector<PlannedJointSample>& plan,
-                                                    const JointLimits& limits) {
-  std::vector<PlanViolation> out;
-  // the earliest overall, then the earliest of each kind not yet found, by masking the
-  // samples' other quantities: each kind's first tick is found by the same scan
-  for (PlanViolation::Kind kind :
-       {PlanViolation::Kind::kRange, PlanViolation::Kind::kSpeed, PlanViolation::Kind::kTorque}) {
-    JointLimits only = limits;
-    const double kNone = std::numeric_limits<double>::infinity();
-    if (kind != PlanViolation::Kind::kRange) {
-      only.lo.setConstant(-kNone);
-      only.hi.setConstant(kNone);
-    }
-    if (kind != PlanViolation::Kind::kSpeed) only.max_speed.setConstant(kNone);
-    if (kind != PlanViolation::Kind::kTorque) only.nominal_torque.setConstant(kNone);
-    if (auto v = checkJointLimits(plan, only)) out.push_back(*v);
-  }
-  std::stable_sort(out.begin(), out.end(),
-                   [](const PlanViolation& a, const PlanViolation& b) { return a.t_s < b.t_s; });
-  return out;
+std::optional<PlanViolation> checkJointLimits(const std::vector<PlannedJointSample>& plan,
+                                              const JointLimits& limits) {
+  std::vector<PlanViolation> all = firstViolationOfEachKind(plan, limits);
+  if (all.empty()) return std::nullopt;
+  return all.front();
 }
 
 PeakUsage peakUsage(const std::vector<PlannedJointSample>& plan, const JointLimits& limits) {

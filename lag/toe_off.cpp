@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lag/quintic.hpp"
+
 namespace lag {
 namespace {
 
-// 0 → 1 with zero slope and curvature at both ends
+// 0 → 1 over [0, 1] with zero slope and curvature at both ends
+const Quintic kRise(1.0, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0});
 double smoothstep(double u) {
-  u = std::clamp(u, 0.0, 1.0);
-  return u * u * u * (10 + u * (-15 + 6 * u));
+  return kRise.evaluate(u).pos;
 }
 
 // s = t / T; the rise begins at s0 = −lead / T (0 without a lead)

@@ -5,26 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include <Eigen/Geometry>
+#include "lag/motion_rates.hpp"
 
 namespace lag {
-namespace {
-
-constexpr double kRestPosition_m = 1e-4;
-constexpr double kRestVelocity_mps = 1e-4;
-constexpr double kRestAcceleration_mps2 = 1e-3;
-
-// (v_WB_W, ω_WB_B, q̇) from a to b, dt apart
-void rateBetween(const Configuration& a, const Configuration& b, double dt, Eigen::VectorXd& v) {
-  const Eigen::Index n = a.q.size();
-  v.resize(6 + n);
-  v.head<3>() = (b.X_WB.translation() - a.X_WB.translation()) / dt;
-  const Eigen::AngleAxisd turn(a.X_WB.rotation().transpose() * b.X_WB.rotation());
-  v.segment<3>(3) = turn.angle() * turn.axis() / dt;
-  v.tail(n) = (b.q - a.q) / dt;
-}
-
-}  // namespace
 
 // The first stage one horizon ahead, its whole-body motion, and the second preview stage.
 // The whole-body motion is solved only every kEvery ticks: the multibody ZMP error changes
@@ -52,12 +35,8 @@ struct TwoStagePlanner::Lookahead {
   Eigen::Vector2d middleError() {
     const double h = kEvery * ahead.params().dt_s;
     const int middle = (newest + 2) % 3, oldest = (newest + 1) % 3;
-    const Configuration &a = config[oldest], &c = config[middle], &b = config[newest];
-    rateBetween(a, b, 2 * h, v);
-    rateBetween(c, b, h, v_next);
-    rateBetween(a, c, h, v_prev);
-    vd = (v_next - v_prev) / h;
-    return errorOf(sample[middle], c);
+    centralRates(config[oldest], config[middle], config[newest], h, v, vd);
+    return errorOf(sample[middle], config[middle]);
   }
 
   // starts the solved samples at `anchor` (whose error is `anchor_error`); errors then
@@ -107,7 +86,7 @@ struct TwoStagePlanner::Lookahead {
   int newest = 0, solved = 0, since = 0;
   SupportWorkspace ws;
   SupportDynamics dyn;
-  Eigen::VectorXd v, v_next, v_prev, vd;
+  Eigen::VectorXd v, vd;
 };
 
 TwoStagePlanner::TwoStagePlanner(const GaitParams& params, const WalkRequest& walk,

@@ -39,8 +39,8 @@ TEST_F(WalkTest, PlanOfEveryPassingScenarioStaysInsideTheLimits) {
     placeRobot(m.get(), d.get(), robot);
     const WalkPlan plan =
         planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
-    EXPECT_FALSE(plan.violation.has_value())
-        << s.name << ": " << (plan.violation ? plan.violation->message() : "");
+    EXPECT_TRUE(plan.violations.empty())
+        << s.name << ": " << (plan.violations.empty() ? "" : plan.violations.front().message());
     EXPECT_GT(plan.samples.size(), 1000u) << s.name;
     ++planned;
   }
