@@ -219,6 +219,7 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
   if (g.double_support >= g.step_time)
     r.fail("attribute 'double_support' must be shorter than 'step_time'");
   g.com_height = r.number("com_height", 0.3, 1.2);
+  g.com_height_lag = r.number("com_height_lag", 0.0, g.step_time, g.com_height_lag);
   g.swing_height = r.number("swing_height", 0.0, 0.3, g.swing_height);
   g.preview = r.number("preview", 0.2, 5.0, g.preview);
   g.toe_off_deg = r.number("toe_off_deg", 0.0, 45.0, g.toe_off_deg);
@@ -232,6 +233,13 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
         "attribute 'toe_off_lead' must not be longer than 'double_support' (the heel rises "
         "while both feet stand)");
   g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
+  g.toe_roll = r.number("toe_roll", 0.0, 5.0, g.toe_roll);
+  if (g.toe_roll > 0 && g.toe_off_lead <= 0)
+    r.fail("attribute 'toe_roll' needs a 'toe_off_lead' (the ZMP rolls onto a rising heel's toe)");
+  if (g.toe_roll > g.step_time - g.toe_off_lead)
+    r.fail(
+        "attribute 'toe_roll' must not be longer than 'step_time' minus 'toe_off_lead' (the "
+        "roll starts after the foot has landed)");
   g.zmp_correction = r.choice("zmp_correction", {"on", "off"}, "on") == "on";
   g.line = e->GetLineNum();
   r.rejectUnknown();

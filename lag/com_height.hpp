@@ -18,10 +18,17 @@ namespace lag {
 // the price is that the COM is up to half a rise below or above Zc around the landing.
 // At the start the height moves from the given COM height to Zc above the first support; at the
 // end it settles at Zc above the mean height of the final feet.
+//
+// lag_s > 0 moves a rise later and a descent earlier by lag_s (each transition still lasts one
+// step, and never starts before the previous one has ended). Why: centred on the double support,
+// half of a stair's rise happens before the trailing foot lifts, and that foot, still on the
+// lower tread, must reach down to the ground from a hip already 3 cm higher (on 6 cm stairs it
+// ran out of reach). Stepping down, the lead foot must reach the lower tread, so the COM goes
+// down before it lands.
 class ComHeightProfile {
  public:
   ComHeightProfile(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
-                   double z_W_com0_m, double com_height_m);
+                   double z_W_com0_m, double com_height_m, double lag_s = 0.0);
 
   // z, ż, z̈ of the COM at t_s [m, m/s, m/s²]
   QuinticState at(double t_s) const;
@@ -30,6 +37,7 @@ class ComHeightProfile {
   GaitSchedule schedule_;
   double z_W_com0_m_;
   std::vector<double> z_W_levels_m_;  // COM height after transition i = 0 (start) .. N
+  std::vector<double> begin_s_;       // when transition i = 1 .. N begins (begin_s_[i - 1])
 };
 
 }  // namespace lag

@@ -37,15 +37,17 @@ FootState standing(const FootPose& pose) {
   return state;
 }
 
-// where p lies from the left foot's ZMP point (0) to the right's (1), clamped
-double shareBetween(const FootPose& left, const FootPose& right, const Eigen::Vector2d& p,
-                    double zmp_offset_x) {
-  auto point = [&](const FootPose& f) {
-    return (f.p_W + f.R_W() * Eigen::Vector3d(zmp_offset_x, 0, 0)).head<2>().eval();
-  };
-  const Eigen::Vector2d l = point(left), seg = point(right) - l;
+// where p lies from the left foot's load point (0) to the right's (1), clamped
+double shareBetween(const Eigen::Vector2d& left, const Eigen::Vector2d& right,
+                    const Eigen::Vector2d& p) {
+  const Eigen::Vector2d seg = right - left;
   if (seg.squaredNorm() < 1e-12) return 0.5;
-  return std::clamp((p - l).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
+  return std::clamp((p - left).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
+}
+
+ToeRoll toeRollOf(const GaitParams& p) {
+  return {p.toe_roll_s, p.toe_off.lead_s,
+          p.toe_off.toe_offset_m - p.toe_roll_inset_m - p.zmp_offset_x_m};
 }
 
 }  // namespace
@@ -62,7 +64,8 @@ GaitPlanner::GaitPlanner(const GaitParams& params, const WalkRequest& walk)
       queue_(walk.left0, walk.right0, walk.first_swing, walk.steps),
       schedule_(params.step_time_s, params.double_support_s, queue_.numSteps()),
       zmp_(queue_.footsteps(), schedule_, p_W_com0_.head<2>()),
-      com_z_(queue_.footsteps(), schedule_, p_W_com0_.z(), params.com_height_m),
+      com_z_(queue_.footsteps(), schedule_, p_W_com0_.z(), params.com_height_m,
+             params.com_height_lag_s),
       gains_(gainsFor(params)),
       controller_(CartTable{params.dt_s, params.com_height_m, params.gravity_mps2}, gains_),
       window_(previewSamples(params) + 1) {
@@ -76,8 +79,9 @@ void GaitPlanner::rebuild() {
   std::vector<Footstep> zmp_points = queue_.footsteps();
   for (Footstep& f : zmp_points)
     f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(params_.zmp_offset_x_m, 0, 0);
-  zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>());
-  com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m);
+  zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>(), toeRollOf(params_));
+  com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m,
+                            params_.com_height_lag_s);
   for (int j = 0; j < window_.size(); ++j) {
     window_.set(j, zmp_.at(static_cast<double>(tick_ + j) * params_.dt_s));
   }
@@ -172,8 +176,13 @@ GaitSample GaitPlanner::step() {
   sample.right = stance_is_left ? other : standing_foot;
 
   if (sample.support == SupportPhase::kDouble) {
-    sample.right_share =
-        shareBetween(sample.left.pose, sample.right.pose, window_.front(), params_.zmp_offset_x_m);
+    // the foot that lifts next bears its load at its toe point if it rolls; the other (and
+    // both at the start and end) at their ZMP points
+    const bool lifts_next = phase.kind == PhaseKind::kDouble && n < schedule_.numSteps();
+    const Eigen::Vector2d p_stance = lifts_next ? zmp_.liftingPoint(older) : zmp_.footPoint(older);
+    const Eigen::Vector2d p_other = zmp_.footPoint(older + 1);
+    sample.right_share = stance_is_left ? shareBetween(p_stance, p_other, window_.front())
+                                        : shareBetween(p_other, p_stance, window_.front());
   } else {
     sample.right_share = sample.support == SupportPhase::kRight ? 1.0 : 0.0;
   }

@@ -36,6 +36,14 @@ struct GaitParams {
   // centre (the paper's P^n is the foot frame's origin; 0 keeps it at the sole centre). A
   // point nearer the ankle keeps the trailing ankle within the legs' reach on long steps.
   double zmp_offset_x_m = 0.0;
+  // [s] a rise of the COM height starts this much later, a descent this much earlier, than
+  // centred on the double support (ComHeightProfile)
+  double com_height_lag_s = 0.0;
+  // [s] ZMP roll onto the toe of a foot before its heel rises (ZmpReference's ToeRoll; needs
+  // toe_off.lead_s > 0); 0 keeps the reference between the ZMP points
+  double toe_roll_s = 0.0;
+  // [m] the roll's toe point, this far behind the toe tip (inside the flat foot)
+  double toe_roll_inset_m = 0.02;
 };
 
 // Kajita's R = 1e-6 at T = 5 ms, rescaled to dt. The cost sums Qe·e² + R·Δu² per sample with

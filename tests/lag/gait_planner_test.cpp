@@ -248,6 +248,81 @@ TEST(GaitPlannerTest, CogHeightFollowsTheSupportUpStairs) {
   EXPECT_NEAR(samples.back().p_W_com.z(), 0.30 + params.com_height_m, 1e-9);
 }
 
+TEST(GaitPlannerTest, ComRiseLagsAndDescentLeadsTheLanding) {
+  GaitParams params;
+  params.com_height_lag_s = 0.2;
+  std::vector<StepParams> steps = {
+      {0.2, 0.18, 0.05}, {0.1, 0.18, 0.0}, {0.2, 0.18, -0.05}, {0.1, 0.18, 0.0}, {0.0, 0.18, 0.0}};
+  GaitPlanner planner(params, standingWalk(steps));
+  GaitPlanner centred(GaitParams{}, standingWalk(steps));
+  const GaitSchedule schedule(params.step_time_s, params.double_support_s, 5);
+  std::vector<GaitSample> lagged, plain;
+  while (!planner.finished()) lagged.push_back(planner.step());
+  while (!centred.finished()) plain.push_back(centred.step());
+  auto zAt = [&](const std::vector<GaitSample>& s, double t) {
+    return s.at(static_cast<std::size_t>(std::lround(t / params.dt_s))).p_W_com.z();
+  };
+  const double zc = params.com_height_m;
+  // the rise onto step 1 (5 cm) is centred on its landing without a lag: half done there
+  const double land1 = schedule.doubleSupportBegin(1) + 0.5 * params.double_support_s;
+  EXPECT_NEAR(zAt(plain, land1), zc + 0.025, 1e-6);
+  // with it the rise begins 0.2 s later than half a single support before the landing
+  const double begin1 = schedule.singleSupportBegin(1) + 0.5 * schedule.singleSupportTime() + 0.2;
+  EXPECT_NEAR(zAt(lagged, begin1 - 0.01), zc, 1e-9);
+  EXPECT_GT(zAt(lagged, begin1 + 0.05), zc + 1e-6);
+  EXPECT_NEAR(zAt(lagged, begin1 + params.step_time_s), zc + 0.05, 1e-9);
+  // the descent onto step 3 begins 0.2 s earlier, and ends one step later
+  const double begin3 = schedule.singleSupportBegin(3) + 0.5 * schedule.singleSupportTime() - 0.2;
+  EXPECT_NEAR(zAt(lagged, begin3 - 0.01), zc + 0.05, 1e-9);
+  EXPECT_LT(zAt(lagged, begin3 + 0.05), zc + 0.05 - 1e-6);
+  EXPECT_NEAR(zAt(lagged, begin3 + params.step_time_s), zc, 1e-9);
+  // smooth throughout
+  const auto vz = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.v_W_com.z()); };
+  EXPECT_LT(maxTickChange(lagged, vz), 1.0 * params.dt_s);
+}
+
+TEST(GaitPlannerTest, ComTransitionsNeverOverlap) {
+  // two rises in a row, the second one's lag cannot start it before the first has ended:
+  // a descent right after a lagged rise waits for it
+  GaitParams params;
+  params.com_height_lag_s = 0.3;
+  std::vector<StepParams> steps = {{0.2, 0.18, 0.05}, {0.2, 0.18, -0.05}, {0.0, 0.18, 0.0}};
+  GaitPlanner planner(params, standingWalk(steps));
+  std::vector<GaitSample> samples;
+  while (!planner.finished()) samples.push_back(planner.step());
+  double max_z = 0;
+  for (const GaitSample& s : samples) max_z = std::max(max_z, s.p_W_com.z());
+  EXPECT_NEAR(max_z, params.com_height_m + 0.05, 1e-9);  // the rise completes before the descent
+  const auto vz = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.v_W_com.z()); };
+  EXPECT_LT(maxTickChange(samples, vz), 1.0 * params.dt_s);
+  EXPECT_NEAR(samples.back().p_W_com.z(), params.com_height_m, 1e-9);
+}
+
+TEST(GaitPlannerTest, RightShareWithAToeRollIsZeroOnTheLandedFootUntilTheRearToe) {
+  GaitParams params;
+  params.zmp_offset_x_m = -0.03;
+  params.toe_off.lead_s = 0.1;
+  params.toe_roll_s = 0.2;
+  GaitPlanner planner(params, standingWalk(straightSteps()));
+  GaitSample last = planner.step();
+  double worst_jump = 0;
+  bool saw_rear_only = false;
+  while (!planner.finished()) {
+    const GaitSample s = planner.step();
+    // before the heel rises in a double support between steps, the landed foot bears nothing
+    if (s.phase.kind == PhaseKind::kDouble && s.phase.step >= 1 &&
+        s.phase.step < static_cast<int>(straightSteps().size()) && s.phase.t_s < 0.1 - 1e-9) {
+      const bool landed_is_right = s.phase.step % 2 == 0;  // the left swings first
+      EXPECT_NEAR(s.right_share, landed_is_right ? 0.0 : 1.0, 1e-12) << s.t_s;
+      saw_rear_only = true;
+    }
+    worst_jump = std::max(worst_jump, std::abs(s.right_share - last.right_share));
+    last = s;
+  }
+  EXPECT_TRUE(saw_rear_only);
+  EXPECT_LT(worst_jump, 0.03);
+}
+
 TEST(GaitPlannerTest, FirstSwingRightStandsOnTheLeftFoot) {
   WalkRequest walk = standingWalk(std::vector<StepParams>(2, {0.1, 0.18}));
   walk.first_swing = Side::kRight;

@@ -75,6 +75,80 @@ TEST_F(ZmpReferenceTest, EndsBetweenTheFinalFeetAndStays) {
   EXPECT_LT((zmp.at(schedule.endBegin() + 100.0) - mid).norm(), 1e-12);
 }
 
+// A foot whose heel rises kLead_s before lift-off carries the ZMP to its toe point first.
+class ZmpToeRollTest : public ZmpReferenceTest {
+ protected:
+  static constexpr double kRoll_s = 0.3, kLead_s = 0.15, kForward_m = 0.05;
+  const ZmpReference rolled{feet, schedule, Eigen::Vector2d(0.0, 0.0),
+                            ToeRoll{kRoll_s, kLead_s, kForward_m}};
+  Eigen::Vector2d toe(int i) const {
+    return (feet[i].pose.p_W + feet[i].pose.R_W() * Eigen::Vector3d(kForward_m, 0, 0)).head<2>();
+  }
+};
+
+TEST_F(ZmpToeRollTest, ReachesTheToeWhenTheHeelRisesAndTheNextFootAtLiftOff) {
+  for (int n = 1; n < 6; ++n) {
+    const double rise = schedule.doubleSupportBegin(n) + kDouble_s - kLead_s;
+    const double roll_begin = rise - kRoll_s;  // 0.15 s into the single support
+    ASSERT_GT(roll_begin, schedule.singleSupportBegin(n));
+    // on the ZMP point until the roll begins, on the toe point when the heel rises
+    EXPECT_LT((rolled.at(roll_begin - kDt_s) - feet[n].pose.p_W.head<2>()).norm(), 1e-12);
+    EXPECT_LT((rolled.at(rise) - toe(n)).norm(), 1e-9) << "step " << n;
+    // halfway through the roll, halfway to the toe (linear)
+    const Eigen::Vector2d half = 0.5 * (feet[n].pose.p_W.head<2>() + toe(n));
+    EXPECT_LT((rolled.at(rise - 0.5 * kRoll_s) - half).norm(), 1e-9);
+    // while the heel rises, from the toe to the next support, which it reaches at lift-off
+    const Eigen::Vector2d mid = 0.5 * (toe(n) + feet[n + 1].pose.p_W.head<2>());
+    EXPECT_LT((rolled.at(rise + 0.5 * kLead_s) - mid).norm(), 1e-9);
+    EXPECT_LT(
+        (rolled.at(schedule.singleSupportBegin(n + 1)) - feet[n + 1].pose.p_W.head<2>()).norm(),
+        1e-9);
+    EXPECT_LT((rolled.liftingPoint(n) - toe(n)).norm(), 1e-12);
+  }
+}
+
+TEST_F(ZmpToeRollTest, LeavesTheStartAndTheFinalStepAlone) {
+  for (double t = 0.0; t < schedule.singleSupportBegin(1) + 0.1; t += kDt_s)
+    ASSERT_LT((rolled.at(t) - zmp.at(t)).norm(), 1e-12) << t;
+  // the last support foot never lifts: it keeps its ZMP point, then the reference ends
+  for (double t = schedule.singleSupportBegin(6); t < schedule.endBegin() + 0.5; t += kDt_s)
+    ASSERT_LT((rolled.at(t) - zmp.at(t)).norm(), 1e-12) << t;
+}
+
+TEST_F(ZmpToeRollTest, IsContinuous) {
+  // the fastest move: from the toe point to the next foot in the 0.15 s heel rise, < 1.3 mm a tick
+  double max_jump = 0.0;
+  Eigen::Vector2d previous = rolled.at(0.0);
+  for (double t = kDt_s; t < schedule.endBegin() + 1.0; t += kDt_s) {
+    const Eigen::Vector2d p = rolled.at(t);
+    max_jump = std::max(max_jump, (p - previous).norm());
+    previous = p;
+  }
+  EXPECT_LT(max_jump, 2e-3);
+}
+
+TEST_F(ZmpToeRollTest, StopsLevelWithTheNextFootOnShortSteps) {
+  // 0.1 m steps: a toe 0.15 m ahead would pass the next foot; the roll stops level with it
+  const ZmpReference far{feet, schedule, Eigen::Vector2d(0.0, 0.0),
+                         ToeRoll{kRoll_s, kLead_s, 0.15}};
+  for (int n = 1; n < 6; ++n) {
+    const Eigen::Vector2d x_W = (feet[n].pose.R_W() * Eigen::Vector3d::UnitX()).head<2>();
+    const Eigen::Vector2d to_next = (feet[n + 1].pose.p_W - feet[n].pose.p_W).head<2>();
+    ASSERT_LT(to_next.dot(x_W), 0.15);
+    EXPECT_NEAR((far.liftingPoint(n) - feet[n].pose.p_W.head<2>()).dot(x_W), to_next.dot(x_W),
+                1e-12);
+  }
+}
+
+TEST_F(ZmpToeRollTest, RejectsARollBeforeTheLandingOrALeadOutsideTheDoubleSupport) {
+  EXPECT_THROW(ZmpReference(feet, schedule, Eigen::Vector2d::Zero(),
+                            ToeRoll{kStep_s - kLead_s + 0.01, kLead_s, kForward_m}),
+               std::invalid_argument);
+  EXPECT_THROW(
+      ZmpReference(feet, schedule, Eigen::Vector2d::Zero(), ToeRoll{0.1, kDouble_s + 0.01, 0.1}),
+      std::invalid_argument);
+}
+
 TEST(ZmpReferenceNoStepsTest, StaysWhereTheRobotStands) {
   const std::vector<Footstep> feet = planFootsteps(at(0, 0.09), at(0, -0.09), Side::kLeft, {});
   const ZmpReference zmp(feet, GaitSchedule(0.8, 0.2, 0), Eigen::Vector2d(0.01, 0.0));
