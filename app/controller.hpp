@@ -3,6 +3,8 @@
 // controller that needs more must say so through its estimator name in the report.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -37,6 +39,9 @@ struct ControlReference {
   // [s] the plan's walking phase, first lift-off to last touchdown; negative: no walk
   double walk_begin_s = -1, walk_end_s = -1;
   double stride_s = 0;  // [s] two steps: the base's sway repeats with this period
+  // [N] the normal load the plan puts on the left and right sole (NaN: no plan), and [m] the
+  // force-split control's height offset between the feet (left raised by half of it)
+  double load_ref_left = std::nan(""), load_ref_right = std::nan(""), foot_height_split = 0;
 };
 
 class Controller {

@@ -54,6 +54,7 @@ struct GaitSpec {
   double toe_off_end = 0.85;   // fraction of the swing where the foot is flat again
   double toe_off_lead = 0;     // [s] heel rise before lift-off, within the double support
   double com_height_lag = 0;   // [s] COM rises this much later, descends earlier (stairs)
+  bool toe_off_unload = false;  // the ZMP reaches the next foot before the heel rises
   double toe_roll = 0;         // [s] ZMP roll onto the toe before the heel rises (0: none)
   bool zmp_correction = true;  // Kajita's second preview stage on the multibody ZMP
   double zmp_offset_x = 0;     // [m] ZMP reference point in each foot, forward of the sole centre

@@ -34,7 +34,10 @@ TelemetryWriter::TelemetryWriter(const std::string& path, const RobotModel& robo
   for (const auto& j : robot.joints)
     out << ",q_" << j.name << ",qref_" << j.name << ",qd_" << j.name << ",tau_" << j.name;
   // beyond DESIGN's columns: where the soles really are (slip, early or late landings)
-  out << ",lsole_x,lsole_y,lsole_z,rsole_x,rsole_y,rsole_z\n";
+  out << ",lsole_x,lsole_y,lsole_z,rsole_x,rsole_y,rsole_z";
+  // the legs' measured push on the feet (force sensors, along the sole's normal) against the
+  // plan's normal load on each sole, and the force-split control's foot height offset
+  out << ",lload,rload,lload_ref,rload_ref,foot_height_split\n";
 }
 
 void TelemetryWriter::row(const mjModel* /*m*/, const mjData* d, const TickSample& s,
@@ -64,6 +67,10 @@ void TelemetryWriter::row(const mjModel* /*m*/, const mjData* d, const TickSampl
   }
   for (int site : robot_.sole_sites)
     for (int i = 0; i < 3; ++i) put(out, site >= 0 ? d->site_xpos[3 * site + i] : nan);
+  for (int adr : robot_.foot_force_adr) put(out, adr >= 0 ? -d->sensordata[adr + 2] : nan);
+  put(out, ref.load_ref_left);
+  put(out, ref.load_ref_right);
+  put(out, ref.foot_height_split);
   out << '\n';
 }
 

@@ -107,15 +107,22 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
     }
   }
 
+  // the split of the weight with both feet down: the force sensors read the legs' push on the
+  // feet (negative z, foot frame); the feet's equal weights cancel in the difference
+  const double dz = force_split_.update(ff_.F_left[5], ff_.F_right[5], -state.foot_force[0].z(),
+                                        -state.foot_force[1].z(),
+                                        plan.support == lag::SupportPhase::kDouble, dt_);
+  Eigen::Isometry3d X_W_left = plan.left.pose.X_W(), X_W_right = plan.right.pose.X_W();
+  X_W_left.translation().z() += 0.5 * dz;
+  X_W_right.translation().z() -= 0.5 * dz;
+
   Eigen::VectorXd& q_ref = reference_.q;
   q_ref = c.q;
   Eigen::Isometry3d X_WB = c.X_WB;
   X_WB.linear() = stab.R_correction * X_WB.linear();
   const lag::WholeBodyLayout& layout = solver_->layout();
-  lag::setLegAngles(layout.left,
-                    lag::solveLegIk(lag_.tree, layout.left, X_WB, plan.left.pose.X_W()), q_ref);
-  lag::setLegAngles(layout.right,
-                    lag::solveLegIk(lag_.tree, layout.right, X_WB, plan.right.pose.X_W()), q_ref);
+  lag::setLegAngles(layout.left, lag::solveLegIk(lag_.tree, layout.left, X_WB, X_W_left), q_ref);
+  lag::setLegAngles(layout.right, lag::solveLegIk(lag_.tree, layout.right, X_WB, X_W_right), q_ref);
 
   tau =
       ff_.tau + gains_.kp.cwiseProduct(q_ref - state.q) + gains_.kd.cwiseProduct(qd_ref - state.qd);
@@ -137,6 +144,9 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
                           planner_->params().double_support_s;
   reference_.stride_s = 2 * schedule.stepTime();
   reference_.zmp = sample_[1].zmp_ref_W;
+  reference_.load_ref_left = ff_.F_left[5];
+  reference_.load_ref_right = ff_.F_right[5];
+  reference_.foot_height_split = dz;
   reference_.planned_base_xy = c.X_WB.translation().head<2>();
   reference_.upcoming_footsteps.clear();
   const auto& feet = planner_->footsteps();

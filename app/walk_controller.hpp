@@ -19,6 +19,7 @@
 #include "app/walk_request.hpp"
 #include "lag/base_estimator.hpp"
 #include "lag/dcm_stabilizer.hpp"
+#include "lag/foot_force_control.hpp"
 #include "lag/step_adjustment.hpp"
 #include "lag/support_torques.hpp"
 #include "lag/two_stage_planner.hpp"
@@ -54,8 +55,8 @@ class WalkController : public Controller {
   // reference samples k-1, k, k+1 and their planner samples
   lag::Configuration config_[3];
   lag::GaitSample sample_[3];
-  lag::WholeBodyReference whole_body_;           // the latest solve (k+1), its storage reused
-  Eigen::VectorXd v_, vd_;  // rates of the reference, reused tick to tick
+  lag::WholeBodyReference whole_body_;  // the latest solve (k+1), its storage reused
+  Eigen::VectorXd v_, vd_;              // rates of the reference, reused tick to tick
   lag::SupportWorkspace ws_;
   lag::SupportDynamics ff_;
   ControlReference reference_;
@@ -64,6 +65,7 @@ class WalkController : public Controller {
   std::unique_ptr<lag::BaseEstimator> estimator_;
   lag::StabilizerGains stabilizer_gains_;
   lag::StepAdjustmentGains step_gains_;
+  lag::FootForceDifferenceControl force_split_;              // both feet down: the weight's split
   int adjusted_step_ = 0;                                    // the step whose landing was moved
   Eigen::Vector2d landing_shift_ = Eigen::Vector2d::Zero();  // [m] and by how much
   double omega_ = 0;                    // [1/s] natural frequency of the cart-table, sqrt(g / Zc)

@@ -211,6 +211,7 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.toe_off.lead_s = gait.toe_off_lead;
   p.zmp_offset_x_m = gait.zmp_offset_x;
   p.toe_roll_s = gait.toe_roll;
+  p.unload_before_heel_rise = gait.toe_off_unload;
   p.com_height_lag_s = gait.com_height_lag;
   return p;
 }

@@ -2,6 +2,7 @@
 add_library(lag STATIC
   base_estimator.cpp
   dcm_stabilizer.cpp
+  foot_force_control.cpp
   com_height.cpp
   foot_pose.cpp
   footsteps.cpp

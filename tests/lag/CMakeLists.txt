@@ -1,5 +1,6 @@
 # tests of lag/
 add_executable(lag_tests
+  foot_force_control_test.cpp
   footsteps_test.cpp
   gait_planner_test.cpp
   preview_control_test.cpp

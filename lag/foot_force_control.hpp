@@ -1,0 +1,39 @@
+// Foot force difference control (Kajita et al., IROS 2010): with both feet down, the split of
+// the weight between them is set by how far each leg is pressed into the ground, which joint
+// position control does not regulate. A landing foot that meets the ground a millimetre early
+// takes load the plan gives to the other foot, and the measured ZMP runs ahead of the
+// reference (on stairs the lead foot took the rear foot's share within 0.1 s of landing and
+// decelerated the COM). This loop moves the feet's height targets apart by Δz until the
+// measured difference of their normal forces matches the planned one:
+//   dΔz/dt = k·(ΔF_measured − ΔF_planned) − Δz/T,   ΔF = F_left − F_right,
+// raising the left foot's target by Δz/2 and lowering the right's by Δz/2 (Δz > 0: the left
+// leg bears too much, so it is shortened).
+// In single support only the decay acts, so the offset fades before the next landing.
+#pragma once
+
+namespace lag {
+
+struct FootForceGains {
+  double k_m_per_Ns = 1e-3;    // [m/(N·s)] height rate per newton of force-difference error
+  double decay_s = 0.5;        // [s] T: the offset relaxes to 0 with this time constant
+  double max_offset_m = 0.02;  // [m] |Δz| clamp
+};
+
+class FootForceDifferenceControl {
+ public:
+  explicit FootForceDifferenceControl(const FootForceGains& gains = {}) : gains_(gains) {}
+
+  // One tick of dt_s. Forces: normal loads [N] on the left and right sole, as planned and as
+  // measured. Returns Δz [m]: raise the left foot's target by Δz/2, lower the right's by Δz/2.
+  double update(double planned_left_N, double planned_right_N, double measured_left_N,
+                double measured_right_N, bool both_feet_down, double dt_s);
+
+  double offset() const { return dz_m_; }
+  void reset() { dz_m_ = 0.0; }
+
+ private:
+  FootForceGains gains_;
+  double dz_m_ = 0.0;
+};
+
+}  // namespace lag
