@@ -42,6 +42,9 @@ struct ControlReference {
   // [N] the normal load the plan puts on the left and right sole (NaN: no plan), and [m] the
   // force-split control's height offset between the feet (left raised by half of it)
   double load_ref_left = std::nan(""), load_ref_right = std::nan(""), foot_height_split = 0;
+  // [m] the plan's COM now, and the controller's estimate of the COM (NaN: none)
+  Eigen::Vector3d com_ref = Eigen::Vector3d::Constant(std::nan(""));
+  Eigen::Vector3d com_estimate = Eigen::Vector3d::Constant(std::nan(""));
 };
 
 class Controller {

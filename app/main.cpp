@@ -159,6 +159,9 @@ void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagMode
   if (u.has_torque)
     std::printf("  peak torque:     %s %.2f N.m = %.3f x nominal at t = %.3f s\n",
                 u.torque.what.c_str(), u.torque.value, u.torque_ratio, u.torque.t_s);
+  if (!std::isnan(plan.min_dynamic_zmp_margin))
+    std::printf("  dynamic ZMP:     %.1f mm inside the planned support at worst, t = %.3f s\n",
+                plan.min_dynamic_zmp_margin * 1000, plan.min_dynamic_zmp_margin_t);
   std::cout << std::flush;
 }
 

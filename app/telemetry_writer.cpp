@@ -37,7 +37,10 @@ TelemetryWriter::TelemetryWriter(const std::string& path, const RobotModel& robo
   out << ",lsole_x,lsole_y,lsole_z,rsole_x,rsole_y,rsole_z";
   // the legs' measured push on the feet (force sensors, along the sole's normal) against the
   // plan's normal load on each sole, and the force-split control's foot height offset
-  out << ",lload,rload,lload_ref,rload_ref,foot_height_split\n";
+  out << ",lload,rload,lload_ref,rload_ref,foot_height_split";
+  // the plan's COM as the controller holds it now (re-fitted steps included) and the
+  // controller's own estimate of the COM: their difference is the error balance acts on
+  out << ",com_ref_x,com_ref_y,com_ref_z,com_est_x,com_est_y,com_est_z\n";
 }
 
 void TelemetryWriter::row(const mjModel* /*m*/, const mjData* d, const TickSample& s,
@@ -71,6 +74,8 @@ void TelemetryWriter::row(const mjModel* /*m*/, const mjData* d, const TickSampl
   put(out, ref.load_ref_left);
   put(out, ref.load_ref_right);
   put(out, ref.foot_height_split);
+  for (int i = 0; i < 3; ++i) put(out, ref.com_ref[i]);
+  for (int i = 0; i < 3; ++i) put(out, ref.com_estimate[i]);
   out << '\n';
 }
 

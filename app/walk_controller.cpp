@@ -147,6 +147,8 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   reference_.load_ref_left = ff_.F_left[5];
   reference_.load_ref_right = ff_.F_right[5];
   reference_.foot_height_split = dz;
+  reference_.com_ref = plan.p_W_com;
+  reference_.com_estimate = est.p_W_com;
   reference_.planned_base_xy = c.X_WB.translation().head<2>();
   reference_.upcoming_footsteps.clear();
   const auto& feet = planner_->footsteps();

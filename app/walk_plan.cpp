@@ -7,6 +7,7 @@
 #include "app/atomic_file.hpp"
 #include "app/errors.hpp"
 #include "app/mujoco_handles.hpp"
+#include "app/support_polygon.hpp"
 #include "app/terrain_probe.hpp"
 #include "lag/motion_rates.hpp"
 #include "lag/support_torques.hpp"
@@ -144,6 +145,36 @@ void StepChanges::refit(lag::TwoStagePlanner& planner) {
   ++refits_;
 }
 
+namespace {
+
+// The planned support: the soles standing on the ground. A standing foot whose pitch has left
+// the ground's by more than 1° (its heel about 4 mm up) is raising its heel before lift-off
+// and bears load only along its toe edge; below that the compliant contact still carries
+// the heel. rest_pitch: each foot's pitch when it last stood still (the ground's).
+double plannedSupportMargin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp,
+                            const lag::SoleRectangle& sole, double rest_pitch[2]) {
+  constexpr double kHeelUp_rad = 1.0 * 3.14159265358979323846 / 180.0;
+  std::vector<Eigen::Vector2d> points;
+  auto add = [&](const lag::FootState& foot, double& rest) {
+    const bool still = foot.v_W.norm() < 1e-9 && foot.rpy_rate.norm() < 1e-9;
+    if (still) rest = foot.pose.rpy.y();
+    const bool heel_up = std::abs(foot.pose.rpy.y() - rest) > kHeelUp_rad;
+    const std::array<Eigen::Vector2d, 4> c = lag::soleCorners(foot.pose, sole);
+    // corners counter-clockwise from front-left: 0 and 3 are the toe edge
+    points.push_back(c[0]);
+    points.push_back(c[3]);
+    if (!heel_up) {
+      points.push_back(c[1]);
+      points.push_back(c[2]);
+    }
+  };
+  if (sample.support != lag::SupportPhase::kRight) add(sample.left, rest_pitch[0]);
+  if (sample.support != lag::SupportPhase::kLeft) add(sample.right, rest_pitch[1]);
+  return signedDistance(convexHull(points), zmp);
+}
+
+}  // namespace
+
 WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
                   const mjData* initial, const LagModel& lag_model) {
   WalkSetup setup = makeWalkSetup(m, robot, s, initial);
@@ -177,6 +208,16 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
     plan.zmp_dynamics.push_back(torques[i].cop_W);
     plan.joints.push_back({plan.samples[i].t_s, plan.samples[i].phase.step, plan.configs[i].q,
                            rates.v[i].tail(n), torques[i].tau});
+  }
+  const lag::SoleRectangle sole = soleRectangle(m, robot, s.robot_model);
+  double rest_pitch[2] = {0.0, 0.0};
+  for (size_t i = 0; i < plan.samples.size(); ++i) {
+    const double margin =
+        plannedSupportMargin(plan.samples[i], plan.zmp_dynamics[i], sole, rest_pitch);
+    if (!(margin >= plan.min_dynamic_zmp_margin)) {
+      plan.min_dynamic_zmp_margin = margin;
+      plan.min_dynamic_zmp_margin_t = plan.samples[i].t_s;
+    }
   }
   plan.violations = lag::firstViolationOfEachKind(plan.joints, lagJointLimits(lag_model, robot));
   if (s.walk->collision_check) {

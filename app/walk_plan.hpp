@@ -6,6 +6,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -76,6 +77,10 @@ struct WalkPlan {
   std::vector<lag::Configuration> configs;
   std::vector<lag::PlannedJointSample> joints;  // q, q̇, predicted τ per tick
   std::vector<Eigen::Vector2d> zmp_dynamics;    // the ZMP the whole-body motion needs
+  // [m] how far inside the planned support polygon (the standing soles; a foot whose heel
+  // is up by more than 1° only by its toe edge) that ZMP stays at worst (negative:
+  // outside), and when [s]
+  double min_dynamic_zmp_margin = std::nan(""), min_dynamic_zmp_margin_t = 0;
   // the first of each kind (range, speed, torque, swing-foot clearance), earliest first,
   // with their FILE:LINE
   std::vector<lag::PlanViolation> violations;

@@ -107,6 +107,31 @@ TEST_F(WalkTest, PlanCsvHasTheContractColumnsAndOneRowPerTick) {
   EXPECT_EQ(rows, plan.samples.size());
 }
 
+// The ZMP the planned whole-body motion needs, against the support the plan stands on: well
+// inside for a walk whose reference sits at the sole centre, and that much nearer the heel
+// when the reference is moved 8 cm back (the margin is a real distance, not a constant).
+TEST_F(WalkTest, PlanReportsHowFarInsideItsSupportTheDynamicZmpStays) {
+  auto marginFor = [](const std::string& gait) {
+    const Scenario s =
+        parseScenarioText("<scenario name=\"w\" duration=\"12\" version=\"1\"><gait " + gait +
+                              "/><walk><step lx=\"0.1\" ly=\"0.18\" repeat=\"6\"/><step lx=\"0\" "
+                              "ly=\"0.18\"/></walk></scenario>",
+                          "w.xml");
+    ModelPtr m = buildWorld(s);
+    const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+    DataPtr d = makeData(m.get());
+    placeRobot(m.get(), d.get(), robot);
+    return planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model))
+        .min_dynamic_zmp_margin;
+  };
+  const double centred = marginFor("step_time=\"0.8\" double_support=\"0.2\"");
+  const double back = marginFor("step_time=\"0.8\" double_support=\"0.2\" zmp_offset_x=\"-0.08\"");
+  EXPECT_GT(centred, 0.045);  // the sole's half width is 6.5 cm
+  EXPECT_LT(centred, 0.065);
+  EXPECT_LT(back, centred - 0.02);  // 8 cm back leaves 3 cm to the heel edge in single support
+  EXPECT_GT(back, 0.0);
+}
+
 TEST_F(WalkTest, SameWalkTwiceGivesIdenticalMetrics) {
   Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
   s.duration = 3.0;
