@@ -12,6 +12,7 @@ add_library(lag STATIC
   quintic.cpp
   riccati.cpp
   step_queue.cpp
+  support_profile.cpp
   swing_trajectory.cpp
   toe_off.cpp
   zmp_reference.cpp

@@ -6,6 +6,7 @@
 #include "lag/footsteps.hpp"
 #include "lag/gait_schedule.hpp"
 #include "lag/quintic.hpp"
+#include "lag/support_profile.hpp"
 
 namespace lag {
 
@@ -13,23 +14,21 @@ namespace lag {
 // height changes from P^{n-1} to P^n (Lz ≠ 0), the COM height moves by the same amount along a
 // quintic with zero velocity and acceleration at both ends, over one step_time centred on the
 // double support of step n: from mid single support on the old foot to mid single support on
-// the new one. Spreading the change over a whole step keeps the vertical acceleration small
-// (a 6 cm stair in 0.8 s peaks at 0.5 m/s²), so the table's constant-Zc assumption nearly holds;
-// the price is that the COM is up to half a rise below or above Zc around the landing.
-// At the start the height moves from the given COM height to Zc above the first support; at the
-// end it settles at Zc above the mean height of the final feet.
+// the new one (a SupportProfile). Spreading the change over a whole step keeps the vertical
+// acceleration small (a 6 cm stair in 0.8 s peaks at 0.5 m/s²), so the table's constant-Zc
+// assumption nearly holds; the price is that the COM is up to half a rise below or above Zc
+// around the landing. At the start the height moves from the given COM height to Zc above the
+// first support; at the end it settles at Zc above the mean height of the final feet.
 class ComHeightProfile {
  public:
   ComHeightProfile(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
                    double z_W_com0_m, double com_height_m);
 
   // z, ż, z̈ of the COM at t_s [m, m/s, m/s²]
-  QuinticState at(double t_s) const;
+  QuinticState at(double t_s) const { return profile_.at(t_s); }
 
  private:
-  GaitSchedule schedule_;
-  double z_W_com0_m_;
-  std::vector<double> z_W_levels_m_;  // COM height after transition i = 0 (start) .. N
+  SupportProfile profile_;
 };
 
 }  // namespace lag
