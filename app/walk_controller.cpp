@@ -88,7 +88,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   const lag::StabilizerOutput stab =
       lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,
                      plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
-                     ff_.F_left[5], ff_.F_right[5], R_W_torso, heading);
+                     ff_.F_left[5], ff_.F_right[5], R_W_torso, heading, plan.pelvis_pitch_rad);
   // stepping: a DCM error that the ankles cannot absorb before touchdown moves the landing
   // (not on followed terrain: a moved landing would need the terrain under it fitted again)
   if (plan.phase.kind == lag::PhaseKind::kSingle && !setup_.follow_terrain) {

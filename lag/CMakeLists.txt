@@ -15,6 +15,7 @@ add_library(lag STATIC
   support_profile.cpp
   swing_trajectory.cpp
   toe_off.cpp
+  torso_lean.cpp
   zmp_reference.cpp
 )
 target_include_directories(lag PUBLIC ${CMAKE_SOURCE_DIR})

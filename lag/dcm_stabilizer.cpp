@@ -34,7 +34,7 @@ StabilizerOutput stabilize(const StabilizerGains& g, double omega, const Eigen::
                            const Eigen::Vector3d& v_com_ref, const Eigen::Vector2d& zmp_ref,
                            const FootPose& left, const FootPose& right, SupportPhase support,
                            double fz_left, double fz_right, const Eigen::Matrix3d& R_W_torso,
-                           double heading_ref) {
+                           double heading_ref, double pitch_ref) {
   StabilizerOutput out;
   const Eigen::Vector2d xi = (p_com + v_com / omega).head<2>();
   const Eigen::Vector2d xi_ref = (p_com_ref + v_com_ref / omega).head<2>();
@@ -55,8 +55,10 @@ StabilizerOutput stabilize(const StabilizerGains& g, double omega, const Eigen::
   if (support != SupportPhase::kRight) out.ankle_left = ankleTorques(left, shift, fz_left);
   if (support != SupportPhase::kLeft) out.ankle_right = ankleTorques(right, shift, fz_right);
 
-  // torso tilt: R_W_torso against upright at the planned heading
-  const Eigen::Matrix3d R_ref = rotationZ(heading_ref);
+  // torso tilt: R_W_torso against its plan, at the planned heading and lean
+  Eigen::Matrix3d R_ref = rotationZ(heading_ref);
+  if (pitch_ref != 0.0)
+    R_ref *= Eigen::AngleAxisd(pitch_ref, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const Eigen::AngleAxisd err(R_W_torso * R_ref.transpose());
   Eigen::Vector3d tilt = err.angle() * err.axis();
   tilt.z() = 0;  // heading is the plan's business

@@ -4,8 +4,8 @@
 //    the desired ZMP:  p_d = p_ref + k_dcm·(ξ − ξ_ref), kept inside the supporting soles;
 //  - the ZMP shift becomes ankle torques on the supporting feet, Δτ = Fz × offset, in
 //    proportion to each foot's planned normal force;
-//  - the torso's tilt away from upright is returned as a pelvis correction for the leg IK,
-//    so the legs rotate the body back.
+//  - the torso's tilt away from its planned attitude (upright, or leaning by the plan's pelvis
+//    pitch) is returned as a pelvis correction for the leg IK, so the legs rotate the body back.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,6 +37,6 @@ StabilizerOutput stabilize(const StabilizerGains& gains, double omega, const Eig
                            const Eigen::Vector3d& v_com_ref, const Eigen::Vector2d& zmp_ref,
                            const FootPose& left, const FootPose& right, SupportPhase support,
                            double fz_left, double fz_right, const Eigen::Matrix3d& R_W_torso,
-                           double heading_ref);
+                           double heading_ref, double pitch_ref = 0.0);
 
 }  // namespace lag

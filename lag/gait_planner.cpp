@@ -63,6 +63,7 @@ GaitPlanner::GaitPlanner(const GaitParams& params, const WalkRequest& walk)
       schedule_(params.step_time_s, params.double_support_s, queue_.numSteps()),
       zmp_(queue_.footsteps(), schedule_, p_W_com0_.head<2>()),
       com_z_(queue_.footsteps(), schedule_, p_W_com0_.z(), params.com_height_m),
+      pelvis_pitch_(torsoLeanProfile(queue_.footsteps(), schedule_, params.torso_lean)),
       gains_(gainsFor(params)),
       controller_(CartTable{params.dt_s, params.com_height_m, params.gravity_mps2}, gains_),
       window_(previewSamples(params) + 1) {
@@ -78,6 +79,7 @@ void GaitPlanner::rebuild() {
     f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(params_.zmp_offset_x_m, 0, 0);
   zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>());
   com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m);
+  pelvis_pitch_ = torsoLeanProfile(queue_.footsteps(), schedule_, params_.torso_lean);
   for (int j = 0; j < window_.size(); ++j) {
     window_.set(j, zmp_.at(static_cast<double>(tick_ + j) * params_.dt_s));
   }
@@ -184,6 +186,7 @@ GaitSample GaitPlanner::step() {
   sample.p_W_com << controller_.position(), z.pos;
   sample.v_W_com << controller_.velocity(), z.vel;
   sample.a_W_com << controller_.acceleration(), z.acc;
+  sample.pelvis_pitch_rad = pelvis_pitch_.at(t).pos;
 
   // advance the controller and slide the window one tick on
   controller_.update(window_.xs(), window_.ys());

@@ -16,6 +16,7 @@
 #include "lag/step_queue.hpp"
 #include "lag/swing_trajectory.hpp"
 #include "lag/toe_off.hpp"
+#include "lag/torso_lean.hpp"
 #include "lag/zmp_reference.hpp"
 
 namespace lag {
@@ -36,6 +37,7 @@ struct GaitParams {
   // centre (the paper's P^n is the foot frame's origin; 0 keeps it at the sole centre). A
   // point nearer the ankle keeps the trailing ankle within the legs' reach on long steps.
   double zmp_offset_x_m = 0.0;
+  TorsoLean torso_lean;  // the pelvis's lean into slopes; the default keeps it upright
 };
 
 // Kajita's R = 1e-6 at T = 5 ms, rescaled to dt. The cost sums Qe·e² + R·Δu² per sample with
@@ -68,6 +70,8 @@ struct GaitSample {
   // support; with both feet down, where the ZMP reference lies between the feet's ZMP points
   // (so it reaches 0 or 1 exactly when a foot lifts)
   double right_share = 0.5;
+  // [rad] the pelvis's pitch, positive leaning forward (GaitParams::torso_lean)
+  double pelvis_pitch_rad = 0.0;
 };
 
 // "At rest" for finished() (here and in TwoStagePlanner): well inside the bench's 1 mm and
@@ -128,6 +132,7 @@ class GaitPlanner {
   GaitSchedule schedule_;
   ZmpReference zmp_;
   ComHeightProfile com_z_;
+  SupportProfile pelvis_pitch_;
   PreviewGains gains_;
   PreviewController controller_;
   PreviewWindow window_;

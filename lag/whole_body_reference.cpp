@@ -67,22 +67,27 @@ void WholeBodyReferenceSolver::refreshChord(const Eigen::Vector3d& p_WB, const E
 }
 
 WholeBodyReference WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com,
-                                                   const FootPose& left, const FootPose& right) {
+                                                   const FootPose& left, const FootPose& right,
+                                                   double pelvis_pitch_rad) {
   WholeBodyReference ref;
-  solve(p_W_com, left, right, ref);
+  solve(p_W_com, left, right, ref, pelvis_pitch_rad);
   return ref;
 }
 
 void WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com, const FootPose& left,
-                                     const FootPose& right, WholeBodyReference& ref) {
+                                     const FootPose& right, WholeBodyReference& ref,
+                                     double pelvis_pitch_rad) {
   ref.iterations = 0;
   target_left_ = legIkTarget(layout_.left, left.X_W());
   target_right_ = legIkTarget(layout_.right, right.X_W());
 
-  // pelvis upright, heading the feet's mean yaw
+  // pelvis heading the feet's mean yaw, upright or leaning by the plan's pitch
   const double heading = left.yaw() + 0.5 * wrapAngle(right.yaw() - left.yaw());
   ref.config.X_WB.setIdentity();
   ref.config.X_WB.linear() = rotationZ(heading);
+  if (pelvis_pitch_rad != 0.0)
+    ref.config.X_WB.linear() *=
+        Eigen::AngleAxisd(pelvis_pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
 
   // waist and arms: nominal, shoulders counter-swinging with the feet
   ref.config.q = params_.q_nominal;

@@ -2,7 +2,8 @@
 // all 21 joint angles, with the pelvis placed so that the whole model's COM — not a point
 // mass — is where the plan puts it.
 //
-// - Pelvis orientation: upright, heading the feet's mean yaw (the short way round).
+// - Pelvis orientation: heading the feet's mean yaw (the short way round), pitched by the
+//   plan's lean (GaitSample::pelvis_pitch_rad; upright unless the gait leans into slopes).
 // - Legs: analytic leg IK (leg_ik.hpp) from the pelvis to each planned sole pose.
 // - Pelvis position: chord-Newton iterations on c(p) = COM of the tree with the pelvis at p
 //   and the legs re-solved: p ← p + K⁻¹·(c* − c(p)), K ≈ ∂c/∂p from finite differences,
@@ -60,16 +61,17 @@ class WholeBodyReferenceSolver {
   WholeBodyReferenceSolver(const KinematicTree& tree, WholeBodyLayout layout,
                            WholeBodyParams params);
 
+  // pelvis_pitch_rad: the pelvis's pitch in its heading frame, positive leaning forward
   WholeBodyReference solve(const Eigen::Vector3d& p_W_com, const FootPose& left,
-                           const FootPose& right);
+                           const FootPose& right, double pelvis_pitch_rad = 0.0);
   WholeBodyReference solve(const GaitSample& sample) {
-    return solve(sample.p_W_com, sample.left.pose, sample.right.pose);
+    return solve(sample.p_W_com, sample.left.pose, sample.right.pose, sample.pelvis_pitch_rad);
   }
   // The same into `ref`, reusing its storage: no allocation once sized (the controller's tick).
   void solve(const Eigen::Vector3d& p_W_com, const FootPose& left, const FootPose& right,
-             WholeBodyReference& ref);
+             WholeBodyReference& ref, double pelvis_pitch_rad = 0.0);
   void solve(const GaitSample& sample, WholeBodyReference& ref) {
-    solve(sample.p_W_com, sample.left.pose, sample.right.pose, ref);
+    solve(sample.p_W_com, sample.left.pose, sample.right.pose, ref, sample.pelvis_pitch_rad);
   }
 
   const WholeBodyLayout& layout() const { return layout_; }

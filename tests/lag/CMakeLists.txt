@@ -8,6 +8,7 @@ add_executable(lag_tests
   swing_trajectory_test.cpp
   step_adjustment_test.cpp
   toe_off_test.cpp
+  torso_lean_test.cpp
   zmp_reference_test.cpp
 )
 target_link_libraries(lag_tests PRIVATE lag GTest::gtest_main)

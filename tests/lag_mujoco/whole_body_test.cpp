@@ -93,6 +93,33 @@ TEST_F(WholeBody, ModelComMatchesThePlannedCom) {
   }
 }
 
+TEST_F(WholeBody, LeaningPelvisKeepsTheComAndSitsTheHipsBack) {
+  // on a 10° ramp (toe-up feet), upright and leaning 12° forward about the heading's y
+  const Eigen::Vector3d com(0.40, 0.0, 0.80);
+  const lag::FootPose l = foot(0.41, 0.09, 0.05, 20, -10), r = foot(0.41, -0.09, 0.05, 20, -10);
+  const lag::WholeBodyReference upright = solver_->solve(com, l, r);
+  const lag::WholeBodyReference leaning = solver_->solve(com, l, r, 12 * kDeg);
+  ASSERT_TRUE(leaning.converged);
+  mujocoAt(leaning.config);
+  EXPECT_LT((mujocoCom() - com).norm(), 1e-4);
+  for (const auto& [site, pose] :
+       {std::pair{robot_.sole_sites[0], l}, std::pair{robot_.sole_sites[1], r}})
+    EXPECT_LT((Eigen::Vector3d(data_->site_xpos + 3 * site) - pose.p_W).norm(), 1e-9);
+  // the pelvis is pitched by the lean in its heading frame
+  const Eigen::Matrix3d R_expected =
+      lag::rotationZ(20 * kDeg) *
+      Eigen::AngleAxisd(12 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  EXPECT_LT((leaning.config.X_WB.linear() - R_expected).norm(), 1e-12);
+  // the upper body's mass went forward, so the pelvis sits back, and the stance ankles bend
+  // less (pitch closer to 0 from the dorsiflexed side)
+  const Eigen::Vector2d fwd(std::cos(20 * kDeg), std::sin(20 * kDeg));
+  EXPECT_LT(
+      (leaning.config.X_WB.translation() - upright.config.X_WB.translation()).head<2>().dot(fwd),
+      -0.02);
+  const int ankle = tree().requireJoint("l_ankle_pitch");
+  EXPECT_GT(leaning.config.q[ankle], upright.config.q[ankle] + 2 * kDeg);
+}
+
 TEST_F(WholeBody, ArmsCounterSwingTheFeet) {
   const lag::WholeBodyReference ref =
       solver_->solve({0.05, 0.0, 0.72}, foot(0, 0.09, 0, 0), foot(0.1, -0.09, 0, 0));

@@ -1,0 +1,26 @@
+#include "lag/torso_lean.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace lag {
+
+SupportProfile torsoLeanProfile(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
+                                const TorsoLean& lean) {
+  const int n = schedule.numSteps();
+  if (static_cast<int>(feet.size()) != n + 2)
+    throw std::invalid_argument("torsoLeanProfile: need numSteps + 2 footsteps");
+  // level i: the feet down after step i lands, feet[i] and feet[i + 1] (level 0: the feet the
+  // robot starts on); whichever calls for the larger lean
+  std::vector<double> levels;
+  levels.reserve(n + 1);
+  for (int i = 0; i <= n; ++i) {
+    const double a = lean.pitchFor(slopeUnder(feet[i].pose));
+    const double b = lean.pitchFor(slopeUnder(feet[i + 1].pose));
+    levels.push_back(std::abs(a) >= std::abs(b) ? a : b);
+  }
+  return SupportProfile(schedule, 0.0, std::move(levels));
+}
+
+}  // namespace lag

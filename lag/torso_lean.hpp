@@ -1,0 +1,43 @@
+// The pelvis (and with it the torso, which turns only about the waist's yaw) leaning into a
+// slope. A forward lean moves the upper body's mass ahead, so for the same COM the hips sit
+// further back, the shanks stand more upright and the stance ankle needs less dorsiflexion
+// on a ramp up: Rh-1's ankles stop at ±25°, and a 10° ramp's toe-up foot alone takes 10° of
+// that (the home posture on it needs −25.5°).
+#pragma once
+
+#include <vector>
+
+#include "lag/foot_pose.hpp"
+#include "lag/footsteps.hpp"
+#include "lag/gait_schedule.hpp"
+#include "lag/support_profile.hpp"
+
+namespace lag {
+
+// The share of the ground's slope the pelvis pitches by: 1 tilts it with the ground (square
+// to a ramp: forward going up, back going down), 0 keeps it upright, as the paper does;
+// negative values lean against the slope.
+struct TorsoLean {
+  double up = 0.0;    // [rad/rad] on ground rising along the heading
+  double down = 0.0;  // [rad/rad] on ground falling along the heading
+
+  // [rad] the pelvis pitch (positive: forward) on ground of this slope (positive: rising)
+  double pitchFor(double slope_rad) const { return (slope_rad >= 0.0 ? up : down) * slope_rad; }
+};
+
+// [rad] the slope of a foot's ground along its heading: a foot pitched toe-up stands uphill
+inline double slopeUnder(const FootPose& foot) {
+  return -foot.rpy.y();
+}
+
+// The pelvis pitch over the walk. Level i (SupportProfile: changing over one step around the
+// double support of step i) is the larger of the leans the two feet down after step i
+// call for, feet[i] and feet[i + 1]: the lean is there as soon as the leading foot stands on
+// the slope, and stays until the trailing one has left it (at the top of a ramp the trailing
+// foot, toe-up on the slope behind, needs it most). From upright (0) at the start.
+// feet: numSteps + 2 footsteps, as planFootsteps gives them; throws std::invalid_argument
+// otherwise.
+SupportProfile torsoLeanProfile(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
+                                const TorsoLean& lean);
+
+}  // namespace lag
