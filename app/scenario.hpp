@@ -55,6 +55,8 @@ struct GaitSpec {
   double toe_off_lead = 0;     // [s] heel rise before lift-off, within the double support
   bool zmp_correction = true;  // Kajita's second preview stage on the multibody ZMP
   double zmp_offset_x = 0;     // [m] ZMP reference point in each foot, forward of the sole centre
+  double torso_lean_up = 0;    // share of an uphill slope the pelvis pitches forward (0: upright)
+  double torso_lean_down = 0;  // share of a downhill slope the pelvis pitches back (0: upright)
   int line = 0;
 };
 
@@ -77,6 +79,8 @@ struct WalkSpec {
   TerrainMode terrain = TerrainMode::kFlat;
   Foot first = Foot::kLeft;
   bool collision_check = true;  // the plan's swing-foot clearance check (off: to watch a strike)
+  // [m] terrain following keeps each landing's ZMP point this far inside the ground's support
+  double edge_clearance = 0.03;
   std::vector<StepSpec> steps;
   int line = 0;
 };

@@ -232,6 +232,8 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
         "attribute 'toe_off_lead' must not be longer than 'double_support' (the heel rises "
         "while both feet stand)");
   g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
+  g.torso_lean_up = r.number("torso_lean_up", -2.0, 2.0, g.torso_lean_up);
+  g.torso_lean_down = r.number("torso_lean_down", -2.0, 2.0, g.torso_lean_down);
   g.zmp_correction = r.choice("zmp_correction", {"on", "off"}, "on") == "on";
   g.line = e->GetLineNum();
   r.rejectUnknown();
@@ -262,6 +264,7 @@ WalkSpec parseWalk(const XMLElement* e, const std::string& file) {
                                                                           : TerrainMode::kFlat;
   w.first = r.choice("first", {"left", "right"}, "left") == "right" ? Foot::kRight : Foot::kLeft;
   w.collision_check = r.choice("collision_check", {"on", "off"}, "on") == "on";
+  w.edge_clearance = r.number("edge_clearance", 0.0, 0.1, w.edge_clearance);
   w.line = e->GetLineNum();
   r.rejectUnknown();
   forEachChild(e, file,

@@ -45,6 +45,7 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
   w.sole.half_width = m->geom_size[3 * robot.sole_geoms[0] + 1];
   w.sole.support_point_x = s.gait.zmp_offset_x;
   w.sole.keep_zmp_from_edges = true;
+  w.sole.edge_clearance = s.walk->edge_clearance;
   w.file = s.file;
   if (w.follow_terrain)
     followTerrain(w.steps, 0, w.request.left0, w.request.right0, w.request.first_swing, w.terrain,

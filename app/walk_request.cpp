@@ -169,13 +169,13 @@ double supportClearance(const Ground& ground, const Eigen::Vector2d& c, const Ei
 }
 
 // The smallest forward shift of a landing (within ±6 cm) that puts its sole on ground that
-// is one plane within 1 cm (not across a stair edge) and keeps its ZMP point 3 cm inside the
-// ground's support: a ZMP planned at or past an edge of the support has nothing around it to
-// balance with. Without such a shift: the even one with the most clearance, or 0 when none
-// is even (the caller then refuses the landing).
+// is one plane within 1 cm (not across a stair edge) and keeps its ZMP point
+// sole.edge_clearance (3 cm unless the walk says otherwise) inside the ground's support: a ZMP
+// planned at or past an edge of the support has nothing around it to balance with. Without such a
+// shift: the even one with the most clearance, or 0 when none is even (the caller then refuses the
+// landing).
 double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level, lag::Side side,
                       const TerrainHeight& terrain, const SoleSize& sole) {
-  constexpr double kClearance = 0.03;  // [m]
   double best_shift = 0, best_clearance = -1e9;
   for (double shift :
        {0.0, 0.01, -0.01, 0.02, -0.02, 0.03, -0.03, 0.04, -0.04, 0.05, -0.05, 0.06, -0.06}) {
@@ -187,7 +187,7 @@ double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level
     const Ground ground = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole);
     if (ground.plane.unevenness > kMaxUnevenness) continue;
     const double clearance = supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
-    if (clearance >= kClearance) return shift;
+    if (clearance >= sole.edge_clearance) return shift;
     if (clearance > best_clearance) best_clearance = clearance, best_shift = shift;
   }
   return best_shift;
@@ -210,6 +210,8 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.toe_off.end_fraction = gait.toe_off_end;
   p.toe_off.lead_s = gait.toe_off_lead;
   p.zmp_offset_x_m = gait.zmp_offset_x;
+  p.torso_lean.up = gait.torso_lean_up;
+  p.torso_lean.down = gait.torso_lean_down;
   return p;
 }
 

@@ -36,9 +36,10 @@ std::vector<PlannedStep> expandSteps(const WalkSpec& walk);
 struct SoleSize {
   double half_length = 0.11, half_width = 0.065;
   double support_point_x = 0;  // [m] where the ZMP reference lies, forward of the sole centre
-  // move a landing by up to 6 cm so that its ZMP point keeps 3 cm inside the ground's
-  // support (from a change of slope, or from a convex edge's end of the face it rests on)
+  // move a landing by up to 6 cm so that its ZMP point keeps edge_clearance inside the
+  // ground's support (from a change of slope, or from a convex edge's end of the face it rests on)
   bool keep_zmp_from_edges = false;
+  double edge_clearance = 0.03;  // [m]
 };
 
 // Fills lz, roll and pitch of the steps from index `first` on from the terrain under each

@@ -88,6 +88,22 @@ TEST(ScenarioParser, DefaultsWithoutOptionalElements) {
   EXPECT_EQ(s.video.width, 640);
 }
 
+TEST(ScenarioParser, TorsoLeanAndEdgeClearance) {
+  const Scenario plain = parseScenarioText(
+      R"(<scenario name="a" duration="2" version="1"><walk><step/></walk></scenario>)", "a.xml");
+  EXPECT_EQ(plain.gait.torso_lean_up, 0.0);  // upright unless asked
+  EXPECT_EQ(plain.gait.torso_lean_down, 0.0);
+  EXPECT_DOUBLE_EQ(plain.walk->edge_clearance, 0.03);
+  const Scenario s = parseScenarioText(R"(<scenario name="a" duration="2" version="1">
+  <gait torso_lean_up="1.2" torso_lean_down="-0.5"/>
+  <walk terrain="follow" edge_clearance="0.05"><step/></walk>
+</scenario>)",
+                                       "a.xml");
+  EXPECT_DOUBLE_EQ(s.gait.torso_lean_up, 1.2);
+  EXPECT_DOUBLE_EQ(s.gait.torso_lean_down, -0.5);
+  EXPECT_DOUBLE_EQ(s.walk->edge_clearance, 0.05);
+}
+
 struct BadCase {
   const char* what;
   const char* text;
@@ -162,6 +178,14 @@ INSTANTIATE_TEST_SUITE_P(
                 "<scenario name=\"a\" duration=\"1\" version=\"1\">\n\n<gait toe_off_peak=\"0.6\" "
                 "toe_off_end=\"0.5\"/></scenario>",
                 "bad.xml:3: <gait> attribute 'toe_off_peak' must come before 'toe_off_end'"},
+        BadCase{"torso lean beyond twice the slope",
+                "<scenario name=\"a\" duration=\"1\" version=\"1\">\n<gait "
+                "torso_lean_up=\"2.5\"/></scenario>",
+                "bad.xml:2: <gait> attribute 'torso_lean_up' = 2.5 is out of range"},
+        BadCase{"negative edge clearance",
+                "<scenario name=\"a\" duration=\"1\" version=\"1\">\n\n<walk "
+                "edge_clearance=\"-0.01\"><step/></walk></scenario>",
+                "bad.xml:3: <walk> attribute 'edge_clearance' = -0.01 is out of range"},
         BadCase{"vector of two",
                 "<scenario name=\"a\" duration=\"1\" version=\"1\">\n<events>\n<push at=\"0.5\" "
                 "body=\"torso\" force=\"1 2\" duration=\"0.1\"/></events></scenario>",

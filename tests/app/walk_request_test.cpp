@@ -163,3 +163,28 @@ TEST(FollowTerrain, AcrossTheTopOfARampTheZmpPointLiesOnTheFaceTheSoleRestsOn) {
 
 }  // namespace
 }  // namespace rh1
+
+namespace rh1 {
+namespace {
+
+TEST(FollowTerrain, EdgeClearanceIsTheWalks) {
+  // the kink of the first test, under the ZMP point of a landing at 0.2: a wider clearance
+  // moves the landing further from it
+  const double t = std::tan(10 * kDeg);
+  auto terrain = [&](double x, double) { return x > 0.16 ? (x - 0.16) * t : 0.0; };
+  SoleSize sole;
+  sole.support_point_x = -0.04;
+  sole.keep_zmp_from_edges = true;
+  for (const double clearance : {0.03, 0.05}) {
+    sole.edge_clearance = clearance;
+    auto steps = straight(1, 0.2);
+    followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole,
+                  "f.xml");
+    const double zmp_x = steps[0].params.lx - 0.04;  // support at x = 0
+    EXPECT_GE(std::abs(zmp_x - 0.16), clearance - 1e-9)
+        << "clearance " << clearance << ", lx " << steps[0].params.lx;
+  }
+}
+
+}  // namespace
+}  // namespace rh1
