@@ -1,0 +1,27 @@
+<scenario name="ramp_up_10deg" duration="30" version="1" expect="pass">
+  <description>Flat floor, up a 10 deg ramp (0.8 m, the 0.14 m rise of the 5 deg ramps) and
+    0.65 m on along the platform at its top in 0.08 m steps, every landing's rise and pitch
+    taken from the terrain under it (terrain="follow"). The pelvis leans forward 1.2 x the
+    slope under the feet (torso_lean_up: 12 deg on the ramp), so the hips sit back and the
+    stance ankle stays inside its -25 deg; the COM plane 6 mm below the standing 0.753 m, so the
+    trailing leg still reaches its foot at the end of each stance; the heel rises through the
+    whole double support, with 20 deg of toe-off; landings keep their ZMP point 5 cm inside the
+    face they rest on (edge_clearance), so the foot that lands across the top edge is not
+    balanced on it. A narrow fit: lean 1.15-1.25 traded against com_height 0.748-0.745
+    passes, little around it does (README, issue 5).</description>
+  <terrain>
+    <ramp x="0.6" length="0.8" width="1.6" angle_deg="10"/>
+    <box pos="2.4 0 0.0705" size="1.0 0.8 0.0705"/>
+  </terrain>
+  <gait step_time="0.8" double_support="0.1" com_height="0.7465" toe_off_deg="20"
+        toe_off_lead="0.1" zmp_offset_x="-0.04" swing_height="0.025" preview="1.6"
+        torso_lean_up="1.2"/>
+  <walk terrain="follow" edge_clearance="0.05">
+    <step lx="0.06" ly="0.18"/>
+    <step lx="0.08" ly="0.18" repeat="25"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+  <criteria fall="forbid" min_zmp_margin="0.005" joint_limits="strict"
+            max_torque_ratio="1.0" max_final_error="0.10"/>
+  <video camera="side"/>
+</scenario>
