@@ -13,8 +13,10 @@ add_library(lag STATIC
   quintic.cpp
   riccati.cpp
   step_queue.cpp
+  support_profile.cpp
   swing_trajectory.cpp
   toe_off.cpp
+  torso_lean.cpp
   zmp_reference.cpp
 )
 target_include_directories(lag PUBLIC ${CMAKE_SOURCE_DIR})

@@ -67,6 +67,7 @@ GaitPlanner::GaitPlanner(const GaitParams& params, const WalkRequest& walk)
       zmp_(queue_.footsteps(), schedule_, p_W_com0_.head<2>()),
       com_z_(queue_.footsteps(), schedule_, p_W_com0_.z(), params.com_height_m,
              params.com_height_lag_s),
+      pelvis_pitch_(torsoLeanProfile(queue_.footsteps(), schedule_, params.torso_lean)),
       gains_(gainsFor(params)),
       controller_(CartTable{params.dt_s, params.com_height_m, params.gravity_mps2}, gains_),
       window_(previewSamples(params) + 1) {
@@ -83,6 +84,7 @@ void GaitPlanner::rebuild() {
   zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>(), toeRollOf(params_));
   com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m,
                             params_.com_height_lag_s);
+  pelvis_pitch_ = torsoLeanProfile(queue_.footsteps(), schedule_, params_.torso_lean);
   for (int j = 0; j < window_.size(); ++j) {
     window_.set(j, zmp_.at(static_cast<double>(tick_ + j) * params_.dt_s));
   }
@@ -194,6 +196,7 @@ GaitSample GaitPlanner::step() {
   sample.p_W_com << controller_.position(), z.pos;
   sample.v_W_com << controller_.velocity(), z.vel;
   sample.a_W_com << controller_.acceleration(), z.acc;
+  sample.pelvis_pitch_rad = pelvis_pitch_.at(t).pos;
 
   // advance the controller and slide the window one tick on
   controller_.update(window_.xs(), window_.ys());
