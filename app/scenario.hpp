@@ -54,7 +54,6 @@ struct GaitSpec {
   double toe_off_end = 0.85;   // fraction of the swing where the foot is flat again
   double toe_off_lead = 0;     // [s] heel rise before lift-off, within the double support
   double com_height_lag = 0;   // [s] COM rises this much later, descends earlier (stairs)
-  bool toe_off_unload = false;  // the ZMP reaches the next foot before the heel rises
   double toe_roll = 0;         // [s] ZMP roll onto the toe before the heel rises (0: none)
   bool zmp_correction = true;  // Kajita's second preview stage on the multibody ZMP
   double zmp_offset_x = 0;     // [m] ZMP reference point in each foot, forward of the sole centre
@@ -84,6 +83,8 @@ struct WalkSpec {
   bool collision_check = true;  // the plan's swing-foot clearance check (off: to watch a strike)
   // [m] terrain following keeps each landing's ZMP point this far inside the ground's support
   double edge_clearance = 0.03;
+  // [m] and keeps each landing's toe this far short of a riser ahead (0: not checked)
+  double riser_clearance = 0;
   std::vector<StepSpec> steps;
   int line = 0;
 };

@@ -233,14 +233,7 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
         "attribute 'toe_off_lead' must not be longer than 'double_support' (the heel rises "
         "while both feet stand)");
   g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
-  g.toe_off_unload = r.choice("toe_off_unload", {"on", "off"}, "off") == "on";
-  if (g.toe_off_unload && !(g.toe_off_lead > 0 && g.toe_off_lead < g.double_support))
-    r.fail(
-        "attribute 'toe_off_unload' needs a 'toe_off_lead' shorter than 'double_support' (the "
-        "load moves to the other foot before the heel rises)");
   g.toe_roll = r.number("toe_roll", 0.0, 5.0, g.toe_roll);
-  if (g.toe_off_unload && g.toe_roll > 0)
-    r.fail("attributes 'toe_off_unload' and 'toe_roll' exclude each other");
   if (g.toe_roll > 0 && g.toe_off_lead <= 0)
     r.fail("attribute 'toe_roll' needs a 'toe_off_lead' (the ZMP rolls onto a rising heel's toe)");
   if (g.toe_roll > g.step_time - g.toe_off_lead)
@@ -280,6 +273,7 @@ WalkSpec parseWalk(const XMLElement* e, const std::string& file) {
   w.first = r.choice("first", {"left", "right"}, "left") == "right" ? Foot::kRight : Foot::kLeft;
   w.collision_check = r.choice("collision_check", {"on", "off"}, "on") == "on";
   w.edge_clearance = r.number("edge_clearance", 0.0, 0.1, w.edge_clearance);
+  w.riser_clearance = r.number("riser_clearance", 0.0, 0.1, w.riser_clearance);
   w.line = e->GetLineNum();
   r.rejectUnknown();
   forEachChild(e, file,

@@ -47,6 +47,7 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
   w.sole.support_point_x = s.gait.zmp_offset_x;
   w.sole.keep_zmp_from_edges = true;
   w.sole.edge_clearance = s.walk->edge_clearance;
+  w.sole.riser_clearance = s.walk->riser_clearance;
   w.file = s.file;
   if (w.follow_terrain)
     followTerrain(w.steps, 0, w.request.left0, w.request.right0, w.request.first_swing, w.terrain,

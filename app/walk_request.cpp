@@ -168,12 +168,27 @@ double supportClearance(const Ground& ground, const Eigen::Vector2d& c, const Ei
   return std::min(sole.support_point_x - first, last - sole.support_point_x);
 }
 
+// Whether the ground within sole.riser_clearance ahead of the toe rises more than 1 cm above
+// the plane the sole rests on: a riser that close catches the toe when the foot lifts next
+// (on 6 cm stairs a toe 1.7-2.4 cm from the riser caught the nosing; 2.5 cm cleared it).
+bool riserAhead(const Ground& ground, const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+                const TerrainHeight& terrain, const SoleSize& sole) {
+  constexpr double kRiser = 0.01, kStep = 0.005;  // [m]
+  for (double g = kStep; g <= sole.riser_clearance + 1e-9; g += kStep) {
+    const double u = sole.half_length + g;
+    const Eigen::Vector2d q = c + u * fwd;
+    if (terrain(q.x(), q.y()) > ground.plane.height + ground.plane.rise_fwd * u + kRiser)
+      return true;
+  }
+  return false;
+}
+
 // The smallest forward shift of a landing (within ±6 cm) that puts its sole on ground that
-// is one plane within 1 cm (not across a stair edge) and keeps its ZMP point
-// sole.edge_clearance (3 cm unless the walk says otherwise) inside the ground's support: a ZMP
-// planned at or past an edge of the support has nothing around it to balance with. Without such a
-// shift: the even one with the most clearance, or 0 when none is even (the caller then refuses the
-// landing).
+// is one plane within 1 cm (not across a stair edge), keeps its ZMP point
+// sole.edge_clearance (3 cm unless the walk says otherwise) inside the ground's support (a ZMP
+// planned at or past an edge of the support has nothing around it to balance with) and, if
+// asked, its toe sole.riser_clearance short of a riser. Without such a shift: the even one with
+// the most clearance, or 0 when none is even (the caller then refuses the landing).
 double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level, lag::Side side,
                       const TerrainHeight& terrain, const SoleSize& sole) {
   double best_shift = 0, best_clearance = -1e9;
@@ -187,7 +202,10 @@ double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level
     const Ground ground = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole);
     if (ground.plane.unevenness > kMaxUnevenness) continue;
     const double clearance = supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
-    if (clearance >= sole.edge_clearance) return shift;
+    const bool riser =
+        sole.riser_clearance > 0 && riserAhead(ground, flat.p_W.head<2>(), fwd, terrain, sole);
+    if (clearance >= sole.edge_clearance && !riser) return shift;
+    if (riser) continue;
     if (clearance > best_clearance) best_clearance = clearance, best_shift = shift;
   }
   return best_shift;
@@ -211,7 +229,6 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.toe_off.lead_s = gait.toe_off_lead;
   p.zmp_offset_x_m = gait.zmp_offset_x;
   p.toe_roll_s = gait.toe_roll;
-  p.unload_before_heel_rise = gait.toe_off_unload;
   p.com_height_lag_s = gait.com_height_lag;
   p.torso_lean.up = gait.torso_lean_up;
   p.torso_lean.down = gait.torso_lean_down;

@@ -40,6 +40,9 @@ struct SoleSize {
   // ground's support (from a change of slope, or from a convex edge's end of the face it rests on)
   bool keep_zmp_from_edges = false;
   double edge_clearance = 0.03;  // [m]
+  // [m] with keep_zmp_from_edges: the ground this far ahead of the toe must not rise more than
+  // 1 cm above the sole (a riser), so the next swing can lift the toe clear of the nosing; 0: off
+  double riser_clearance = 0;
 };
 
 // Fills lz, roll and pitch of the steps from index `first` on from the terrain under each

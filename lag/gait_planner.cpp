@@ -47,8 +47,7 @@ double shareBetween(const Eigen::Vector2d& left, const Eigen::Vector2d& right,
 
 ToeRoll toeRollOf(const GaitParams& p) {
   return {p.toe_roll_s, p.toe_off.lead_s,
-          p.toe_off.toe_offset_m - p.toe_roll_inset_m - p.zmp_offset_x_m,
-          p.unload_before_heel_rise};
+          p.toe_off.toe_offset_m - p.toe_roll_inset_m - p.zmp_offset_x_m};
 }
 
 }  // namespace

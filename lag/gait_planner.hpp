@@ -43,9 +43,6 @@ struct GaitParams {
   // [s] ZMP roll onto the toe of a foot before its heel rises (ZmpReference's ToeRoll; needs
   // toe_off.lead_s > 0); 0 keeps the reference between the ZMP points
   double toe_roll_s = 0.0;
-  // with a heel lead: the ZMP reference reaches the next foot before the heel rises
-  // (ZmpReference's ToeRoll::unload)
-  bool unload_before_heel_rise = false;
   // [m] the roll's toe point, this far behind the toe tip (inside the flat foot)
   double toe_roll_inset_m = 0.02;
   TorsoLean torso_lean;  // the pelvis's lean into slopes; the default keeps it upright

@@ -22,11 +22,6 @@ ZmpReference::ZmpReference(const std::vector<Footstep>& feet, const GaitSchedule
     throw std::invalid_argument(
         "ZmpReference: toe roll needs roll_s >= 0 and a heel lead within the double support");
   }
-  if (roll.unload && (roll.roll_s > 0.0 || roll.lead_s >= schedule.doubleSupportTime())) {
-    throw std::invalid_argument(
-        "ZmpReference: unloading before the heel rises needs a heel lead shorter than the double "
-        "support, and no toe roll");
-  }
   if (roll.roll_s > schedule.stepTime() - roll.lead_s) {
     throw std::invalid_argument(
         "ZmpReference: toe roll must start after the foot has landed (roll_s <= step_time - "
@@ -79,8 +74,6 @@ Eigen::Vector2d ZmpReference::at(const Phase& phase) const {
       return rolling(n, phase.duration_s - phase.t_s + ds_s - roll_.lead_s);
     case PhaseKind::kDouble: {
       const Eigen::Vector2d& p_to = n == schedule_.numSteps() ? p_final_W_ : p_W_feet_[n + 1];
-      if (unloads() && n < schedule_.numSteps())
-        return lerp(p_W_feet_[n], p_to, phase.t_s / (ds_s - roll_.lead_s));
       if (!rolls_here) return lerp(p_W_feet_[n], p_to, phase.t_s / phase.duration_s);
       const double to_rise_s = ds_s - roll_.lead_s - phase.t_s;
       if (to_rise_s > 0.0) return rolling(n, to_rise_s);

@@ -31,16 +31,10 @@ namespace lag {
 // point to its toe point (still inside the flat foot); then, while the heel rises, on to the
 // next support. The roll starts in the single support when roll_s exceeds what is left of the
 // double support before the rise.
-//
-// With ToeRoll::unload instead, the double support's move to the next support ends when the
-// heel starts to rise: the rising foot then bears nothing, and the last of its load does not
-// sit on its toe at lift-off (on stairs the lead foot's centre of pressure was pulled back to
-// its heel edge by that). Needs a heel lead shorter than the double support.
 struct ToeRoll {
   double roll_s = 0.0;     // [s] 0: no roll, the reference moves straight between ZMP points
   double lead_s = 0.0;     // [s] the heel rises this long before lift-off (ToeOff::lead_s)
   double forward_m = 0.0;  // [m] ZMP point to toe point, along the foot's x axis
-  bool unload = false;     // move on to the next support before the heel rises (no roll)
 };
 // (The toe point is never further along the foot than the next support's ZMP point.)
 
@@ -62,7 +56,6 @@ class ZmpReference {
   Eigen::Vector2d liftingPoint(int i) const;
   Eigen::Vector2d footPoint(int i) const { return p_W_feet_.at(i); }
   bool rolls() const { return roll_.roll_s > 0.0 && roll_.lead_s > 0.0; }
-  bool unloads() const { return roll_.unload && roll_.lead_s > 0.0; }
 
  private:
   // ZMP on support foot n at `to_rise_s` before its heel rises

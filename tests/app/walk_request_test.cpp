@@ -188,3 +188,29 @@ TEST(FollowTerrain, EdgeClearanceIsTheWalks) {
 
 }  // namespace
 }  // namespace rh1
+
+namespace rh1 {
+namespace {
+
+TEST(FollowTerrain, RiserClearanceKeepsTheToeShortOfARiser) {
+  // a 6 cm stair rising at x = 0.35: a landing centred at 0.23 has its toe (0.34) 1 cm short
+  // of the riser; with a 3 cm riser clearance it moves back until the toe is 3 cm short,
+  // without it stays
+  auto terrain = [](double x, double) { return x >= 0.35 ? 0.06 : 0.0; };
+  SoleSize sole;
+  sole.keep_zmp_from_edges = true;
+  auto kept = straight(1, 0.23);
+  followTerrain(kept, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
+  EXPECT_DOUBLE_EQ(kept[0].params.lx, 0.23);
+
+  sole.riser_clearance = 0.03;
+  auto moved = straight(1, 0.23);
+  followTerrain(moved, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
+  const double toe = moved[0].params.lx + sole.half_length;
+  EXPECT_LE(toe, 0.35 - 0.03 + 1e-9) << "lx " << moved[0].params.lx;
+  EXPECT_GE(toe, 0.35 - 0.03 - 0.01 - 1e-9);   // the smallest 1 cm move that clears it
+  EXPECT_NEAR(moved[0].params.lz, 0.0, 1e-9);  // still on the lower tread
+}
+
+}  // namespace
+}  // namespace rh1

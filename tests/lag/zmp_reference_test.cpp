@@ -149,26 +149,6 @@ TEST_F(ZmpToeRollTest, RejectsARollBeforeTheLandingOrALeadOutsideTheDoubleSuppor
       std::invalid_argument);
 }
 
-TEST_F(ZmpReferenceTest, UnloadingReachesTheNextFootBeforeTheHeelRises) {
-  constexpr double kLead_s = 0.05;
-  const ZmpReference unloaded{feet, schedule, Eigen::Vector2d(0.0, 0.0),
-                              ToeRoll{0.0, kLead_s, 0.0, true}};
-  for (int n = 1; n < 6; ++n) {
-    const double ds = schedule.doubleSupportBegin(n);
-    const Eigen::Vector2d from = feet[n].pose.p_W.head<2>(), to = feet[n + 1].pose.p_W.head<2>();
-    // halfway through the move at half of (double support − lead), there by the rise
-    EXPECT_LT((unloaded.at(ds + 0.5 * (kDouble_s - kLead_s)) - 0.5 * (from + to)).norm(), 1e-9);
-    EXPECT_LT((unloaded.at(ds + kDouble_s - kLead_s) - to).norm(), 1e-9);
-    EXPECT_LT((unloaded.at(ds + kDouble_s - 0.5 * kLead_s) - to).norm(), 1e-12);
-  }
-  // the final double support still ends halfway between the feet
-  for (double t = schedule.doubleSupportBegin(6); t < schedule.endBegin() + 0.5; t += kDt_s)
-    ASSERT_LT((unloaded.at(t) - zmp.at(t)).norm(), 1e-12) << t;
-  EXPECT_THROW(
-      ZmpReference(feet, schedule, Eigen::Vector2d::Zero(), ToeRoll{0.0, kDouble_s, 0.0, true}),
-      std::invalid_argument);
-}
-
 TEST(ZmpReferenceNoStepsTest, StaysWhereTheRobotStands) {
   const std::vector<Footstep> feet = planFootsteps(at(0, 0.09), at(0, -0.09), Side::kLeft, {});
   const ZmpReference zmp(feet, GaitSchedule(0.8, 0.2, 0), Eigen::Vector2d(0.01, 0.0));
