@@ -3,7 +3,8 @@
     at mid single support on the right foot, then walking on. The ankles balance up to 90 % of
     their rated torque; the rest of the divergent-component error moves the flying foot's
     landing (stepping strategy). 5 N s is the largest backward impulse that passes every
-    criterion (5.5 N s: the ZMP reaches the heel edge); 10 N s is survived, 12 N s falls.</description>
+    criterion (5.5 N s: the ZMP comes within 2 mm of the heel edge); 10 N s is survived, 12 N s
+    falls.</description>
   <gait step_time="0.8" double_support="0.1" toe_off_deg="14" toe_off_lead="0.05"
         zmp_offset_x="-0.04" swing_height="0.025"/>
   <walk>
