@@ -22,6 +22,18 @@ class ZmpReferenceTest : public ::testing::Test {
   const std::vector<Footstep> feet = planFootsteps(at(0, 0.09), at(0, -0.09), Side::kLeft, steps);
   const GaitSchedule schedule{kStep_s, kDouble_s, 6};
   const ZmpReference zmp{feet, schedule, Eigen::Vector2d(0.0, 0.0)};
+
+  // [m] the largest move of the reference between ticks, through the walk and 1 s beyond
+  double largestTickJump(const ZmpReference& reference) const {
+    double max_jump = 0.0;
+    Eigen::Vector2d previous = reference.at(0.0);
+    for (double t = kDt_s; t < schedule.endBegin() + 1.0; t += kDt_s) {
+      const Eigen::Vector2d p = reference.at(t);
+      max_jump = std::max(max_jump, (p - previous).norm());
+      previous = p;
+    }
+    return max_jump;
+  }
 };
 
 TEST_F(ZmpReferenceTest, SitsOnTheSupportFootInSingleSupport) {
@@ -36,14 +48,7 @@ TEST_F(ZmpReferenceTest, SitsOnTheSupportFootInSingleSupport) {
 
 TEST_F(ZmpReferenceTest, IsContinuous) {
   // the largest jump between ticks: a 0.2 m move spread over 0.2 s is 1 mm per tick
-  double max_jump = 0.0;
-  Eigen::Vector2d previous = zmp.at(0.0);
-  for (double t = kDt_s; t < schedule.endBegin() + 1.0; t += kDt_s) {
-    const Eigen::Vector2d p = zmp.at(t);
-    max_jump = std::max(max_jump, (p - previous).norm());
-    previous = p;
-  }
-  EXPECT_LT(max_jump, 1.1e-3);
+  EXPECT_LT(largestTickJump(zmp), 1.1e-3);
 }
 
 TEST_F(ZmpReferenceTest, PassesTheMedianPointAtMidDoubleSupport) {
@@ -117,14 +122,7 @@ TEST_F(ZmpToeRollTest, LeavesTheStartAndTheFinalStepAlone) {
 
 TEST_F(ZmpToeRollTest, IsContinuous) {
   // the fastest move: from the toe point to the next foot in the 0.15 s heel rise, < 1.3 mm a tick
-  double max_jump = 0.0;
-  Eigen::Vector2d previous = rolled.at(0.0);
-  for (double t = kDt_s; t < schedule.endBegin() + 1.0; t += kDt_s) {
-    const Eigen::Vector2d p = rolled.at(t);
-    max_jump = std::max(max_jump, (p - previous).norm());
-    previous = p;
-  }
-  EXPECT_LT(max_jump, 2e-3);
+  EXPECT_LT(largestTickJump(rolled), 2e-3);
 }
 
 TEST_F(ZmpToeRollTest, StopsLevelWithTheNextFootOnShortSteps) {
