@@ -12,6 +12,20 @@ namespace {
 // the ankle stabilizer may take an ankle up to this share of its nominal torque
 constexpr double kAnkleTorqueShare = 0.9;
 
+// [m] sideways ZMP shifts of the stabilizer up to this leave the planned load split alone
+constexpr double kSplitDeadband_m = 0.02;
+
+// [N] left and right normal loads: the plan's right share moved by a ZMP shift along the line
+// from the left sole centre to the right's
+std::pair<double, double> desiredLoads(const lag::GaitSample& plan, const Eigen::Vector2d& shift,
+                                       double total_N) {
+  const Eigen::Vector2d across = (plan.right.pose.p_W - plan.left.pose.p_W).head<2>();
+  double share = plan.right_share;
+  if (across.squaredNorm() > 1e-6) share += shift.dot(across) / across.squaredNorm();
+  share = std::clamp(share, 0.0, 1.0);
+  return {(1.0 - share) * total_N, share * total_N};
+}
+
 }  // namespace
 
 WalkController::WalkController(const mjModel* m, const RobotModel& robot, const Scenario& s,
@@ -107,9 +121,18 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
     }
   }
 
-  // the split of the weight with both feet down: the force sensors read the legs' push on the
-  // feet (negative z, foot frame); the feet's equal weights cancel in the difference
-  const double dz = force_split_.update(ff_.F_left[5], ff_.F_right[5], -state.foot_force[0].z(),
+  // the split of the weight with both feet down: the plan's, moved by the stabilizer's
+  // sideways ZMP shift beyond kSplitDeadband_m (a push the ankles answer by loading one foot
+  // more must not be undone; ordinary walking corrections leave the plan's split). The force
+  // sensors read the legs' push on the feet (negative z, foot frame); the feet's equal
+  // weights cancel in the difference.
+  const Eigen::Vector2d sideways(-std::sin(heading), std::cos(heading));
+  const double side_shift = sideways.dot(stab.zmp_desired - plan.zmp_ref_W);
+  const double beyond =
+      std::copysign(std::max(0.0, std::abs(side_shift) - kSplitDeadband_m), side_shift);
+  const std::pair<double, double> loads =
+      desiredLoads(plan, beyond * sideways, ff_.F_left[5] + ff_.F_right[5]);
+  const double dz = force_split_.update(loads.first, loads.second, -state.foot_force[0].z(),
                                         -state.foot_force[1].z(),
                                         plan.support == lag::SupportPhase::kDouble, dt_);
   Eigen::Isometry3d X_W_left = plan.left.pose.X_W(), X_W_right = plan.right.pose.X_W();

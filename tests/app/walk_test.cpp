@@ -132,6 +132,16 @@ TEST_F(WalkTest, PlanReportsHowFarInsideItsSupportTheDynamicZmpStays) {
   EXPECT_GT(back, 0.0);
 }
 
+// A 10 N·s shove sideways towards the stance foot is survived: the ankles answer it by loading
+// that foot, and the force-split control lets them (held to the plan's split, it fell).
+TEST_F(WalkTest, TenNewtonSecondsSidewaysIsSurvived) {
+  Scenario s = parseScenarioFile(kScenarios + "push_lateral.xml");
+  ASSERT_EQ(s.pushes.size(), 1u);
+  s.pushes[0].force = {0, -100, 0};  // 100 N for 0.1 s
+  const RunResult r = runScenario(s, {});
+  EXPECT_FALSE(r.metrics.fell);
+}
+
 TEST_F(WalkTest, SameWalkTwiceGivesIdenticalMetrics) {
   Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
   s.duration = 3.0;
