@@ -49,13 +49,14 @@ struct GaitSpec {
   std::optional<double> com_height;  // [m] above the support; default: the model's home COM
   double swing_height = 0.04;        // [m] apex above the higher of start and goal
   double preview = 1.6;              // [s] preview horizon
-  double toe_off_deg = 0;      // peak toe-down pitch of the swing foot (0: flat, as the paper)
-  double toe_off_peak = 0.4;   // fraction of the swing where the toe-off pitch peaks
-  double toe_off_end = 0.85;   // fraction of the swing where the foot is flat again
-  double toe_off_lead = 0;     // [s] heel rise before lift-off, within the double support
-  double com_height_lag = 0;   // [s] COM rises this much later, descends earlier (stairs)
-  double toe_roll = 0;         // [s] ZMP roll onto the toe before the heel rises (0: none)
-  bool zmp_correction = true;  // Kajita's second preview stage on the multibody ZMP
+  double toe_off_deg = 0;         // peak toe-down pitch of the swing foot (0: flat, as the paper)
+  double toe_off_peak = 0.4;      // fraction of the swing where the toe-off pitch peaks
+  double toe_off_end = 0.85;      // fraction of the swing where the foot is flat again
+  double toe_off_lead = 0;        // [s] heel rise before lift-off, within the double support
+  double com_height_lag = 0;      // [s] COM rises this much later, descends earlier (stairs)
+  bool toe_off_reversed = false;  // the toe-off in reverse time (backwards down stairs)
+  double toe_roll = 0;            // [s] ZMP roll onto the toe before the heel rises (0: none)
+  bool zmp_correction = true;     // Kajita's second preview stage on the multibody ZMP
   double zmp_offset_x = 0;     // [m] ZMP reference point in each foot, forward of the sole centre
   double torso_lean_up = 0;    // share of an uphill slope the pelvis pitches forward (0: upright)
   double torso_lean_down = 0;  // share of a downhill slope the pelvis pitches back (0: upright)

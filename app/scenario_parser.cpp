@@ -233,7 +233,10 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
         "attribute 'toe_off_lead' must not be longer than 'double_support' (the heel rises "
         "while both feet stand)");
   g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
+  g.toe_off_reversed = r.choice("toe_off_reversed", {"on", "off"}, "off") == "on";
   g.toe_roll = r.number("toe_roll", 0.0, 5.0, g.toe_roll);
+  if (g.toe_off_reversed && g.toe_roll > 0)
+    r.fail("attribute 'toe_roll' is for a heel rising before lift-off, not 'toe_off_reversed'");
   if (g.toe_roll > 0 && g.toe_off_lead <= 0)
     r.fail("attribute 'toe_roll' needs a 'toe_off_lead' (the ZMP rolls onto a rising heel's toe)");
   if (g.toe_roll > g.step_time - g.toe_off_lead)

@@ -170,9 +170,15 @@ GaitSample GaitPlanner::step() {
   FootState standing_foot = stance;
   const bool before_lift = phase.kind == PhaseKind::kStart || phase.kind == PhaseKind::kDouble;
   const double to_lift_s = phase.duration_s - phase.t_s;
-  if (before_lift && older + 1 <= schedule_.numSteps() && params_.toe_off.lead_s > 0 &&
-      to_lift_s < params_.toe_off.lead_s) {
-    standing_foot = applyToeOff(stance, -to_lift_s, schedule_.singleSupportTime(), params_.toe_off);
+  const ToeOff& toe = params_.toe_off;
+  if (!toe.reversed && before_lift && older + 1 <= schedule_.numSteps() && toe.lead_s > 0 &&
+      to_lift_s < toe.lead_s) {
+    standing_foot = applyToeOff(stance, -to_lift_s, schedule_.singleSupportTime(), toe);
+  }
+  // reversed: the foot that has just landed on its toe lowers its heel
+  if (toe.reversed && phase.kind == PhaseKind::kDouble && n >= 1 && phase.t_s < toe.lead_s) {
+    other = applyToeOff(other, schedule_.singleSupportTime() + phase.t_s,
+                        schedule_.singleSupportTime(), toe);
   }
   sample.left = stance_is_left ? standing_foot : other;
   sample.right = stance_is_left ? other : standing_foot;

@@ -41,7 +41,9 @@ FootPose turnAboutToe(const FootPose& flat, double theta, double toe_offset) {
 FootState applyToeOff(const FootState& flat, double t_s, double T_s, const ToeOff& p) {
   if (p.max_pitch_rad == 0 || T_s <= 0) return flat;
   const double s0 = -std::max(p.lead_s, 0.0) / T_s;
-  auto theta = [&](double t) { return p.max_pitch_rad * bump(t / T_s, s0, p); };
+  auto theta = [&](double t) {
+    return p.max_pitch_rad * bump((p.reversed ? T_s - t : t) / T_s, s0, p);
+  };
   FootState out = flat;
   out.pose = turnAboutToe(flat.pose, theta(t_s), p.toe_offset_m);
   // rates: the flat rates plus those of the turn, by a central difference of the turn alone

@@ -21,10 +21,15 @@ struct ToeOff {
   // the double support before its swing): the trailing knee then bends before the foot
   // leaves the ground instead of reversing from straightening to fast bending at lift-off
   double lead_s = 0.0;
+  // The whole profile in reverse time, for walking backwards down stairs (the time reverse
+  // of climbing them forwards): the swing foot turns toe-down late, lands on its toe and
+  // lowers its heel in the first lead_s of the double support; it lifts flat.
+  bool reversed = false;
 };
 
 // The swing foot's state at t_s of a swing of T_s, turned about its toe. t_s in [−lead_s, 0)
-// is the heel rise before lift-off (`flat` is then the standing foot).
+// is the heel rise before lift-off (`flat` is then the standing foot); reversed, t_s in
+// (T_s, T_s + lead_s] is the heel coming down after the landing.
 FootState applyToeOff(const FootState& flat, double t_s, double T_s, const ToeOff& toe_off);
 
 }  // namespace lag

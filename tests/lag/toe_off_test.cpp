@@ -97,5 +97,47 @@ TEST(ToeOff, PlannerRaisesTheTrailingHeelInTheDoubleSupportBeforeItsSwing) {
   }
 }
 
+TEST(ToeOff, ReversedIsTheProfileInReverseTimeAndLowersTheHeelAfterTheLanding) {
+  ToeOff forward = leadingToeOff(), reversed = leadingToeOff();
+  reversed.reversed = true;
+  const double T = 0.5;
+  for (double t = -0.1; t <= T + 1e-9; t += 0.01) {
+    EXPECT_NEAR(applyToeOff(flatAt(0), T - t, T, reversed).pose.rpy.y(),
+                applyToeOff(flatAt(0), t, T, forward).pose.rpy.y(), 1e-12)
+        << t;
+  }
+  // lifts flat, lands on its toe, its heel down lead_s after the landing
+  EXPECT_NEAR(applyToeOff(flatAt(0), 0.0, T, reversed).pose.rpy.y(), 0.0, 1e-12);
+  EXPECT_GT(applyToeOff(flatAt(0), T, T, reversed).pose.rpy.y(), 1e-3);
+  EXPECT_NEAR(applyToeOff(flatAt(0), T + 0.1, T, reversed).pose.rpy.y(), 0.0, 1e-12);
+}
+
+TEST(ToeOff, ReversedPlannerLowersTheLandedHeelInsteadOfRaisingTheTrailingOne) {
+  GaitParams params;
+  params.step_time_s = 0.6;
+  params.double_support_s = 0.1;
+  params.toe_off = leadingToeOff();
+  params.toe_off.reversed = true;
+  WalkRequest walk;
+  walk.left0.p_W = {0, 0.09, 0};
+  walk.right0.p_W = {0, -0.09, 0};
+  walk.steps = {{-0.15, 0.18}, {-0.15, 0.18}, {-0.15, 0.18}, {0.0, 0.18}};
+  GaitPlanner planner(params, walk);
+  // step 1 (left foot) lands at 0.6 + 0.5 = 1.1 s on its toe; its heel is down by 1.2 s,
+  // where the right foot lifts flat
+  const std::vector<Footstep> feet = planner.footsteps();
+  int heel_up_ticks = 0;
+  while (planner.time() < 1.2 - 1e-9) {
+    const GaitSample s = planner.step();
+    if (s.t_s < 1.1 - 1e-9) continue;
+    EXPECT_NEAR(s.right.pose.rpy.y(), 0.0, 1e-12) << s.t_s;  // no heel rise before lift-off
+    if (s.left.pose.rpy.y() > 1e-6) ++heel_up_ticks;
+    const Eigen::Vector3d toe_now =
+        s.left.pose.p_W + s.left.pose.R_W() * Eigen::Vector3d(0.11, 0, 0);
+    EXPECT_LT((toe_now - (feet[2].pose.p_W + Eigen::Vector3d(0.11, 0, 0))).norm(), 1e-9);
+  }
+  EXPECT_GT(heel_up_ticks, 90);
+}
+
 }  // namespace
 }  // namespace lag
