@@ -55,7 +55,6 @@ struct GaitSpec {
   double toe_off_lead = 0;        // [s] heel rise before lift-off, within the double support
   double com_height_lag = 0;      // [s] COM rises this much later, descends earlier (stairs)
   bool toe_off_reversed = false;  // the toe-off in reverse time (backwards down stairs)
-  double toe_roll = 0;            // [s] ZMP roll onto the toe before the heel rises (0: none)
   bool zmp_correction = true;     // Kajita's second preview stage on the multibody ZMP
   double zmp_offset_x = 0;     // [m] ZMP reference point in each foot, forward of the sole centre
   double torso_lean_up = 0;    // share of an uphill slope the pelvis pitches forward (0: upright)

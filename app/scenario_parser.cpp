@@ -234,15 +234,6 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
         "while both feet stand)");
   g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
   g.toe_off_reversed = r.choice("toe_off_reversed", {"on", "off"}, "off") == "on";
-  g.toe_roll = r.number("toe_roll", 0.0, 5.0, g.toe_roll);
-  if (g.toe_off_reversed && g.toe_roll > 0)
-    r.fail("attribute 'toe_roll' is for a heel rising before lift-off, not 'toe_off_reversed'");
-  if (g.toe_roll > 0 && g.toe_off_lead <= 0)
-    r.fail("attribute 'toe_roll' needs a 'toe_off_lead' (the ZMP rolls onto a rising heel's toe)");
-  if (g.toe_roll > g.step_time - g.toe_off_lead)
-    r.fail(
-        "attribute 'toe_roll' must not be longer than 'step_time' minus 'toe_off_lead' (the "
-        "roll starts after the foot has landed)");
   g.torso_lean_up = r.number("torso_lean_up", -2.0, 2.0, g.torso_lean_up);
   g.torso_lean_down = r.number("torso_lean_down", -2.0, 2.0, g.torso_lean_down);
   g.zmp_correction = r.choice("zmp_correction", {"on", "off"}, "on") == "on";

@@ -229,7 +229,6 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.toe_off.lead_s = gait.toe_off_lead;
   p.toe_off.reversed = gait.toe_off_reversed;
   p.zmp_offset_x_m = gait.zmp_offset_x;
-  p.toe_roll_s = gait.toe_roll;
   p.com_height_lag_s = gait.com_height_lag;
   p.torso_lean.up = gait.torso_lean_up;
   p.torso_lean.down = gait.torso_lean_down;

@@ -45,11 +45,6 @@ double shareBetween(const Eigen::Vector2d& left, const Eigen::Vector2d& right,
   return std::clamp((p - left).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
 }
 
-ToeRoll toeRollOf(const GaitParams& p) {
-  return {p.toe_roll_s, p.toe_off.lead_s,
-          p.toe_off.toe_offset_m - p.toe_roll_inset_m - p.zmp_offset_x_m};
-}
-
 }  // namespace
 
 double defaultJerkRateWeight(double dt_s) {
@@ -80,7 +75,7 @@ void GaitPlanner::rebuild() {
   std::vector<Footstep> zmp_points = queue_.footsteps();
   for (Footstep& f : zmp_points)
     f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(params_.zmp_offset_x_m, 0, 0);
-  zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>(), toeRollOf(params_));
+  zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>());
   com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m,
                             params_.com_height_lag_s);
   pelvis_pitch_ = torsoLeanProfile(queue_.footsteps(), schedule_, params_.torso_lean);
@@ -184,11 +179,8 @@ GaitSample GaitPlanner::step() {
   sample.right = stance_is_left ? other : standing_foot;
 
   if (sample.support == SupportPhase::kDouble) {
-    // the foot that lifts next bears its load at its toe point if it rolls; the other (and
-    // both at the start and end) at their ZMP points
-    const bool lifts_next = phase.kind == PhaseKind::kDouble && n < schedule_.numSteps();
-    const Eigen::Vector2d p_stance = lifts_next ? zmp_.liftingPoint(older) : zmp_.footPoint(older);
-    const Eigen::Vector2d p_other = zmp_.footPoint(older + 1);
+    // measured between the feet's ZMP points on the ground (a rising heel's pose has moved)
+    const Eigen::Vector2d p_stance = zmp_.footPoint(older), p_other = zmp_.footPoint(older + 1);
     sample.right_share = stance_is_left ? shareBetween(p_stance, p_other, window_.front())
                                         : shareBetween(p_other, p_stance, window_.front());
   } else {

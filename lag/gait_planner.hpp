@@ -40,11 +40,6 @@ struct GaitParams {
   // [s] a rise of the COM height starts this much later, a descent this much earlier, than
   // centred on the double support (ComHeightProfile)
   double com_height_lag_s = 0.0;
-  // [s] ZMP roll onto the toe of a foot before its heel rises (ZmpReference's ToeRoll; needs
-  // toe_off.lead_s > 0); 0 keeps the reference between the ZMP points
-  double toe_roll_s = 0.0;
-  // [m] the roll's toe point, this far behind the toe tip (inside the flat foot)
-  double toe_roll_inset_m = 0.02;
   TorsoLean torso_lean;  // the pelvis's lean into slopes; the default keeps it upright
 };
 

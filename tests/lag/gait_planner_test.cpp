@@ -298,31 +298,6 @@ TEST(GaitPlannerTest, ComTransitionsNeverOverlap) {
   EXPECT_NEAR(samples.back().p_W_com.z(), params.com_height_m, 1e-9);
 }
 
-TEST(GaitPlannerTest, RightShareWithAToeRollIsZeroOnTheLandedFootUntilTheRearToe) {
-  GaitParams params;
-  params.zmp_offset_x_m = -0.03;
-  params.toe_off.lead_s = 0.1;
-  params.toe_roll_s = 0.2;
-  GaitPlanner planner(params, standingWalk(straightSteps()));
-  GaitSample last = planner.step();
-  double worst_jump = 0;
-  bool saw_rear_only = false;
-  while (!planner.finished()) {
-    const GaitSample s = planner.step();
-    // before the heel rises in a double support between steps, the landed foot bears nothing
-    if (s.phase.kind == PhaseKind::kDouble && s.phase.step >= 1 &&
-        s.phase.step < static_cast<int>(straightSteps().size()) && s.phase.t_s < 0.1 - 1e-9) {
-      const bool landed_is_right = s.phase.step % 2 == 0;  // the left swings first
-      EXPECT_NEAR(s.right_share, landed_is_right ? 0.0 : 1.0, 1e-12) << s.t_s;
-      saw_rear_only = true;
-    }
-    worst_jump = std::max(worst_jump, std::abs(s.right_share - last.right_share));
-    last = s;
-  }
-  EXPECT_TRUE(saw_rear_only);
-  EXPECT_LT(worst_jump, 0.03);
-}
-
 TEST(GaitPlannerTest, FirstSwingRightStandsOnTheLeftFoot) {
   WalkRequest walk = standingWalk(std::vector<StepParams>(2, {0.1, 0.18}));
   walk.first_swing = Side::kRight;
