@@ -13,6 +13,10 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// [deg] a sole contact whose normal is further than this from the sole's own bottom normal
+// touches with a side face: a stubbed toe or a caught heel. A toe-off pivot or a landing on
+// a 10° ramp stays within 25°; a toe-down sole against a riser is at 65° or more.
+constexpr double kMaxSoleContactAngle_deg = 45.0;
 
 std::string fmt(double v, int precision = 4) {
   std::ostringstream out;
@@ -137,6 +141,27 @@ void Judges::checkContacts(const mjModel* m, const mjData* d, std::vector<PointC
       fall_detail_ = "geom '" + geomName(m, robot_geom) + "' of body '" +
                      mj_id2name(m, mjOBJ_BODY, m->geom_bodyid[robot_geom]) + "' touched the ground";
     }
+    if (robot_.isSoleGeom(robot_geom) && !metrics_.fell) {
+      // A sole touches the terrain with its bottom face; one touching it with a side (a toe
+      // stubbing a riser, a heel catching a nosing) has caught an edge, which the issue counts
+      // as a fall like any non-sole contact. The contact normal, turned to point out of the
+      // sole, against the sole's bottom normal tells the face.
+      const mjtNum* r = d->geom_xmat + 9 * robot_geom;
+      const Eigen::Vector3d bottom(-r[2], -r[5], -r[8]);
+      Eigen::Vector3d out(c.frame[0], c.frame[1], c.frame[2]);  // from geom1 to geom2
+      if (!robot1) out = -out;
+      const double angle_deg = std::acos(std::clamp(out.dot(bottom), -1.0, 1.0)) * kRadToDeg;
+      if (angle_deg > kMaxSoleContactAngle_deg) {
+        metrics_.fell = true;
+        metrics_.fall_time = d->time;
+        const char* other = mj_id2name(m, mjOBJ_GEOM, robot1 ? c.geom2 : c.geom1);
+        fall_detail_ = "geom '" + geomName(m, robot_geom) + "' struck " +
+                       (other ? "'" + std::string(other) + "'" : std::string("the terrain")) +
+                       " with a side, not its bottom (contact normal " + fmt(angle_deg, 3) +
+                       " deg from the sole's) at (" + fmt(c.pos[0], 3) + ", " + fmt(c.pos[1], 3) +
+                       ", " + fmt(c.pos[2], 3) + ")";
+      }
+    }
     // contact force in the contact frame: normal first, acting on geom2, equal and opposite
     // on geom1
     mjtNum f_contact[6];
@@ -239,8 +264,9 @@ void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& r
   }
   checkHealth(m, d);
   if (unhealthy_) return;  // nothing else about a diverged state is meaningful
-  checkContacts(m, d, contacts_);
+  // before the contacts: a non-sole contact or a sole's side strike is a fall found there
   const bool fell_before = metrics_.fell;
+  checkContacts(m, d, contacts_);
   checkFall(m, d);
   if (metrics_.fell && !fell_before && criteria_.fall == Rule::kForbid)
     fail("fall", metrics_.fall_time, 0, metrics_.fall_time, fall_detail_);

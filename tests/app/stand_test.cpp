@@ -104,7 +104,9 @@ TEST_F(StandTest, BlowUpIsNeverStanding) {
   std::string xml = text.str();
   const std::string from = "timestep=\"0.001\"";
   ASSERT_NE(xml.find(from), std::string::npos);
-  xml.replace(xml.find(from), from.size(), "timestep=\"0.05\"");
+  // 0.1 s diverges at once; at 0.05 s the robot first collapses, a sole strikes the floor
+  // with a side (a fall), and the run stops a second later, before MuJoCo sees divergence
+  xml.replace(xml.find(from), from.size(), "timestep=\"0.1\"");
   const std::string model = ::testing::TempDir() + "rh1_unstable.xml";
   std::ofstream(model) << xml;
 
