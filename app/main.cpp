@@ -159,6 +159,14 @@ void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagMode
   if (u.has_torque)
     std::printf("  peak torque:     %s %.2f N.m = %.3f x nominal at t = %.3f s\n",
                 u.torque.what.c_str(), u.torque.value, u.torque_ratio, u.torque.t_s);
+  // at lift-off and landing a sole lies on the ground, so only a sole inside it is news
+  if (plan.terrain_clearance.clearance_m < -0.0005) {
+    const lag::TerrainClearance& c = plan.terrain_clearance;
+    std::printf(
+        "  swing sole:      %s %.1f mm inside the terrain at worst, t = %.3f s, at (%.3f, %.3f, "
+        "%.3f)\n",
+        c.sole.c_str(), -c.clearance_m * 1000, c.t_s, c.point_W.x(), c.point_W.y(), c.point_W.z());
+  }
   if (!std::isnan(plan.min_dynamic_zmp_margin))
     std::printf("  dynamic ZMP:     %.1f mm inside the planned support at worst, t = %.3f s\n",
                 plan.min_dynamic_zmp_margin * 1000, plan.min_dynamic_zmp_margin_t);
@@ -185,7 +193,8 @@ int planCommand(const std::string& file, const std::string& csv) {
     std::cout << s.name << ": planned " << plan.samples.size() << " ticks (" << t_end << " s)";
     std::cout << (!plan.violations.empty()
                       ? ", breaks a limit\n"
-                      : ", within every joint range, speed and nominal torque; swing foot clear\n");
+                      : ", within every joint range, speed and nominal torque; swing feet clear of "
+                        "each other and of the terrain\n");
     printPeakUsage(plan, robot, lag_model);
     if (plan.violations.empty()) return kOk;
     for (size_t i = 0; i < plan.violations.size(); ++i)

@@ -222,10 +222,12 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
     }
   }
   plan.violations = lag::firstViolationOfEachKind(plan.joints, lagJointLimits(lag_model, robot));
+  plan.terrain_clearance = lag::swingTerrainClearance(plan.samples, sole, setup.terrain);
   if (s.walk->collision_check) {
-    if (auto clash =
-            lag::checkSwingFootClearance(plan.samples, soleRectangle(m, robot, s.robot_model)))
+    if (auto clash = lag::checkSwingFootClearance(plan.samples, sole))
       plan.violations.push_back(*clash);
+    if (auto strike = lag::checkSwingTerrainClearance(plan.samples, sole, setup.terrain))
+      plan.violations.push_back(*strike);
   }
   std::stable_sort(
       plan.violations.begin(), plan.violations.end(),
@@ -255,6 +257,9 @@ std::vector<Failure> planFailures(const WalkPlan& plan) {
         break;
       case lag::PlanViolation::Kind::kFootClearance:
         f.criterion = "self_collision";
+        break;
+      case lag::PlanViolation::Kind::kTerrainClearance:
+        f.criterion = "fall";  // the judges count a sole striking the terrain as a fall
         break;
     }
     f.value = v.value;

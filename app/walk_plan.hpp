@@ -81,7 +81,10 @@ struct WalkPlan {
   // is up by more than 1° only by its toe edge) that ZMP stays at worst (negative:
   // outside), and when [s]
   double min_dynamic_zmp_margin = std::nan(""), min_dynamic_zmp_margin_t = 0;
-  // the first of each kind (range, speed, torque, swing-foot clearance), earliest first,
+  // the swing soles' least clearance above the terrain (negative: inside it)
+  lag::TerrainClearance terrain_clearance;
+  // the first of each kind (range, speed, torque, swing-foot clearance, swing sole in the
+  // terrain), earliest first,
   // with their FILE:LINE
   std::vector<lag::PlanViolation> violations;
   std::vector<std::string> violations_where;
@@ -92,7 +95,8 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& sce
                   const mjData* initial, const LagModel& lag_model);
 
 // The plan's failures as judges' failures, one per kind it breaks: joint_limits (range,
-// speed), torque, or self_collision (the swing foot too near the support foot).
+// speed), torque, self_collision (the swing foot too near the support foot) or fall (a swing
+// sole into the terrain).
 std::vector<Failure> planFailures(const WalkPlan& plan);
 
 // Plan CSV (DESIGN.md). Throws InputError when the file cannot be written.

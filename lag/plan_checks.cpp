@@ -40,6 +40,8 @@ const char* kindName(PlanViolation::Kind k) {
       return "joint torque";
     case PlanViolation::Kind::kFootClearance:
       return "swing foot clearance";
+    case PlanViolation::Kind::kTerrainClearance:
+      return "swing sole in the terrain";
   }
   return "?";
 }
@@ -177,6 +179,62 @@ std::optional<PlanViolation> checkSwingFootClearance(const std::vector<GaitSampl
                            left_swings ? "l_sole" : "r_sole",
                            d,
                            min_distance_m};
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// the least clearance of one swing sole's bottom edges above the ground, and where
+struct SoleClearance {
+  double clearance_m;
+  Eigen::Vector3d point_W;
+};
+SoleClearance soleClearance(const FootPose& foot, const SoleRectangle& sole,
+                            const GroundHeight& ground) {
+  constexpr double kSpacing_m = 0.02;
+  const Eigen::Isometry3d X = foot.X_W();
+  const double l = sole.half_length_m, w = sole.half_width_m;
+  const int n = std::max(1, static_cast<int>(std::ceil(2.0 * l / kSpacing_m)));
+  SoleClearance worst{1e300, Eigen::Vector3d::Zero()};
+  for (const double y : {-w, w}) {
+    for (int k = 0; k <= n; ++k) {
+      const double x = -l + 2.0 * l * k / n;
+      const Eigen::Vector3d p =
+          X * Eigen::Vector3d(sole.offset_m.x() + x, sole.offset_m.y() + y, 0.0);
+      const double c = p.z() - ground(p.x(), p.y());
+      if (c < worst.clearance_m) worst = {c, p};
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+TerrainClearance swingTerrainClearance(const std::vector<GaitSample>& plan,
+                                       const SoleRectangle& sole, const GroundHeight& ground) {
+  TerrainClearance worst;
+  for (const GaitSample& s : plan) {
+    if (s.support == SupportPhase::kDouble) continue;
+    const bool left_swings = s.support == SupportPhase::kRight;
+    const SoleClearance c = soleClearance(left_swings ? s.left.pose : s.right.pose, sole, ground);
+    if (c.clearance_m < worst.clearance_m)
+      worst = {c.clearance_m, s.t_s, s.phase.step, left_swings ? "l_sole" : "r_sole", c.point_W};
+  }
+  return worst;
+}
+
+std::optional<PlanViolation> checkSwingTerrainClearance(const std::vector<GaitSample>& plan,
+                                                        const SoleRectangle& sole,
+                                                        const GroundHeight& ground,
+                                                        double depth_m) {
+  for (const GaitSample& s : plan) {
+    if (s.support == SupportPhase::kDouble) continue;
+    const bool left_swings = s.support == SupportPhase::kRight;
+    const SoleClearance c = soleClearance(left_swings ? s.left.pose : s.right.pose, sole, ground);
+    if (c.clearance_m < -depth_m)
+      return PlanViolation{PlanViolation::Kind::kTerrainClearance, s.phase.step,  s.t_s,
+                           left_swings ? "l_sole" : "r_sole",      c.clearance_m, -depth_m};
   }
   return std::nullopt;
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,7 +33,7 @@ struct PlannedJointSample {
 };
 
 struct PlanViolation {
-  enum class Kind { kRange, kSpeed, kTorque, kFootClearance };
+  enum class Kind { kRange, kSpeed, kTorque, kFootClearance, kTerrainClearance };
   Kind kind = Kind::kRange;
   int step = 0;
   double t_s = 0.0;    // [s]
@@ -82,5 +83,30 @@ double polygonDistance(const std::array<Eigen::Vector2d, 4>& a,
 std::optional<PlanViolation> checkSwingFootClearance(const std::vector<GaitSample>& plan,
                                                      const SoleRectangle& sole,
                                                      double min_distance_m = 0.01);
+
+// The ground's height under a point (x, y) [m], from whatever knows the terrain.
+using GroundHeight = std::function<double(double x, double y)>;
+
+// The swing sole's worst clearance above the terrain in single support [m]: its bottom face's
+// long edges, sampled every 2 cm, against the height of the ground under each sample
+// (negative: inside the terrain, e.g. a toe meeting a riser). Where and when it is least.
+struct TerrainClearance {
+  double clearance_m = 1e300;
+  double t_s = 0.0;
+  int step = 0;
+  std::string sole;  // "l_sole" / "r_sole"
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();
+};
+TerrainClearance swingTerrainClearance(const std::vector<GaitSample>& plan,
+                                       const SoleRectangle& sole, const GroundHeight& ground);
+
+// A swing sole that goes more than depth_m into the terrain strikes it (the bench counts a
+// sole touching the terrain with a side as a fall): the first tick, as a kTerrainClearance
+// violation (value: the clearance, limit: −depth_m). depth_m absorbs the sampling at lift-off
+// and landing, where the sole lies on the ground.
+std::optional<PlanViolation> checkSwingTerrainClearance(const std::vector<GaitSample>& plan,
+                                                        const SoleRectangle& sole,
+                                                        const GroundHeight& ground,
+                                                        double depth_m = 0.002);
 
 }  // namespace lag

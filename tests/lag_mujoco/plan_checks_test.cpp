@@ -1,5 +1,8 @@
 // Plan checks that must fail: a joint beyond its range, too fast, too strong, and a swing
 // foot passing 5 mm from the support foot — each must name the right joint, foot and step.
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "app/lag_model_adapter.hpp"
@@ -140,6 +143,46 @@ TEST_F(PlanChecks, SwingFootPassingFiveMillimetresFromTheSupportFootFails) {
   plan[5].right.pose.p_W.y() = 0.09;
   plan[5].support = lag::SupportPhase::kDouble;
   EXPECT_FALSE(lag::checkSwingFootClearance(plan, sole_, 0.01));
+}
+
+// A 10 cm riser at x = 0.3: a sole turning about its toe, lifted 2.5 cm short of the riser,
+// that moves while it rises, and the same swing rising to 13 cm before it moves.
+TEST_F(PlanChecks, SwingSoleMeetingARiserIsFoundAndOneClearingItIsNot) {
+  const lag::GroundHeight stairs = [](double x, double) { return x >= 0.3 ? 0.1 : 0.0; };
+  lag::FootPose left, right;
+  left.p_W = {0.3, 0.09, 0.1};
+  const double toe = sole_.half_length_m + sole_.offset_m.x();  // sole origin to toe tip
+  auto swing = [&](double lift_before_moving) {
+    std::vector<lag::GaitSample> plan;
+    for (int k = 0; k <= 20; ++k) {
+      const double s = k / 20.0, pitch = 25 * kDeg * std::sin(180 * kDeg * s);
+      const double z = 0.13 * std::min(1.0, s / 0.6);  // the toe's height
+      const double move = std::clamp((s - lift_before_moving) / (1 - lift_before_moving), 0.0, 1.0);
+      right.p_W = {0.3 - 0.025 - toe + 0.1 * move, -0.09, z + toe * std::sin(pitch)};
+      right.rpy = {0.0, pitch, 0.0};
+      plan.push_back(sample(2.0 + 0.05 * k, 3, lag::SupportPhase::kLeft, left, right));
+    }
+    return plan;
+  };
+  const std::vector<lag::GaitSample> stub = swing(0.0);
+  const auto v = lag::checkSwingTerrainClearance(stub, sole_, stairs);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->kind, lag::PlanViolation::Kind::kTerrainClearance);
+  EXPECT_EQ(v->what, "r_sole");
+  EXPECT_EQ(v->step, 3);
+  EXPECT_LT(v->value, -0.002);
+  const lag::TerrainClearance worst = lag::swingTerrainClearance(stub, sole_, stairs);
+  EXPECT_LT(worst.clearance_m, -0.01);
+  EXPECT_GE(worst.point_W.x(), 0.3);  // in front of the riser, below the tread's top
+  EXPECT_LT(worst.point_W.z(), 0.1);
+
+  const std::vector<lag::GaitSample> lifted = swing(0.6);
+  EXPECT_FALSE(lag::checkSwingTerrainClearance(lifted, sole_, stairs));
+  EXPECT_GT(lag::swingTerrainClearance(lifted, sole_, stairs).clearance_m, -0.002);
+  // the support foot, and double support, are not checked
+  std::vector<lag::GaitSample> standing = stub;
+  for (auto& s : standing) s.support = lag::SupportPhase::kDouble;
+  EXPECT_FALSE(lag::checkSwingTerrainClearance(standing, sole_, stairs));
 }
 
 TEST(PolygonDistance, RectanglesApartOverlappingAndTurned) {
