@@ -48,6 +48,7 @@ struct GaitSpec {
   double double_support = 0.2;       // [s]
   std::optional<double> com_height;  // [m] above the support; default: the model's home COM
   double swing_height = 0.04;        // [m] apex above the higher of start and goal
+  double swing_vertical = 0.0;       // of the swing, moving only vertically between levels
   double preview = 1.6;              // [s] preview horizon
   double toe_off_deg = 0;         // peak toe-down pitch of the swing foot (0: flat, as the paper)
   double toe_off_peak = 0.4;      // fraction of the swing where the toe-off pitch peaks
@@ -59,6 +60,7 @@ struct GaitSpec {
   double zmp_offset_x = 0;     // [m] ZMP reference point in each foot, forward of the sole centre
   double torso_lean_up = 0;    // share of an uphill slope the pelvis pitches forward (0: upright)
   double torso_lean_down = 0;  // share of a downhill slope the pelvis pitches back (0: upright)
+  double torso_lean_stairs_deg = 0;  // [deg] forward pitch while the feet stand on two levels
   int line = 0;
 };
 

@@ -221,6 +221,7 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
   g.com_height = r.number("com_height", 0.3, 1.2);
   g.com_height_lag = r.number("com_height_lag", 0.0, g.step_time, g.com_height_lag);
   g.swing_height = r.number("swing_height", 0.0, 0.3, g.swing_height);
+  g.swing_vertical = r.number("swing_vertical", 0.0, 0.45, g.swing_vertical);
   g.preview = r.number("preview", 0.2, 5.0, g.preview);
   g.toe_off_deg = r.number("toe_off_deg", 0.0, 45.0, g.toe_off_deg);
   g.toe_off_peak = r.number("toe_off_peak", 0.05, 1.0, g.toe_off_peak);
@@ -236,6 +237,7 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
   g.toe_off_reversed = r.choice("toe_off_reversed", {"on", "off"}, "off") == "on";
   g.torso_lean_up = r.number("torso_lean_up", -2.0, 2.0, g.torso_lean_up);
   g.torso_lean_down = r.number("torso_lean_down", -2.0, 2.0, g.torso_lean_down);
+  g.torso_lean_stairs_deg = r.number("torso_lean_stairs_deg", -30.0, 30.0, g.torso_lean_stairs_deg);
   g.zmp_correction = r.choice("zmp_correction", {"on", "off"}, "on") == "on";
   g.line = e->GetLineNum();
   r.rejectUnknown();

@@ -220,6 +220,7 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.double_support_s = gait.double_support;
   p.com_height_m = gait.com_height.value_or(home_com_height);
   p.swing_height_m = gait.swing_height;
+  p.swing_vertical_fraction = gait.swing_vertical;
   p.preview_s = gait.preview;
   p.dt_s = dt;
   p.toe_off.max_pitch_rad = gait.toe_off_deg * kDeg;
@@ -232,6 +233,7 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.com_height_lag_s = gait.com_height_lag;
   p.torso_lean.up = gait.torso_lean_up;
   p.torso_lean.down = gait.torso_lean_down;
+  p.torso_lean.stairs = gait.torso_lean_stairs_deg * kDeg;
   return p;
 }
 

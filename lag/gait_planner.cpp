@@ -15,6 +15,8 @@ const GaitParams& validated(const GaitParams& p) {
   }
   if (!(p.com_height_m > 0.0)) throw std::invalid_argument("gait: com_height must be > 0");
   if (!(p.swing_height_m >= 0.0)) throw std::invalid_argument("gait: swing_height must be >= 0");
+  if (!(p.swing_vertical_fraction >= 0.0 && p.swing_vertical_fraction < 0.5))
+    throw std::invalid_argument("gait: swing_vertical must be in [0, 0.5)");
   if (!(p.preview_s >= p.dt_s)) throw std::invalid_argument("gait: preview must be >= dt");
   if (!(p.gravity_mps2 > 0.0)) throw std::invalid_argument("gait: gravity must be > 0");
   return p;
@@ -106,7 +108,7 @@ FootState GaitPlanner::swingFoot(int step, double t_s) {
   if (!swing_ || swing_step_ != step) {
     const std::vector<Footstep>& feet = queue_.footsteps();
     swing_.emplace(feet[step - 1].pose, feet[step + 1].pose, schedule_.singleSupportTime(),
-                   params_.swing_height_m);
+                   params_.swing_height_m, params_.swing_vertical_fraction);
     swing_step_ = step;
     blends_.clear();
   }

@@ -26,6 +26,9 @@ struct GaitParams {
   double double_support_s = 0.2;  // [s]
   double com_height_m = 0.72;     // [m] Zc, COM height above the support foot
   double swing_height_m = 0.04;   // [m] swing apex above the higher of lift-off and landing
+  // of the single support, that a swing between levels moves only vertically: first on a
+  // step up, last on a step down (SwingTrajectory); 0 keeps the paper's all-axes swing
+  double swing_vertical_fraction = 0.0;
   double preview_s = 1.6;         // [s] preview horizon
   double dt_s = 0.001;            // [s] planner tick, also the preview controller's sample time
   double gravity_mps2 = 9.81;     // [m/s²]

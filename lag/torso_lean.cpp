@@ -16,9 +16,15 @@ SupportProfile torsoLeanProfile(const std::vector<Footstep>& feet, const GaitSch
   std::vector<double> levels;
   levels.reserve(n + 1);
   for (int i = 0; i <= n; ++i) {
-    const double a = lean.pitchFor(slopeUnder(feet[i].pose));
-    const double b = lean.pitchFor(slopeUnder(feet[i + 1].pose));
-    levels.push_back(std::abs(a) >= std::abs(b) ? a : b);
+    const double slope_a = slopeUnder(feet[i].pose), slope_b = slopeUnder(feet[i + 1].pose);
+    const double a = lean.pitchFor(slope_a), b = lean.pitchFor(slope_b);
+    const bool level_ground =
+        std::abs(slope_a) < kLevelGround_rad && std::abs(slope_b) < kLevelGround_rad;
+    const double rise = std::abs(feet[i + 1].pose.p_W.z() - feet[i].pose.p_W.z());
+    if (level_ground && rise > kStairRise_m)
+      levels.push_back(lean.stairs);
+    else
+      levels.push_back(std::abs(a) >= std::abs(b) ? a : b);
   }
   return SupportProfile(schedule, 0.0, std::move(levels));
 }

@@ -20,6 +20,11 @@ namespace lag {
 struct TorsoLean {
   double up = 0.0;    // [rad/rad] on ground rising along the heading
   double down = 0.0;  // [rad/rad] on ground falling along the heading
+  // [rad] forward pitch while the two feet stand level on different heights (a stair
+  // between them): leading onto a tread 10 cm up, the hips must come over the lead foot
+  // while the trailing ankle, flat on the tread below, stops at −25°; a forward lean keeps
+  // the hips back for the same COM, as on a ramp
+  double stairs = 0.0;
 
   // [rad] the pelvis pitch (positive: forward) on ground of this slope (positive: rising)
   double pitchFor(double slope_rad) const { return (slope_rad >= 0.0 ? up : down) * slope_rad; }
@@ -34,9 +39,15 @@ inline double slopeUnder(const FootPose& foot) {
 // double support of step i) is the larger of the leans the two feet down after step i
 // call for, feet[i] and feet[i + 1]: the lean is there as soon as the leading foot stands on
 // the slope, and stays until the trailing one has left it (at the top of a ramp the trailing
-// foot, toe-up on the slope behind, needs it most). From upright (0) at the start.
+// foot, toe-up on the slope behind, needs it most). Where neither foot stands on a slope
+// but they stand more than kStairRise_m apart in height, the level is TorsoLean::stairs.
+// From upright (0) at the start.
 // feet: numSteps + 2 footsteps, as planFootsteps gives them; throws std::invalid_argument
 // otherwise.
+inline constexpr double kStairRise_m = 0.01;
+// [rad] feet pitched less than this stand on level ground (for TorsoLean::stairs)
+inline constexpr double kLevelGround_rad = 0.5 * 3.14159265358979323846 / 180.0;
+
 SupportProfile torsoLeanProfile(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
                                 const TorsoLean& lean);
 

@@ -8,7 +8,9 @@
     point 6.5 cm behind the sole centre (7 cm holds the ZMP on the foot straddling the ramp's
     top edge; 5-6 cm breaks the stairs' ankle or knee torque), the COM plane at 0.7435 m
     (0.745 breaks the knee torque at the first lead step). Landings keep their toe 2.5 cm
-    short of a riser. A narrow fit: lean 1.3 with com_height 0.7435-0.744 and 1.35 with 0.7435
+    short of a riser; as in stairs_up_6cm each swing onto a higher tread rises alone for its
+    first 8 % and the pelvis leans 5 deg while the feet stand on two treads (without the
+    lift the toes met the risers). A narrow fit: lean 1.3 with com_height 0.7435-0.744 and 1.35 with 0.7435
     pass (1.35 with 0.744: 1.03 x nominal hip pitch torque), and 0.085 or 0.095 m ramp steps put
     the feet where the stairs' nosings catch them.</description>
   <terrain>
@@ -19,7 +21,8 @@
   </terrain>
   <gait step_time="1.2" double_support="0.2" com_height="0.7435" com_height_lag="0.2"
         toe_off_deg="25" toe_off_peak="0.3" toe_off_end="0.95" toe_off_lead="0.1"
-        zmp_offset_x="-0.065" swing_height="0.05" torso_lean_up="1.3"/>
+        zmp_offset_x="-0.065" swing_height="0.05" torso_lean_up="1.3"
+        swing_vertical="0.08" torso_lean_stairs_deg="5"/>
   <walk terrain="follow" riser_clearance="0.025">
     <step lx="0.09" ly="0.18" repeat="20"/>
     <step lx="0.02" ly="0.18"/>

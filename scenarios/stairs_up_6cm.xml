@@ -8,17 +8,18 @@
     the stance and swing ankles inside their -25 deg; the heel rises 0.1 s before lift-off;
     the COM plane's rise onto each tread starts 0.15 s after the centred timing
     (com_height_lag), so the trailing leg is not asked to reach down from a raised hip.
-    Landings keep their toe 2.5 cm short of a riser (riser_clearance): a toe 1.7-2.4 cm from
-    it caught the nosing on the next lift. With these steps the stairs may start 3 cm nearer
-    (x 0.57-0.60 pass); 1 cm further they do not (the lead foot's heel comes too near the
-    nosing).</description>
+    Landings keep their toe 2.5 cm short of a riser (riser_clearance), and each swing onto a
+    higher tread rises alone for its first 8 % (swing_vertical): moving as it rose, the toe
+    met the riser 8-13 mm deep in the plan and stubbed it in the run. The pelvis leans 5 deg
+    forward while the feet stand on two treads (torso_lean_stairs_deg), which gives the
+    trailing ankle back what the later swing takes from it.</description>
   <terrain>
     <stairs x="0.6" count="4" rise="0.06" tread="0.30" width="1.6"/>
     <box pos="2.4 0 0.12" size="0.6 0.8 0.12"/>
   </terrain>
   <gait step_time="1.2" double_support="0.2" com_height="0.74" com_height_lag="0.15"
         toe_off_deg="25" toe_off_peak="0.3" toe_off_end="0.95" toe_off_lead="0.1"
-        zmp_offset_x="-0.07" swing_height="0.05"/>
+        zmp_offset_x="-0.07" swing_height="0.05" swing_vertical="0.08" torso_lean_stairs_deg="5"/>
   <walk terrain="follow" riser_clearance="0.025">
     <step lx="0.1" ly="0.18" repeat="4"/>
     <step lx="0.02" ly="0.18"/>

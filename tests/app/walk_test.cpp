@@ -142,6 +142,38 @@ TEST_F(WalkTest, TenNewtonSecondsSidewaysIsSurvived) {
   EXPECT_FALSE(r.metrics.fell);
 }
 
+// stairs_up_6cm's walk swinging every axis at once (no vertical lift first): its toes meet the
+// first riser. The plan refuses it; run anyway, the judges call the stubbed toe a fall, as
+// the issue counts a sole catching an edge (the sole geom touching with a side, not its
+// bottom), though nothing but the sole touched.
+TEST_F(WalkTest, ToeStubbingARiserIsAFall) {
+  Scenario s = parseScenarioFile(kScenarios + "stairs_up_6cm.xml");
+  ASSERT_TRUE(s.walk);
+  ASSERT_GT(s.gait.swing_vertical, 0.0);
+  s.gait.swing_vertical = 0.0;
+  {
+    ModelPtr m = buildWorld(s);
+    const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+    DataPtr d = makeData(m.get());
+    placeRobot(m.get(), d.get(), robot);
+    const WalkPlan plan =
+        planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+    bool in_terrain = false;
+    for (const lag::PlanViolation& v : plan.violations)
+      in_terrain |= v.kind == lag::PlanViolation::Kind::kTerrainClearance;
+    EXPECT_TRUE(in_terrain);
+  }
+  s.walk->collision_check = false;
+  s.duration = 11.0;  // past the first stair
+  const RunResult r = runScenario(s, {});
+  EXPECT_TRUE(r.simulated);
+  EXPECT_TRUE(r.metrics.fell);
+  bool struck = false;
+  for (const Failure& f : r.failures)
+    struck |= f.criterion == "fall" && f.detail.find("with a side") != std::string::npos;
+  EXPECT_TRUE(struck);
+}
+
 TEST_F(WalkTest, SameWalkTwiceGivesIdenticalMetrics) {
   Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
   s.duration = 3.0;

@@ -1,5 +1,7 @@
 #include "lag/swing_trajectory.hpp"
 
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 
 namespace lag {
@@ -101,6 +103,51 @@ TEST(WrapAngleTest, MapsToHalfOpenInterval) {
   EXPECT_NEAR(wrapAngle(-kPi), kPi, 1e-15);
   EXPECT_NEAR(wrapAngle(3 * kPi / 2), -kPi / 2, 1e-12);
   EXPECT_NEAR(wrapAngle(-7.0), -7.0 + 2 * kPi, 1e-12);
+}
+
+// Between levels the foot first rises (a step up) or last comes down (a step down) alone for
+// the asked share of the swing, so a toe lifting near a riser clears its nosing first.
+TEST(SwingTrajectoryBetweenLevels, StepUpRisesBeforeItMovesAndStepDownMovesBeforeItDrops) {
+  const double T = 1.0, f = 0.2;
+  const FootPose low = pose(0.0, 0.09, 0.0, 0.0, 0.0, 0.0);
+  const FootPose high = pose(0.3, 0.07, 0.1, 0.0, 0.0, 0.2);
+  const SwingTrajectory up(low, high, T, 0.03, f);
+  EXPECT_NEAR(up.moveBegin(), f * T, kTol);
+  EXPECT_NEAR(up.moveEnd(), T, kTol);
+  for (double t = 0.0; t <= f * T + 1e-12; t += 0.01) {
+    const FootState s = up.evaluate(t);
+    EXPECT_NEAR(s.pose.p_W.x(), 0.0, kTol) << t;
+    EXPECT_NEAR(s.pose.p_W.y(), 0.09, kTol) << t;
+    EXPECT_NEAR(s.pose.yaw(), 0.0, kTol) << t;
+    EXPECT_NEAR(s.v_W.x(), 0.0, kTol) << t;
+  }
+  EXPECT_GT(up.evaluate(f * T).pose.p_W.z(), 0.03);  // well up before it moves
+  // then the same minimum-jerk glide, in the time left: halfway at its middle
+  EXPECT_NEAR(up.evaluate(f * T + 0.5 * (1 - f) * T).pose.p_W.x(), 0.15, kTol);
+  EXPECT_NEAR(up.evaluate(f * T + 0.5 * (1 - f) * T).v_W.x(), 15.0 / 8.0 * 0.3 / ((1 - f) * T),
+              1e-9);
+  EXPECT_TRUE(up.evaluate(T).pose.p_W.isApprox(high.p_W, kTol));
+  // the vertical axis is the all-axes swing's
+  const SwingTrajectory plain(low, high, T, 0.03);
+  for (double t = 0.0; t <= T; t += 0.05)
+    EXPECT_NEAR(up.evaluate(t).pose.p_W.z(), plain.evaluate(t).pose.p_W.z(), kTol) << t;
+
+  const SwingTrajectory down(high, low, T, 0.03, f);
+  EXPECT_NEAR(down.moveBegin(), 0.0, kTol);
+  EXPECT_NEAR(down.moveEnd(), (1 - f) * T, kTol);
+  for (double t = (1 - f) * T; t <= T + 1e-12; t += 0.01) {
+    EXPECT_NEAR(down.evaluate(t).pose.p_W.x(), 0.0, kTol) << t;
+    EXPECT_NEAR(down.evaluate(t).v_W.x(), 0.0, kTol) << t;
+  }
+  // on one level nothing changes
+  const FootPose ahead = pose(0.3, 0.09, 0.005, 0.0, 0.0, 0.0);
+  const SwingTrajectory level(low, ahead, T, 0.03, f);
+  const SwingTrajectory level_plain(low, ahead, T, 0.03);
+  EXPECT_EQ(level.moveBegin(), 0.0);
+  for (double t = 0.0; t <= T; t += 0.05)
+    EXPECT_TRUE(level.evaluate(t).pose.p_W.isApprox(level_plain.evaluate(t).pose.p_W, kTol));
+  EXPECT_THROW(SwingTrajectory(low, high, T, 0.03, 0.5), std::invalid_argument);
+  EXPECT_THROW(SwingTrajectory(low, high, T, 0.03, -0.1), std::invalid_argument);
 }
 
 }  // namespace

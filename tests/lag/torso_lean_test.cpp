@@ -82,6 +82,39 @@ TEST(TorsoLean, LeansWhileEitherFootStandsOnTheSlope) {
   EXPECT_LT(max_step, 1.9 * 10 * kDeg / 0.8 * 1e-3);
 }
 
+// two flat steps, then tread at a time up two 10 cm stairs (lead onto the tread above, trail
+// beside it), a closing step
+std::vector<StepParams> stairSteps() {
+  return {{0.1, 0.18, 0.0, 0.0, 0.0},   {0.0, 0.18, 0.0, 0.0, 0.0},   {0.265, 0.18, 0.1, 0.0, 0.0},
+          {0.035, 0.18, 0.0, 0.0, 0.0}, {0.265, 0.18, 0.1, 0.0, 0.0}, {0.035, 0.18, 0.0, 0.0, 0.0},
+          {0.0, 0.18, 0.0, 0.0, 0.0}};
+}
+
+TEST(TorsoLean, LeansOnStairsOnlyWhileTheFeetStandOnTwoLevels) {
+  WalkRequest walk = rampWalk();
+  walk.steps = stairSteps();
+  const std::vector<Footstep> feet =
+      planFootsteps(walk.left0, walk.right0, walk.first_swing, walk.steps);
+  const int n = static_cast<int>(walk.steps.size());
+  const GaitSchedule schedule(1.2, 0.2, n);
+  const SupportProfile pitch = torsoLeanProfile(feet, schedule, TorsoLean{1.0, 1.0, 8 * kDeg});
+  int leaning = 0;
+  for (int k = 1; k <= n; ++k) {
+    const double t = schedule.startDuration() + (k - 1) * schedule.stepTime() +
+                     0.5 * schedule.singleSupportTime();
+    const bool two_levels = std::abs(feet[k].pose.p_W.z() - feet[k - 1].pose.p_W.z()) > 0.05;
+    EXPECT_NEAR(pitch.at(t).pos, two_levels ? 8 * kDeg : 0.0, 1e-12) << "step " << k;
+    leaning += two_levels;
+  }
+  EXPECT_EQ(leaning, 2);  // after each lead step, until the trailing foot has come up
+  // a ramp's feet stand on two heights too, but on a slope: its own lean, not the stairs'
+  const std::vector<Footstep> ramp_feet =
+      planFootsteps(walk.left0, walk.right0, walk.first_swing, rampSteps());
+  const GaitSchedule ramp_schedule(0.8, 0.1, static_cast<int>(rampSteps().size()));
+  const SupportProfile ramp = torsoLeanProfile(ramp_feet, ramp_schedule, TorsoLean{0, 0, 8 * kDeg});
+  for (double t = 0.0; t < ramp_schedule.endBegin(); t += 0.01) ASSERT_EQ(ramp.at(t).pos, 0.0);
+}
+
 TEST(TorsoLean, NeedsOneFootstepPerStepPlusTwo) {
   const GaitSchedule schedule(0.8, 0.1, 3);
   EXPECT_THROW(torsoLeanProfile(std::vector<Footstep>(4), schedule, TorsoLean{}),
