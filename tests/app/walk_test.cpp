@@ -22,6 +22,15 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kScenarios = std::string(RH1_SOURCE_DIR) + "/scenarios/";
 
+// the scenario's walk planned from where the robot is placed, no physics
+WalkPlan planOf(const Scenario& s) {
+  ModelPtr m = buildWorld(s);
+  const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+  DataPtr d = makeData(m.get());
+  placeRobot(m.get(), d.get(), robot);
+  return planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+}
+
 class WalkTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { installMujocoHandlers(); }
@@ -33,12 +42,7 @@ TEST_F(WalkTest, PlanOfEveryPassingScenarioStaysInsideTheLimits) {
     if (entry.path().extension() != ".xml") continue;
     const Scenario s = parseScenarioFile(entry.path().string());
     if (!s.walk || s.expect != "pass") continue;
-    ModelPtr m = buildWorld(s);
-    const RobotModel robot = readRobotModel(m.get(), s.robot_model);
-    DataPtr d = makeData(m.get());
-    placeRobot(m.get(), d.get(), robot);
-    const WalkPlan plan =
-        planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+    const WalkPlan plan = planOf(s);
     EXPECT_TRUE(plan.violations.empty())
         << s.name << ": " << (plan.violations.empty() ? "" : plan.violations.front().message());
     EXPECT_GT(plan.samples.size(), 1000u) << s.name;
@@ -117,12 +121,7 @@ TEST_F(WalkTest, PlanReportsHowFarInsideItsSupportTheDynamicZmpStays) {
                               "/><walk><step lx=\"0.1\" ly=\"0.18\" repeat=\"6\"/><step lx=\"0\" "
                               "ly=\"0.18\"/></walk></scenario>",
                           "w.xml");
-    ModelPtr m = buildWorld(s);
-    const RobotModel robot = readRobotModel(m.get(), s.robot_model);
-    DataPtr d = makeData(m.get());
-    placeRobot(m.get(), d.get(), robot);
-    return planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model))
-        .min_dynamic_zmp_margin;
+    return planOf(s).min_dynamic_zmp_margin;
   };
   const double centred = marginFor("step_time=\"0.8\" double_support=\"0.2\"");
   const double back = marginFor("step_time=\"0.8\" double_support=\"0.2\" zmp_offset_x=\"-0.08\"");
@@ -151,18 +150,10 @@ TEST_F(WalkTest, ToeStubbingARiserIsAFall) {
   ASSERT_TRUE(s.walk);
   ASSERT_GT(s.gait.swing_vertical, 0.0);
   s.gait.swing_vertical = 0.0;
-  {
-    ModelPtr m = buildWorld(s);
-    const RobotModel robot = readRobotModel(m.get(), s.robot_model);
-    DataPtr d = makeData(m.get());
-    placeRobot(m.get(), d.get(), robot);
-    const WalkPlan plan =
-        planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
-    bool in_terrain = false;
-    for (const lag::PlanViolation& v : plan.violations)
-      in_terrain |= v.kind == lag::PlanViolation::Kind::kTerrainClearance;
-    EXPECT_TRUE(in_terrain);
-  }
+  bool in_terrain = false;
+  for (const lag::PlanViolation& v : planOf(s).violations)
+    in_terrain |= v.kind == lag::PlanViolation::Kind::kTerrainClearance;
+  EXPECT_TRUE(in_terrain);
   s.walk->collision_check = false;
   s.duration = 11.0;  // past the first stair
   const RunResult r = runScenario(s, {});
