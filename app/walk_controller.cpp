@@ -125,16 +125,21 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   // sideways ZMP shift beyond kSplitDeadband_m (a push the ankles answer by loading one foot
   // more must not be undone; ordinary walking corrections leave the plan's split). The force
   // sensors read the legs' push on the feet (negative z, foot frame); the feet's equal
-  // weights cancel in the difference.
+  // weights cancel in the difference. A swing foot that lands early engages the loop too.
   const Eigen::Vector2d sideways(-std::sin(heading), std::cos(heading));
   const double side_shift = sideways.dot(stab.zmp_desired - plan.zmp_ref_W);
   const double beyond =
       std::copysign(std::max(0.0, std::abs(side_shift) - kSplitDeadband_m), side_shift);
   const std::pair<double, double> loads =
       desiredLoads(plan, beyond * sideways, ff_.F_left[5] + ff_.F_right[5]);
-  const double dz = force_split_.update(loads.first, loads.second, -state.foot_force[0].z(),
-                                        -state.foot_force[1].z(),
-                                        plan.support == lag::SupportPhase::kDouble, dt_);
+  const double measured_left = -state.foot_force[0].z(), measured_right = -state.foot_force[1].z();
+  const double swing_load = plan.support == lag::SupportPhase::kRight  ? measured_left
+                            : plan.support == lag::SupportPhase::kLeft ? measured_right
+                                                                       : 0.0;
+  const bool engaged = force_split_.engaged(plan.support == lag::SupportPhase::kDouble, swing_load,
+                                            loads.first + loads.second);
+  const double dz =
+      force_split_.update(loads.first, loads.second, measured_left, measured_right, engaged, dt_);
   Eigen::Isometry3d X_W_left = plan.left.pose.X_W(), X_W_right = plan.right.pose.X_W();
   X_W_left.translation().z() += 0.5 * dz;
   X_W_right.translation().z() -= 0.5 * dz;

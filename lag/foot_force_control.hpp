@@ -8,7 +8,8 @@
 //   dΔz/dt = k·(ΔF_measured − ΔF_planned) − Δz/T,   ΔF = F_left − F_right,
 // raising the left foot's target by Δz/2 and lowering the right's by Δz/2 (Δz > 0: the left
 // leg bears too much, so it is shortened).
-// In single support only the decay acts, so the offset fades before the next landing.
+// In single support only the decay acts, so the offset fades before the next landing, unless
+// the swing foot has met the ground early (engaged()).
 #pragma once
 
 namespace lag {
@@ -17,6 +18,8 @@ struct FootForceGains {
   double k_m_per_Ns = 1e-3;    // [m/(N·s)] height rate per newton of force-difference error
   double decay_s = 0.5;        // [s] T: the offset relaxes to 0 with this time constant
   double max_offset_m = 0.02;  // [m] |Δz| clamp
+  // of the weight: a swing foot whose sensor reads more than this has landed early
+  double touchdown_share = 0.1;
 };
 
 class FootForceDifferenceControl {
@@ -27,6 +30,17 @@ class FootForceDifferenceControl {
   // measured. Returns Δz [m]: raise the left foot's target by Δz/2, lower the right's by Δz/2.
   double update(double planned_left_N, double planned_right_N, double measured_left_N,
                 double measured_right_N, bool both_feet_down, double dt_s);
+
+  // Whether the loop should act this tick: with both feet planned down, or in single support
+  // when the swing foot already carries more than touchdown_share of weight_N. A foot meets
+  // the ground early when a push pitches the body forward (the foot ahead comes down with
+  // it) or on a slope; joint position control would press it on into the ground and take
+  // the stance foot's load (a 5 N·s push forwards: 290 N on the swing foot 0.125 s before
+  // its landing, and 1.34 × the stance ankle's roll torque). Engaged, the loop shortens
+  // that leg towards the plan's split, all on the stance foot, until the planned landing.
+  bool engaged(bool both_feet_planned_down, double swing_load_N, double weight_N) const {
+    return both_feet_planned_down || swing_load_N > gains_.touchdown_share * weight_N;
+  }
 
   double offset() const { return dz_m_; }
   void reset() { dz_m_ = 0.0; }

@@ -165,6 +165,18 @@ TEST_F(WalkTest, ToeStubbingARiserIsAFall) {
   EXPECT_TRUE(struck);
 }
 
+// An 8 N·s shove forwards passes every criterion: the body pitches forward and the swing
+// foot ahead meets the ground 0.125 s early; the force-split loop, engaged by its load,
+// shortens that leg instead of pressing it on into the ground (without it: 1.82 × the ankle
+// roll's nominal torque and 1.6 mm of ZMP margin).
+TEST_F(WalkTest, EightNewtonSecondsForwardsPassesWithEarlyTouchdownHandled) {
+  Scenario s = parseScenarioFile(kScenarios + "push_lateral.xml");
+  ASSERT_EQ(s.pushes.size(), 1u);
+  s.pushes[0].force = {80, 0, 0};  // 80 N for 0.1 s
+  const RunResult r = runScenario(s, {});
+  EXPECT_TRUE(r.passed) << (r.failures.empty() ? "" : r.failures.front().detail);
+}
+
 TEST_F(WalkTest, SameWalkTwiceGivesIdenticalMetrics) {
   Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
   s.duration = 3.0;

@@ -43,5 +43,25 @@ TEST(FootForceControlTest, DecaysInSingleSupportAndIsClamped) {
   EXPECT_EQ(control.offset(), 0.0);
 }
 
+// A swing foot that already carries load has landed early: the loop engages and shortens that
+// leg towards the plan's split (all on the stance foot); its own weight on the sensor (a few
+// tens of newtons, read as a pull) does not engage it.
+TEST(FootForceControlTest, EngagesWhenTheSwingFootLandsEarly) {
+  FootForceGains gains;
+  gains.decay_s = 1e9;
+  FootForceDifferenceControl control(gains);
+  const double weight = 490;
+  EXPECT_TRUE(control.engaged(true, 0, weight));
+  EXPECT_FALSE(control.engaged(false, -30, weight));
+  EXPECT_FALSE(control.engaged(false, 0.1 * weight - 1, weight));
+  EXPECT_TRUE(control.engaged(false, 0.1 * weight + 1, weight));
+  // right single support planned (0 / 490), the left (swing) foot measured at 290 N
+  double dz = 0;
+  for (int i = 0; i < 10; ++i)
+    dz = control.update(0, weight, 290, 200, control.engaged(false, 290, weight), kDt_s);
+  EXPECT_NEAR(dz, 10 * kDt_s * gains.k_m_per_Ns * (290 - 200 + weight), 1e-12);
+  EXPECT_GT(dz, 0.0);  // the left foot's target rises
+}
+
 }  // namespace
 }  // namespace lag
