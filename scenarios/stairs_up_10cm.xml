@@ -19,7 +19,7 @@
       of toe-off, 1.24 s steps, the ZMP point 6.5 cm behind the sole centre, feet 0.175 m
       apart (at 0.18 m the swing ankle's roll comes within 0.75 deg of its 20).
     The gait came from a random search of drafts against the plan check (431 drafts, 8 fit),
-    refined in closed loop.</description>
+    refined in closed loop. The stairs may sit 2 cm nearer or further.</description>
   <terrain>
     <stairs x="0.6" count="4" rise="0.10" tread="0.30" width="1.6"/>
     <box pos="2.4 0 0.2" size="0.6 0.8 0.2"/>
