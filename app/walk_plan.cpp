@@ -226,8 +226,8 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
   if (s.walk->collision_check) {
     if (auto clash = lag::checkSwingFootClearance(plan.samples, sole))
       plan.violations.push_back(*clash);
-    if (auto strike = lag::checkSwingTerrainClearance(plan.samples, sole, setup.terrain))
-      plan.violations.push_back(*strike);
+    if (plan.terrain_clearance.first_violation)
+      plan.violations.push_back(*plan.terrain_clearance.first_violation);
   }
   std::stable_sort(
       plan.violations.begin(), plan.violations.end(),

@@ -212,31 +212,30 @@ SoleClearance soleClearance(const FootPose& foot, const SoleRectangle& sole,
 }  // namespace
 
 TerrainClearance swingTerrainClearance(const std::vector<GaitSample>& plan,
-                                       const SoleRectangle& sole, const GroundHeight& ground) {
-  TerrainClearance worst;
+                                       const SoleRectangle& sole, const GroundHeight& ground,
+                                       double depth_m) {
+  TerrainClearance out;
   for (const GaitSample& s : plan) {
     if (s.support == SupportPhase::kDouble) continue;
     const bool left_swings = s.support == SupportPhase::kRight;
     const SoleClearance c = soleClearance(left_swings ? s.left.pose : s.right.pose, sole, ground);
-    if (c.clearance_m < worst.clearance_m)
-      worst = {c.clearance_m, s.t_s, s.phase.step, left_swings ? "l_sole" : "r_sole", c.point_W};
+    const char* name = left_swings ? "l_sole" : "r_sole";
+    if (c.clearance_m < out.clearance_m) {
+      out.clearance_m = c.clearance_m;
+      out.t_s = s.t_s;
+      out.step = s.phase.step;
+      out.sole = name;
+      out.point_W = c.point_W;
+    }
+    if (!out.first_violation && c.clearance_m < -depth_m)
+      out.first_violation = PlanViolation{PlanViolation::Kind::kTerrainClearance,
+                                          s.phase.step,
+                                          s.t_s,
+                                          name,
+                                          c.clearance_m,
+                                          -depth_m};
   }
-  return worst;
-}
-
-std::optional<PlanViolation> checkSwingTerrainClearance(const std::vector<GaitSample>& plan,
-                                                        const SoleRectangle& sole,
-                                                        const GroundHeight& ground,
-                                                        double depth_m) {
-  for (const GaitSample& s : plan) {
-    if (s.support == SupportPhase::kDouble) continue;
-    const bool left_swings = s.support == SupportPhase::kRight;
-    const SoleClearance c = soleClearance(left_swings ? s.left.pose : s.right.pose, sole, ground);
-    if (c.clearance_m < -depth_m)
-      return PlanViolation{PlanViolation::Kind::kTerrainClearance, s.phase.step,  s.t_s,
-                           left_swings ? "l_sole" : "r_sole",      c.clearance_m, -depth_m};
-  }
-  return std::nullopt;
+  return out;
 }
 
 }  // namespace lag

@@ -87,26 +87,23 @@ std::optional<PlanViolation> checkSwingFootClearance(const std::vector<GaitSampl
 // The ground's height under a point (x, y) [m], from whatever knows the terrain.
 using GroundHeight = std::function<double(double x, double y)>;
 
-// The swing sole's worst clearance above the terrain in single support [m]: its bottom face's
-// long edges, sampled every 2 cm, against the height of the ground under each sample
-// (negative: inside the terrain, e.g. a toe meeting a riser). Where and when it is least.
+// The swing sole's clearance above the terrain in single support: its bottom face's long
+// edges, sampled every 2 cm, against the height of the ground under each sample (negative:
+// inside the terrain, e.g. a toe meeting a riser). One scan gives the worst clearance, where
+// and when, and the first tick a sole goes more than depth_m into the terrain (it would
+// strike it, and the bench counts a sole touching the terrain with a side as a fall) as a
+// kTerrainClearance violation (value: the clearance, limit: −depth_m). depth_m absorbs the
+// sampling at lift-off and landing, where the sole lies on the ground.
 struct TerrainClearance {
   double clearance_m = 1e300;
   double t_s = 0.0;
   int step = 0;
   std::string sole;  // "l_sole" / "r_sole"
   Eigen::Vector3d point_W = Eigen::Vector3d::Zero();
+  std::optional<PlanViolation> first_violation;
 };
 TerrainClearance swingTerrainClearance(const std::vector<GaitSample>& plan,
-                                       const SoleRectangle& sole, const GroundHeight& ground);
-
-// A swing sole that goes more than depth_m into the terrain strikes it (the bench counts a
-// sole touching the terrain with a side as a fall): the first tick, as a kTerrainClearance
-// violation (value: the clearance, limit: −depth_m). depth_m absorbs the sampling at lift-off
-// and landing, where the sole lies on the ground.
-std::optional<PlanViolation> checkSwingTerrainClearance(const std::vector<GaitSample>& plan,
-                                                        const SoleRectangle& sole,
-                                                        const GroundHeight& ground,
-                                                        double depth_m = 0.002);
+                                       const SoleRectangle& sole, const GroundHeight& ground,
+                                       double depth_m = 0.002);
 
 }  // namespace lag

@@ -165,24 +165,26 @@ TEST_F(PlanChecks, SwingSoleMeetingARiserIsFoundAndOneClearingItIsNot) {
     return plan;
   };
   const std::vector<lag::GaitSample> stub = swing(0.0);
-  const auto v = lag::checkSwingTerrainClearance(stub, sole_, stairs);
+  const lag::TerrainClearance worst = lag::swingTerrainClearance(stub, sole_, stairs);
+  const auto& v = worst.first_violation;
   ASSERT_TRUE(v);
   EXPECT_EQ(v->kind, lag::PlanViolation::Kind::kTerrainClearance);
   EXPECT_EQ(v->what, "r_sole");
   EXPECT_EQ(v->step, 3);
   EXPECT_LT(v->value, -0.002);
-  const lag::TerrainClearance worst = lag::swingTerrainClearance(stub, sole_, stairs);
+  EXPECT_LE(worst.clearance_m, v->value);  // the worst comes at or after the first
   EXPECT_LT(worst.clearance_m, -0.01);
   EXPECT_GE(worst.point_W.x(), 0.3);  // in front of the riser, below the tread's top
   EXPECT_LT(worst.point_W.z(), 0.1);
 
   const std::vector<lag::GaitSample> lifted = swing(0.6);
-  EXPECT_FALSE(lag::checkSwingTerrainClearance(lifted, sole_, stairs));
+  EXPECT_FALSE(lag::swingTerrainClearance(lifted, sole_, stairs).first_violation);
   EXPECT_GT(lag::swingTerrainClearance(lifted, sole_, stairs).clearance_m, -0.002);
   // the support foot, and double support, are not checked
   std::vector<lag::GaitSample> standing = stub;
   for (auto& s : standing) s.support = lag::SupportPhase::kDouble;
-  EXPECT_FALSE(lag::checkSwingTerrainClearance(standing, sole_, stairs));
+  EXPECT_FALSE(lag::swingTerrainClearance(standing, sole_, stairs).first_violation);
+  EXPECT_EQ(lag::swingTerrainClearance(standing, sole_, stairs).clearance_m, 1e300);
 }
 
 TEST(PolygonDistance, RectanglesApartOverlappingAndTurned) {
