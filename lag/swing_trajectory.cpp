@@ -43,15 +43,15 @@ SwingTrajectory::SwingTrajectory(const FootPose& start, const FootPose& goal, do
       move_begin_s_(goal.p_W.z() > start.p_W.z()
                         ? verticalTime(start, goal, duration_s, vertical_fraction)
                         : 0.0),
+      move_duration_s_(moveTime(start, goal, duration_s, vertical_fraction)),
       apex_z_m_(std::max(start.p_W.z(), goal.p_W.z()) + swing_height_m),
       axes_{
-          glide(moveTime(start, goal, duration_s, vertical_fraction), start.p_W.x(), goal.p_W.x()),
-          glide(moveTime(start, goal, duration_s, vertical_fraction), start.p_W.y(), goal.p_W.y()),
+          glide(move_duration_s_, start.p_W.x(), goal.p_W.x()),
+          glide(move_duration_s_, start.p_W.y(), goal.p_W.y()),
           lift(duration_s, start.p_W.z(), apex_z_m_, goal.p_W.z()),
-          glide(moveTime(start, goal, duration_s, vertical_fraction), start.rpy.x(), goal.rpy.x()),
-          glide(moveTime(start, goal, duration_s, vertical_fraction), start.rpy.y(), goal.rpy.y()),
-          glide(moveTime(start, goal, duration_s, vertical_fraction), start.yaw(),
-                start.yaw() + wrapAngle(goal.yaw() - start.yaw()))} {
+          glide(move_duration_s_, start.rpy.x(), goal.rpy.x()),
+          glide(move_duration_s_, start.rpy.y(), goal.rpy.y()),
+          glide(move_duration_s_, start.yaw(), start.yaw() + wrapAngle(goal.yaw() - start.yaw()))} {
   if (swing_height_m < 0.0) throw std::invalid_argument("SwingTrajectory: swing height < 0");
 }
 

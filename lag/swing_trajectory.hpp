@@ -47,6 +47,7 @@ class SwingTrajectory {
  private:
   double duration_s_;
   double move_begin_s_;
+  double move_duration_s_;  // of the axes other than z
   double apex_z_m_;
   std::array<TwoZoneQuintic, 6> axes_;
 };

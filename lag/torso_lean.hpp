@@ -35,6 +35,11 @@ inline double slopeUnder(const FootPose& foot) {
   return -foot.rpy.y();
 }
 
+// [m] feet further apart in height than this stand on two levels (for TorsoLean::stairs)
+inline constexpr double kStairRise_m = 0.01;
+// [rad] feet pitched less than this stand on level ground (for TorsoLean::stairs)
+inline constexpr double kLevelGround_rad = 0.5 * 3.14159265358979323846 / 180.0;
+
 // The pelvis pitch over the walk. Level i (SupportProfile: changing over one step around the
 // double support of step i) is the larger of the leans the two feet down after step i
 // call for, feet[i] and feet[i + 1]: the lean is there as soon as the leading foot stands on
@@ -44,10 +49,6 @@ inline double slopeUnder(const FootPose& foot) {
 // From upright (0) at the start.
 // feet: numSteps + 2 footsteps, as planFootsteps gives them; throws std::invalid_argument
 // otherwise.
-inline constexpr double kStairRise_m = 0.01;
-// [rad] feet pitched less than this stand on level ground (for TorsoLean::stairs)
-inline constexpr double kLevelGround_rad = 0.5 * 3.14159265358979323846 / 180.0;
-
 SupportProfile torsoLeanProfile(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
                                 const TorsoLean& lean);
 
