@@ -14,8 +14,9 @@ namespace {
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // [deg] a sole contact whose normal is further than this from the sole's own bottom normal
-// touches with a side face: a stubbed toe or a caught heel. A toe-off pivot or a landing on
-// a 10° ramp stays within 25°; a toe-down sole against a riser is at 65° or more.
+// touches with a side face: a stubbed toe or a caught heel (stairs_up_6cm's toe against the
+// first riser, before its swing lifted first: 90°). The suite's toe-off pivots (at most 27°)
+// and landings on its 10° ramps all pass under it.
 constexpr double kMaxSoleContactAngle_deg = 45.0;
 
 std::string fmt(double v, int precision = 4) {

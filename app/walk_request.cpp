@@ -202,10 +202,9 @@ double edgeClearShift(const lag::FootPose& support, const lag::StepParams& level
     const Ground ground = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole);
     if (ground.plane.unevenness > kMaxUnevenness) continue;
     const double clearance = supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
-    const bool riser =
-        sole.riser_clearance > 0 && riserAhead(ground, flat.p_W.head<2>(), fwd, terrain, sole);
-    if (clearance >= sole.edge_clearance && !riser) return shift;
-    if (riser) continue;
+    if (sole.riser_clearance > 0 && riserAhead(ground, flat.p_W.head<2>(), fwd, terrain, sole))
+      continue;
+    if (clearance >= sole.edge_clearance) return shift;
     if (clearance > best_clearance) best_clearance = clearance, best_shift = shift;
   }
   return best_shift;

@@ -56,9 +56,7 @@ StabilizerOutput stabilize(const StabilizerGains& g, double omega, const Eigen::
   if (support != SupportPhase::kLeft) out.ankle_right = ankleTorques(right, shift, fz_right);
 
   // torso tilt: R_W_torso against its plan, at the planned heading and lean
-  Eigen::Matrix3d R_ref = rotationZ(heading_ref);
-  if (pitch_ref != 0.0)
-    R_ref *= Eigen::AngleAxisd(pitch_ref, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d R_ref = rotationFromRpy(Eigen::Vector3d(0.0, pitch_ref, heading_ref));
   const Eigen::AngleAxisd err(R_W_torso * R_ref.transpose());
   Eigen::Vector3d tilt = err.angle() * err.axis();
   tilt.z() = 0;  // heading is the plan's business

@@ -8,6 +8,11 @@ namespace lag {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// [m] two soles further apart in height than this stand on two levels (a stair between them):
+// the swing then lifts before it moves (SwingTrajectory), the pelvis takes its stair lean
+// (torsoLeanProfile)
+inline constexpr double kLevelChange_m = 0.01;
+
 enum class Side { kLeft, kRight };
 
 inline Side opposite(Side side) {

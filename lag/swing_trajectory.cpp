@@ -26,7 +26,7 @@ double verticalTime(const FootPose& start, const FootPose& goal, double duration
   if (!(vertical_fraction >= 0.0 && vertical_fraction < 0.5))
     throw std::invalid_argument("SwingTrajectory: vertical fraction outside [0, 0.5)");
   const double rise = goal.p_W.z() - start.p_W.z();
-  return std::abs(rise) > SwingTrajectory::kLevelChange_m ? vertical_fraction * duration_s : 0.0;
+  return std::abs(rise) > kLevelChange_m ? vertical_fraction * duration_s : 0.0;
 }
 
 // [s] the part of the swing in which the foot moves other than vertically

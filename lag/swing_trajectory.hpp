@@ -26,8 +26,6 @@ namespace lag {
 // then run the same quintics over the remaining (1 − vertical_fraction)·T.
 class SwingTrajectory {
  public:
-  static constexpr double kLevelChange_m = 0.01;
-
   // vertical_fraction in [0, 0.5); throws std::invalid_argument otherwise
   SwingTrajectory(const FootPose& start, const FootPose& goal, double duration_s,
                   double swing_height_m, double vertical_fraction = 0.0);

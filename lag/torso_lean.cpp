@@ -21,7 +21,7 @@ SupportProfile torsoLeanProfile(const std::vector<Footstep>& feet, const GaitSch
     const bool level_ground =
         std::abs(slope_a) < kLevelGround_rad && std::abs(slope_b) < kLevelGround_rad;
     const double rise = std::abs(feet[i + 1].pose.p_W.z() - feet[i].pose.p_W.z());
-    if (level_ground && rise > kStairRise_m)
+    if (level_ground && rise > kLevelChange_m)
       levels.push_back(lean.stairs);
     else
       levels.push_back(std::abs(a) >= std::abs(b) ? a : b);

@@ -35,17 +35,15 @@ inline double slopeUnder(const FootPose& foot) {
   return -foot.rpy.y();
 }
 
-// [m] feet further apart in height than this stand on two levels (for TorsoLean::stairs)
-inline constexpr double kStairRise_m = 0.01;
 // [rad] feet pitched less than this stand on level ground (for TorsoLean::stairs)
-inline constexpr double kLevelGround_rad = 0.5 * 3.14159265358979323846 / 180.0;
+inline constexpr double kLevelGround_rad = 0.5 * kPi / 180.0;
 
 // The pelvis pitch over the walk. Level i (SupportProfile: changing over one step around the
 // double support of step i) is the larger of the leans the two feet down after step i
 // call for, feet[i] and feet[i + 1]: the lean is there as soon as the leading foot stands on
 // the slope, and stays until the trailing one has left it (at the top of a ramp the trailing
 // foot, toe-up on the slope behind, needs it most). Where neither foot stands on a slope
-// but they stand more than kStairRise_m apart in height, the level is TorsoLean::stairs.
+// but they stand more than kLevelChange_m apart in height, the level is TorsoLean::stairs.
 // From upright (0) at the start.
 // feet: numSteps + 2 footsteps, as planFootsteps gives them; throws std::invalid_argument
 // otherwise.

@@ -84,10 +84,7 @@ void WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com, const FootP
   // pelvis heading the feet's mean yaw, upright or leaning by the plan's pitch
   const double heading = left.yaw() + 0.5 * wrapAngle(right.yaw() - left.yaw());
   ref.config.X_WB.setIdentity();
-  ref.config.X_WB.linear() = rotationZ(heading);
-  if (pelvis_pitch_rad != 0.0)
-    ref.config.X_WB.linear() *=
-        Eigen::AngleAxisd(pelvis_pitch_rad, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  ref.config.X_WB.linear() = rotationFromRpy(Eigen::Vector3d(0.0, pelvis_pitch_rad, heading));
 
   // waist and arms: nominal, shoulders counter-swinging with the feet
   ref.config.q = params_.q_nominal;

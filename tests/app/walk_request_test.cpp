@@ -83,12 +83,6 @@ TEST(FollowTerrain, GivenValuesOverrideTheTerrain) {
   EXPECT_DOUBLE_EQ(steps[0].params.lz, 0.03);
 }
 
-}  // namespace
-}  // namespace rh1
-
-namespace rh1 {
-namespace {
-
 TEST(FollowTerrain, SoleAcrossTheTopOfARampLiesOnOneFace) {
   // rising at 5 deg up to x = 0.2, flat beyond: the landing at x = 0.2 has the convex edge
   // under its centre; it must lie on one face (touching along it), not balance on the edge
@@ -107,37 +101,28 @@ TEST(FollowTerrain, SoleAcrossTheTopOfARampLiesOnOneFace) {
   EXPECT_GE(touching, 3) << "lies along a face, pitch " << p.pitch;
 }
 
-}  // namespace
-}  // namespace rh1
-
-namespace rh1 {
-namespace {
-
-TEST(FollowTerrain, LandingIsMovedSoItsZmpPointKeepsClearOfAChangeOfSlope) {
-  // a kink exactly under the ZMP point of the planned landing (sole centre 0.2, ZMP 4 cm behind)
-  const double t = std::tan(5 * kDeg);
+// [m] where one 0.2 m step lands (lx, from a support at x = 0) once terrain following has
+// fitted it to ground that kinks from flat to angle_deg up at x = 0.16, exactly under the
+// planned landing's ZMP point (a sole whose ZMP point is 4 cm behind its centre)
+double landingOverAKink(double angle_deg, bool keep_zmp_from_edges, double edge_clearance) {
+  const double t = std::tan(angle_deg * kDeg);
   auto terrain = [&](double x, double) { return x > 0.16 ? (x - 0.16) * t : 0.0; };
   SoleSize sole;
   sole.support_point_x = -0.04;
-  sole.keep_zmp_from_edges = true;
+  sole.keep_zmp_from_edges = keep_zmp_from_edges;
+  sole.edge_clearance = edge_clearance;
   auto steps = straight(1, 0.2);
   followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
-  const double zmp_x = steps[0].params.lx - 0.04;  // support at x = 0
-  EXPECT_GE(std::abs(zmp_x - 0.16), 0.03 - 1e-9) << "lx " << steps[0].params.lx;
-  EXPECT_LE(std::abs(steps[0].params.lx - 0.2), 0.04 + 1e-9);
-
-  // without the option the landing stays where the file put it
-  auto kept = straight(1, 0.2);
-  sole.keep_zmp_from_edges = false;
-  followTerrain(kept, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
-  EXPECT_DOUBLE_EQ(kept[0].params.lx, 0.2);
+  return steps[0].params.lx;
 }
 
-}  // namespace
-}  // namespace rh1
-
-namespace rh1 {
-namespace {
+TEST(FollowTerrain, LandingIsMovedSoItsZmpPointKeepsClearOfAChangeOfSlope) {
+  const double lx = landingOverAKink(5, true, 0.03);
+  EXPECT_GE(std::abs(lx - 0.04 - 0.16), 0.03 - 1e-9) << "lx " << lx;
+  EXPECT_LE(std::abs(lx - 0.2), 0.04 + 1e-9);
+  // without the option the landing stays where the file put it
+  EXPECT_DOUBLE_EQ(landingOverAKink(5, false, 0.03), 0.2);
+}
 
 TEST(FollowTerrain, AcrossTheTopOfARampTheZmpPointLiesOnTheFaceTheSoleRestsOn) {
   // up 5 deg to a flat top from x = 0.2: a landing centred at 0.23 rests on the top face
@@ -161,36 +146,14 @@ TEST(FollowTerrain, AcrossTheTopOfARampTheZmpPointLiesOnTheFaceTheSoleRestsOn) {
   EXPECT_NE(p.lx, 0.23);  // it had to move
 }
 
-}  // namespace
-}  // namespace rh1
-
-namespace rh1 {
-namespace {
-
 TEST(FollowTerrain, EdgeClearanceIsTheWalks) {
-  // the kink of the first test, under the ZMP point of a landing at 0.2: a wider clearance
-  // moves the landing further from it
-  const double t = std::tan(10 * kDeg);
-  auto terrain = [&](double x, double) { return x > 0.16 ? (x - 0.16) * t : 0.0; };
-  SoleSize sole;
-  sole.support_point_x = -0.04;
-  sole.keep_zmp_from_edges = true;
+  // over a 10° kink a wider clearance moves the landing's ZMP point further from it
   for (const double clearance : {0.03, 0.05}) {
-    sole.edge_clearance = clearance;
-    auto steps = straight(1, 0.2);
-    followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole,
-                  "f.xml");
-    const double zmp_x = steps[0].params.lx - 0.04;  // support at x = 0
-    EXPECT_GE(std::abs(zmp_x - 0.16), clearance - 1e-9)
-        << "clearance " << clearance << ", lx " << steps[0].params.lx;
+    const double lx = landingOverAKink(10, true, clearance);
+    EXPECT_GE(std::abs(lx - 0.04 - 0.16), clearance - 1e-9)
+        << "clearance " << clearance << ", lx " << lx;
   }
 }
-
-}  // namespace
-}  // namespace rh1
-
-namespace rh1 {
-namespace {
 
 TEST(FollowTerrain, RiserClearanceKeepsTheToeShortOfARiser) {
   // a 6 cm stair rising at x = 0.35: a landing centred at 0.23 has its toe (0.34) 1 cm short

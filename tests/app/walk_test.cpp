@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "app/lag_model_adapter.hpp"
 #include "app/mujoco_handles.hpp"
@@ -29,6 +30,14 @@ WalkPlan planOf(const Scenario& s) {
   DataPtr d = makeData(m.get());
   placeRobot(m.get(), d.get(), robot);
   return planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+}
+
+// push_lateral's walk with its one push (0.1 s at mid single support) of another force
+RunResult pushedWalk(const Vec3& force_N) {
+  Scenario s = parseScenarioFile(kScenarios + "push_lateral.xml");
+  if (s.pushes.size() != 1) throw std::runtime_error("push_lateral.xml: expected one push");
+  s.pushes[0].force = force_N;
+  return runScenario(s, {});
 }
 
 class WalkTest : public ::testing::Test {
@@ -134,10 +143,7 @@ TEST_F(WalkTest, PlanReportsHowFarInsideItsSupportTheDynamicZmpStays) {
 // A 10 N·s shove sideways towards the stance foot is survived: the ankles answer it by loading
 // that foot, and the force-split control lets them (held to the plan's split, it fell).
 TEST_F(WalkTest, TenNewtonSecondsSidewaysIsSurvived) {
-  Scenario s = parseScenarioFile(kScenarios + "push_lateral.xml");
-  ASSERT_EQ(s.pushes.size(), 1u);
-  s.pushes[0].force = {0, -100, 0};  // 100 N for 0.1 s
-  const RunResult r = runScenario(s, {});
+  const RunResult r = pushedWalk({0, -100, 0});  // 100 N for 0.1 s
   EXPECT_FALSE(r.metrics.fell);
 }
 
@@ -170,10 +176,7 @@ TEST_F(WalkTest, ToeStubbingARiserIsAFall) {
 // shortens that leg instead of pressing it on into the ground (without it: 1.82 × the ankle
 // roll's nominal torque and 1.6 mm of ZMP margin).
 TEST_F(WalkTest, EightNewtonSecondsForwardsPassesWithEarlyTouchdownHandled) {
-  Scenario s = parseScenarioFile(kScenarios + "push_lateral.xml");
-  ASSERT_EQ(s.pushes.size(), 1u);
-  s.pushes[0].force = {80, 0, 0};  // 80 N for 0.1 s
-  const RunResult r = runScenario(s, {});
+  const RunResult r = pushedWalk({80, 0, 0});  // 80 N for 0.1 s
   EXPECT_TRUE(r.passed) << (r.failures.empty() ? "" : r.failures.front().detail);
 }
 
