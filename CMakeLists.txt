@@ -17,6 +17,7 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)  # the shaping search and rh1bench tune
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)

@@ -1,6 +1,7 @@
 # app: the bench (scenarios, world, simulation, controllers, judges, reports, CLI).
 add_library(rh1_app STATIC
   atomic_file.cpp
+  gait_shaper.cpp
   joint_gains.cpp
   judges.cpp
   lag_model_adapter.cpp
@@ -14,6 +15,7 @@ add_library(rh1_app STATIC
   stand_controller.cpp
   support_polygon.cpp
   telemetry_writer.cpp
+  tune_command.cpp
   terrain_probe.cpp
   video_recorder.cpp
   walk_controller.cpp
@@ -24,7 +26,7 @@ add_library(rh1_app STATIC
 target_include_directories(rh1_app PUBLIC ${CMAKE_SOURCE_DIR})
 target_compile_definitions(rh1_app PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
 target_link_libraries(rh1_app PUBLIC lag rh1_render Threads::Threads mujoco::mujoco tinyxml2::tinyxml2
-  nlohmann_json::nlohmann_json Eigen3::Eigen)
+  nlohmann_json::nlohmann_json Eigen3::Eigen NLopt::nlopt)
 
 # the suite/merge/sweep subcommands (their own sources, kept apart from the single run)
 add_library(rh1_suite STATIC

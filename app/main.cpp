@@ -9,12 +9,14 @@
 
 #include "app/atomic_file.hpp"
 #include "app/errors.hpp"
+#include "app/gait_shaper.hpp"
 #include "app/model_info.hpp"
 #include "app/mujoco_handles.hpp"
 #include "app/report.hpp"
 #include "app/scenario_parser.hpp"
 #include "app/simulation.hpp"
 #include "app/suite_commands.hpp"
+#include "app/tune_command.hpp"
 #include "app/walk_plan.hpp"
 #include "app/world_builder.hpp"
 #include "render/video_encoder.hpp"
@@ -176,7 +178,7 @@ void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagMode
 // Plans a walk without physics, writes the plan CSV, checks it against the limits.
 int planCommand(const std::string& file, const std::string& csv) {
   return guarded(file, [&] {
-    const Scenario s = parseScenarioFile(file);
+    Scenario s = parseScenarioFile(file);
     if (!s.walk) throw InputError(file, "the scenario has no <walk> to plan");
     std::optional<AtomicFile> probe;  // an unwritable path fails before planning
     if (!csv.empty()) probe.emplace(csv);
@@ -187,6 +189,7 @@ int planCommand(const std::string& file, const std::string& csv) {
     DataPtr d = makeData(m);
     placeRobot(m, d.get(), robot);
     const LagModel lag_model = buildLagModel(m, s.robot_model);
+    const ShapingReport shaping = shapeScenario(s, m, robot, d.get(), lag_model);
     const WalkPlan plan = planWalk(m, robot, s, d.get(), lag_model);
     if (!csv.empty()) writePlanCsv(csv, plan, robot);
     const double t_end = plan.samples.empty() ? 0 : plan.samples.back().t_s;
@@ -196,6 +199,7 @@ int planCommand(const std::string& file, const std::string& csv) {
                       : ", within every joint range, speed and nominal torque; swing feet clear of "
                         "each other and of the terrain\n");
     printPeakUsage(plan, robot, lag_model);
+    std::cout << shapingSummary(shaping) << std::flush;
     if (plan.violations.empty()) return kOk;
     for (size_t i = 0; i < plan.violations.size(); ++i)
       printError(plan.violations_where[i], plan.violations[i].message());
@@ -266,6 +270,18 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
 
+  TuneArgs tune_args;
+  auto* tune = app.add_subcommand(
+      "tune", "search the shaping (NLopt) for the widest margins; write them out as attributes");
+  tune->add_option("FILE", tune_args.file, "scenario file")->required()->check(CLI::ExistingFile);
+  tune->add_option("--out", tune_args.out, "the tuned scenario file")->required();
+  tune->add_flag("--closed-loop", tune_args.closed_loop,
+                 "judge each candidate in simulation too (ZMP margin, torque ratio)");
+  tune->add_option("--budget", tune_args.budget,
+                   "plans (runs with --closed-loop) at most [150; 40 closed loop]")
+      ->check(CLI::Range(2, 100000));
+  tune->add_option("--seed", tune_args.seed, "seed of the global search [1]");
+
   bool info_json = false;
   std::string model_path = defaultRobotModelPath();
   auto* info = app.add_subcommand("info", "the model: joints, ranges, limits, masses");
@@ -287,6 +303,7 @@ int main(int argc, char** argv) {
   if (*run) return runCommand(run_args);
   if (*validate) return validateCommand(validate_files);
   if (*plan) return planCommand(plan_file, plan_csv);
+  if (*tune) return tuneCommand(tune_args);
   if (*info) return infoCommand(model_path, info_json);
   if (auto code = suite_commands.run()) return *code;
   return kBadInput;

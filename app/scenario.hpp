@@ -5,6 +5,7 @@
 
 #include <array>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,10 @@ struct GaitSpec {
   double torso_lean_up = 0;    // share of an uphill slope the pelvis pitches forward (0: upright)
   double torso_lean_down = 0;  // share of a downhill slope the pelvis pitches back (0: upright)
   double torso_lean_stairs_deg = 0;  // [deg] forward pitch while the feet stand on two levels
+  // <gait shaping="auto">: the planner chooses every shaping quantity not written in the file
+  // (app/gait_shaper.hpp); "off" keeps the defaults above, the paper's fixed gait
+  bool shaping_auto = true;
+  std::set<std::string> given;  // the attributes the file writes out, kept exactly
   int line = 0;
 };
 
@@ -87,6 +92,7 @@ struct WalkSpec {
   double edge_clearance = 0.03;
   // [m] and keeps each landing's toe this far short of a riser ahead (0: not checked)
   double riser_clearance = 0;
+  std::set<std::string> given;  // the attributes the file writes out
   std::vector<StepSpec> steps;
   int line = 0;
 };

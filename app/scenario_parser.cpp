@@ -106,6 +106,13 @@ class AttributeReader {
     return out;
   }
 
+  // the attributes the element writes out
+  std::set<std::string> given() const {
+    std::set<std::string> out;
+    for (const auto* a = element_->FirstAttribute(); a; a = a->Next()) out.insert(a->Name());
+    return out;
+  }
+
   // Call after reading: any attribute not asked for is an error (catches typos).
   void rejectUnknown() const {
     for (const auto* a = element_->FirstAttribute(); a; a = a->Next()) {
@@ -239,6 +246,8 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
   g.torso_lean_down = r.number("torso_lean_down", -2.0, 2.0, g.torso_lean_down);
   g.torso_lean_stairs_deg = r.number("torso_lean_stairs_deg", -30.0, 30.0, g.torso_lean_stairs_deg);
   g.zmp_correction = r.choice("zmp_correction", {"on", "off"}, "on") == "on";
+  g.shaping_auto = r.choice("shaping", {"auto", "off"}, "auto") == "auto";
+  g.given = r.given();
   g.line = e->GetLineNum();
   r.rejectUnknown();
   noChildren(e, file);
@@ -270,6 +279,7 @@ WalkSpec parseWalk(const XMLElement* e, const std::string& file) {
   w.collision_check = r.choice("collision_check", {"on", "off"}, "on") == "on";
   w.edge_clearance = r.number("edge_clearance", 0.0, 0.1, w.edge_clearance);
   w.riser_clearance = r.number("riser_clearance", 0.0, 0.1, w.riser_clearance);
+  w.given = r.given();
   w.line = e->GetLineNum();
   r.rejectUnknown();
   forEachChild(e, file,

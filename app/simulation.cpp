@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "app/errors.hpp"
+#include "app/gait_shaper.hpp"
 #include "app/judges.hpp"
 #include "app/mujoco_handles.hpp"
 #include "app/sensor_reader.hpp"
@@ -102,7 +103,8 @@ bool verdictMatches(const Scenario& s, bool passed, const std::vector<Failure>& 
                      [&](const Failure& f) { return f.criterion == s.expect_reason; });
 }
 
-RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
+RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
+  Scenario scenario = as_written;  // with the shaping the planner chooses (gait_shaper.hpp)
   ModelPtr model = buildWorld(scenario);
   const mjModel* m = model.get();
   const RobotModel robot = readRobotModel(m, scenario.robot_model);
@@ -122,7 +124,9 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options) {
   // speed or nominal torque, or brings the swing foot onto the support foot, fails here
   std::vector<Failure> plan_failures;
   if (scenario.walk) {
-    const WalkPlan plan = planWalk(m, robot, scenario, d, buildLagModel(m, scenario.robot_model));
+    const LagModel lag_model = buildLagModel(m, scenario.robot_model);
+    shapeScenario(scenario, m, robot, d, lag_model);
+    const WalkPlan plan = planWalk(m, robot, scenario, d, lag_model);
     plan_failures = planFailures(plan);
   }
   if (!plan_failures.empty() && !options.force) {

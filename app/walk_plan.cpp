@@ -26,7 +26,7 @@ lag::FootPose solePose(const mjData* d, int site) {
 }  // namespace
 
 WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& s,
-                        const mjData* initial) {
+                        const mjData* initial, double plan_dt_s) {
   WalkSetup w;
   // the terrain as the robot's "humanoid sensors" would see it: a private copy of the world
   // for ray casts (static geoms only, so its state never matters)
@@ -55,7 +55,8 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
   for (const auto& step : w.steps) w.request.steps.push_back(step.params);
 
   const double sole_z = 0.5 * (w.request.left0.p_W.z() + w.request.right0.p_W.z());
-  w.params = gaitParams(s.gait, w.request.p_W_com0.z() - sole_z, m->opt.timestep,
+  w.params = gaitParams(s.gait, w.request.p_W_com0.z() - sole_z,
+                        plan_dt_s > 0.0 ? plan_dt_s : m->opt.timestep,
                         m->geom_size[3 * robot.sole_geoms[0]]);
   w.whole_body.com_tolerance_m = 1e-9;
   return w;
@@ -178,8 +179,8 @@ double plannedSupportMargin(const lag::GaitSample& sample, const Eigen::Vector2d
 }  // namespace
 
 WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
-                  const mjData* initial, const LagModel& lag_model) {
-  WalkSetup setup = makeWalkSetup(m, robot, s, initial);
+                  const mjData* initial, const LagModel& lag_model, double plan_dt_s) {
+  WalkSetup setup = makeWalkSetup(m, robot, s, initial, plan_dt_s);
   setup.whole_body.q_nominal = lagConfiguration(lag_model, m->key_qpos + robot.home_key * m->nq).q;
   std::unique_ptr<lag::TwoStagePlanner> planner = makePlanner(setup, s, lag_model);
   StepChanges changes(setup, s);

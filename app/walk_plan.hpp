@@ -39,8 +39,10 @@ struct WalkSetup {
 
 // `initial`: the placed start state. Throws InputError (naming the scenario) for a gait the
 // planner refuses.
+// plan_dt_s > 0 plans at that tick instead of the model's timestep (the shaping search's
+// coarse plans).
 WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
-                        const mjData* initial);
+                        const mjData* initial, double plan_dt_s = 0.0);
 // The planner of the scenario's gait; with <gait zmp_correction="on"> its second preview
 // stage works on the multibody ZMP of `lag_model` (which must outlive the planner).
 std::unique_ptr<lag::TwoStagePlanner> makePlanner(const WalkSetup& setup, const Scenario& scenario,
@@ -91,8 +93,9 @@ struct WalkPlan {
 };
 
 // Plans until the walk is finished or the scenario's duration, whichever comes first.
+// plan_dt_s > 0: at that tick instead of the model's timestep.
 WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
-                  const mjData* initial, const LagModel& lag_model);
+                  const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0);
 
 // The plan's failures as judges' failures, one per kind it breaks: joint_limits (range,
 // speed), torque, self_collision (the swing foot too near the support foot) or fall (a swing

@@ -7,6 +7,7 @@ add_library(lag STATIC
   foot_pose.cpp
   footsteps.cpp
   gait_planner.cpp
+  gait_shaping.cpp
   gait_schedule.cpp
   preview_control.cpp
   preview_window.cpp

@@ -19,7 +19,7 @@
     <stairs x="2.0" z="0.07" count="4" rise="0.06" tread="0.30" width="1.6"/>
     <box pos="3.8 0 0.155" size="0.6 1.0 0.155"/>
   </terrain>
-  <gait step_time="1.2" double_support="0.2" com_height="0.7435" com_height_lag="0.2"
+  <gait shaping="off" step_time="1.2" double_support="0.2" com_height="0.7435" com_height_lag="0.2"
         toe_off_deg="25" toe_off_peak="0.3" toe_off_end="0.95" toe_off_lead="0.1"
         zmp_offset_x="-0.065" swing_height="0.05" torso_lean_up="1.3"
         swing_vertical="0.08" torso_lean_stairs_deg="5"/>

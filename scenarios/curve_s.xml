@@ -1,7 +1,7 @@
 <scenario name="curve_s" duration="30" version="1" expect="pass">
   <description>An S curve (paper Fig. 7b): 0.12 m steps turning 5 degrees to the left, then
     continuously swinging over to 5 degrees to the right.</description>
-  <gait step_time="0.8" double_support="0.1" toe_off_deg="14" zmp_offset_x="-0.04" swing_height="0.025" preview="1.6"/>
+  <gait step_time="0.8" double_support="0.1" swing_height="0.025" preview="1.6"/>
   <walk>
     <step lx="0.06" ly="0.18"/>
     <step lx="0.12" ly="0.18" yaw_deg="5" repeat="10"/>

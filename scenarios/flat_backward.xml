@@ -1,6 +1,6 @@
 <scenario name="flat_backward" duration="16" version="1" expect="pass">
   <description>Twelve steps backwards (0.10 m) on flat ground, then the feet side by side.</description>
-  <gait step_time="0.8" double_support="0.1" toe_off_deg="14" zmp_offset_x="-0.04" swing_height="0.025" preview="1.6"/>
+  <gait step_time="0.8" double_support="0.1" swing_height="0.025" preview="1.6"/>
   <walk>
     <step lx="-0.05" ly="0.18"/>
     <step lx="-0.10" ly="0.18" repeat="11"/>

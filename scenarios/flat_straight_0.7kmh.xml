@@ -3,7 +3,7 @@
     steps every 0.8 s (0.72 km/h over the walking phase). Toe-off (14 deg) and a ZMP reference
     4 cm behind the sole centre keep the ankles inside Table I's +-25 deg and the trailing leg
     within reach; a 0.1 s double support keeps the knee under its 5.24 rad/s.</description>
-  <gait step_time="0.8" double_support="0.1" toe_off_deg="14" zmp_offset_x="-0.04"
+  <gait step_time="0.8" double_support="0.1"
         swing_height="0.025" preview="1.6"/>
   <walk>
     <step lx="0.08" ly="0.18"/>

@@ -6,8 +6,7 @@
     the last 50 ms of double support (toe_off_lead) so the knee bends before lift-off instead
     of reversing at 6.5 rad/s; toe-off peaks early (30 % of the swing) and the foot is flat
     again at 70 %, before its knee must straighten for landing.</description>
-  <gait step_time="0.6" double_support="0.1" toe_off_deg="12" toe_off_peak="0.3"
-        toe_off_end="0.7" toe_off_lead="0.05" zmp_correction="on" zmp_offset_x="-0.03"
+  <gait step_time="0.6" double_support="0.1"
         swing_height="0.02" preview="1.6"/>
   <walk>
     <step lx="0.09" ly="0.18"/>

@@ -2,7 +2,7 @@
   <description>Real-time changes while walking (paper §II-C): three commands replace the
     length and direction of every step not yet started: longer and straight, then turning
     left, then short and turning right; the closing step stays square.</description>
-  <gait step_time="0.8" double_support="0.1" toe_off_deg="14" zmp_offset_x="-0.04" swing_height="0.025" preview="1.6"/>
+  <gait step_time="0.8" double_support="0.1" swing_height="0.025" preview="1.6"/>
   <walk>
     <step lx="0.06" ly="0.18"/>
     <step lx="0.10" ly="0.18" repeat="28"/>

@@ -5,7 +5,7 @@
     left foot's landing (stepping strategy). 5 N s is the largest impulse in this direction
     that passes every criterion (5.5 N s: 1.40 x nominal ankle roll, 6 N s: 1.59); 10 N s is
     survived, 12 N s falls.</description>
-  <gait step_time="0.8" double_support="0.1" toe_off_deg="14" toe_off_lead="0.05"
+  <gait shaping="off" step_time="0.8" double_support="0.1" toe_off_deg="14" toe_off_lead="0.05"
         zmp_offset_x="-0.04" swing_height="0.025"/>
   <walk>
     <step lx="0.05" ly="0.18"/>

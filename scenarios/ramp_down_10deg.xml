@@ -10,8 +10,7 @@
     <box pos="-0.6 0 0.0705" size="1.2 0.8 0.0705"/>
     <ramp x="0.6" z="0.1411" length="0.8" width="1.6" angle_deg="-10"/>
   </terrain>
-  <gait step_time="0.8" double_support="0.1" toe_off_deg="24" toe_off_peak="0.25"
-        toe_off_lead="0.1" zmp_offset_x="-0.01" swing_height="0.025" preview="1.6"/>
+  <gait step_time="0.8" double_support="0.1" swing_height="0.025" preview="1.6"/>
   <walk terrain="follow">
     <step lx="0.02" ly="0.18"/>
     <step lx="0.09" ly="0.18" repeat="22"/>

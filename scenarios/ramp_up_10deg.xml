@@ -14,7 +14,7 @@
     <ramp x="0.6" length="0.8" width="1.6" angle_deg="10"/>
     <box pos="2.4 0 0.0705" size="1.0 0.8 0.0705"/>
   </terrain>
-  <gait step_time="0.85" double_support="0.1" com_height="0.749" toe_off_deg="20"
+  <gait shaping="off" step_time="0.85" double_support="0.1" com_height="0.749" toe_off_deg="20"
         toe_off_lead="0.1" zmp_offset_x="-0.04" swing_height="0.025" preview="1.6"
         torso_lean_up="1.05"/>
   <walk terrain="follow" edge_clearance="0.05">

@@ -8,8 +8,7 @@
     <ramp x="0.6" length="1.6" width="1.6" angle_deg="5"/>
     <box pos="3.2 0 0.07" size="1.0 0.8 0.07"/>
   </terrain>
-  <gait step_time="0.8" double_support="0.1" toe_off_deg="14" toe_off_lead="0.05"
-        zmp_offset_x="-0.04" swing_height="0.025" preview="1.6"/>
+  <gait step_time="0.8" double_support="0.1" swing_height="0.025" preview="1.6"/>
   <walk terrain="follow">
     <step lx="0.06" ly="0.18"/>
     <step lx="0.09" ly="0.18" repeat="30"/>

@@ -15,7 +15,7 @@
     <stairs x="-1.195" count="4" rise="0.10" tread="0.30" width="1.6"/>
     <box pos="0.605 0 0.2" size="0.6 0.8 0.2"/>
   </terrain>
-  <gait step_time="1.25" double_support="0.2" com_height="0.753" com_height_lag="0.3"
+  <gait shaping="off" step_time="1.25" double_support="0.2" com_height="0.753" com_height_lag="0.3"
         toe_off_deg="26.6" toe_off_peak="0.34" toe_off_end="0.94" toe_off_lead="0.11"
         toe_off_reversed="on" zmp_offset_x="-0.073" swing_height="0.028" swing_vertical="0.14"
         torso_lean_stairs_deg="5.5"/>

@@ -24,7 +24,7 @@
     <stairs x="0.6" count="4" rise="0.10" tread="0.30" width="1.6"/>
     <box pos="2.4 0 0.2" size="0.6 0.8 0.2"/>
   </terrain>
-  <gait step_time="1.24" double_support="0.2" com_height="0.749" com_height_lag="0.3"
+  <gait shaping="off" step_time="1.24" double_support="0.2" com_height="0.749" com_height_lag="0.3"
         toe_off_deg="27" toe_off_peak="0.32" toe_off_end="0.93" toe_off_lead="0.1"
         zmp_offset_x="-0.065" swing_height="0.03" swing_vertical="0.14"
         torso_lean_stairs_deg="7"/>

@@ -17,7 +17,7 @@
     <stairs x="0.6" count="4" rise="0.06" tread="0.30" width="1.6"/>
     <box pos="2.4 0 0.12" size="0.6 0.8 0.12"/>
   </terrain>
-  <gait step_time="1.2" double_support="0.2" com_height="0.74" com_height_lag="0.15"
+  <gait shaping="off" step_time="1.2" double_support="0.2" com_height="0.74" com_height_lag="0.15"
         toe_off_deg="25" toe_off_peak="0.3" toe_off_end="0.95" toe_off_lead="0.1"
         zmp_offset_x="-0.07" swing_height="0.05" swing_vertical="0.08" torso_lean_stairs_deg="5"/>
   <walk terrain="follow" riser_clearance="0.025">

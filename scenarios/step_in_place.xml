@@ -1,7 +1,7 @@
 <scenario name="step_in_place" duration="10" version="1" expect="pass">
   <description>Eight steps on the spot (lx = 0): weight shifts from foot to foot and each foot
     lifts 3 cm. The rung between standing and walking.</description>
-  <gait step_time="0.8" double_support="0.2" toe_off_deg="10" swing_height="0.025" preview="1.6"/>
+  <gait step_time="0.8" double_support="0.2" swing_height="0.025" preview="1.6"/>
   <walk>
     <step lx="0" ly="0.18" repeat="8"/>
   </walk>

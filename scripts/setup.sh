@@ -12,7 +12,6 @@ packages=(
   libosmesa6-dev ffmpeg        # off-screen rendering and H.264 encoding
   python3-matplotlib python3-numpy
   libnlopt-cxx-dev             # derivative-free search for rh1bench tune
-  libnlopt-cxx-dev             # derivative-free search for rh1bench tune
 )
 
 missing=()

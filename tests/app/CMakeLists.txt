@@ -1,5 +1,6 @@
 # tests of app/ (and of the model in mjcf/)
 add_executable(app_tests
+  gait_shaper_test.cpp
   model_test.cpp
   scenario_parser_test.cpp
   support_polygon_test.cpp

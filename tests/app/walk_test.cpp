@@ -8,6 +8,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "app/gait_shaper.hpp"
 #include "app/lag_model_adapter.hpp"
 #include "app/mujoco_handles.hpp"
 #include "app/scenario_parser.hpp"
@@ -23,13 +24,17 @@ namespace {
 namespace fs = std::filesystem;
 const std::string kScenarios = std::string(RH1_SOURCE_DIR) + "/scenarios/";
 
-// the scenario's walk planned from where the robot is placed, no physics
-WalkPlan planOf(const Scenario& s) {
+// the scenario's walk planned from where the robot is placed, no physics, shaped as `run`
+// shapes it
+WalkPlan planOf(const Scenario& as_written) {
+  Scenario s = as_written;
   ModelPtr m = buildWorld(s);
   const RobotModel robot = readRobotModel(m.get(), s.robot_model);
   DataPtr d = makeData(m.get());
   placeRobot(m.get(), d.get(), robot);
-  return planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+  const LagModel lag_model = buildLagModel(m.get(), s.robot_model);
+  shapeScenario(s, m.get(), robot, d.get(), lag_model);
+  return planWalk(m.get(), robot, s, d.get(), lag_model);
 }
 
 // push_lateral's walk with its one push (0.1 s at mid single support) of another force
@@ -61,7 +66,8 @@ TEST_F(WalkTest, PlanOfEveryPassingScenarioStaysInsideTheLimits) {
 }
 
 TEST_F(WalkTest, ImpossibleStepIsFailedBeforePhysicsNamingStepAndJoint) {
-  const Scenario s = parseScenarioFile(kScenarios + "expected_fail/walk_step_too_long.xml");
+  Scenario s = parseScenarioFile(kScenarios + "expected_fail/walk_step_too_long.xml");
+  s.gait.shaping_auto = false;  // the fixed gait: the same plan for the shorter forced run
   const RunResult r = runScenario(s, {});
   EXPECT_FALSE(r.simulated);
   EXPECT_FALSE(r.passed);

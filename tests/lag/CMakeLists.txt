@@ -3,6 +3,7 @@ add_executable(lag_tests
   foot_force_control_test.cpp
   footsteps_test.cpp
   gait_planner_test.cpp
+  gait_shaping_test.cpp
   preview_control_test.cpp
   quintic_test.cpp
   step_queue_test.cpp

@@ -1,0 +1,18 @@
+<scenario name="nc_side_right" duration="14" version="1" expect="pass">
+  <description>Side steps to the right, 0.06 m a pair. Written from the format v1 reference alone, as a newcomer would: only
+    v1's gait attributes, the planner shapes the rest.</description>
+
+  <gait step_time="0.8" double_support="0.2" com_height="0.72" swing_height="0.04" preview="1.6"/>
+  <walk first="right">
+    <step lx="0" ly="0.24"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0" ly="0.24"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0" ly="0.24"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0" ly="0.24"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+
+  <criteria fall="forbid" min_zmp_margin="0.005" joint_limits="strict" max_torque_ratio="1.0" max_final_error="0.10"/>
+</scenario>

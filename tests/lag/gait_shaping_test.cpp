@@ -1,0 +1,130 @@
+// Gait shaping's rules and score (lag/gait_shaping.hpp): each rule with its limit hit and not
+// hit, and the score's sign and binding term.
+#include "lag/gait_shaping.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+namespace lag {
+namespace {
+
+const ShapingVariable& find(const std::vector<ShapingVariable>& v, const std::string& name) {
+  auto it = std::find_if(v.begin(), v.end(), [&](const auto& x) { return x.attribute == name; });
+  if (it == v.end()) throw std::runtime_error("no " + name);
+  return *it;
+}
+
+std::vector<Footstep> straight(double lx, double lz, int n) {
+  FootPose left, right;
+  left.p_W = Eigen::Vector3d(0, 0.09, 0);
+  right.p_W = Eigen::Vector3d(0, -0.09, 0);
+  std::vector<StepParams> steps(n, StepParams{lx, 0.18, lz});
+  return planFootsteps(left, right, Side::kLeft, steps);
+}
+
+TEST(WalkGeometryTest, FlatStepsHaveNoLevelChangesAndStairsDo) {
+  const std::vector<StepParams> flat(6, StepParams{0.16, 0.18, 0.0});
+  const WalkGeometry g = walkGeometry(straight(0.16, 0.0, 6), flat);
+  EXPECT_DOUBLE_EQ(g.max_forward_m, 0.16);
+  EXPECT_FALSE(g.levelChanges());
+  const std::vector<StepParams> up(6, StepParams{0.30, 0.18, 0.05});
+  const WalkGeometry s = walkGeometry(straight(0.30, 0.05, 6), up);
+  EXPECT_TRUE(s.levelChanges());
+  EXPECT_NEAR(s.max_rise_m, 0.05, 1e-12);
+  EXPECT_FALSE(s.descends_backwards);
+  const std::vector<StepParams> back_down(6, StepParams{-0.30, 0.18, -0.05});
+  EXPECT_TRUE(walkGeometry(straight(-0.30, -0.05, 6), back_down).descends_backwards);
+}
+
+TEST(ShapingRulesTest, ToeOffGrowsWithTheStrideAndStaysWithinItsBound) {
+  LegGeometry leg;
+  ShapingInputs in;
+  WalkGeometry short_steps, long_steps, huge;
+  short_steps.max_forward_m = 0.05;
+  long_steps.max_forward_m = 0.20;
+  huge.max_forward_m = 0.2;
+  huge.max_rise_m = 0.3;  // a stair no toe-off relieves: the rule stops at its 30° bound
+  const double a = find(shapingRules(short_steps, leg, in), "toe_off_deg").value;
+  const double b = find(shapingRules(long_steps, leg, in), "toe_off_deg").value;
+  EXPECT_GT(b, a);
+  EXPECT_GE(a, 10.0);
+  EXPECT_DOUBLE_EQ(find(shapingRules(huge, leg, in), "toe_off_deg").value, 30.0);
+}
+
+TEST(ShapingRulesTest, ZmpPointSitsUnderTheAnkleAxis) {
+  LegGeometry leg;
+  leg.ankle_ahead_of_sole_centre_m = -0.045;
+  EXPECT_DOUBLE_EQ(find(shapingRules({}, leg, {}), "zmp_offset_x").value, -0.045);
+}
+
+TEST(ShapingRulesTest, StairQuantitiesAreFreeOnlyBetweenLevels) {
+  LegGeometry leg;
+  ShapingInputs in;
+  WalkGeometry flat, stairs;
+  stairs.max_rise_m = 0.07;
+  for (const char* name : {"swing_vertical", "com_height_lag", "torso_lean_stairs_deg"}) {
+    const ShapingVariable f = find(shapingRules(flat, leg, in), name);
+    EXPECT_EQ(f.lo, f.hi) << name;
+    EXPECT_EQ(f.value, 0.0) << name;
+    const ShapingVariable s = find(shapingRules(stairs, leg, in), name);
+    EXPECT_LT(s.lo, s.hi) << name;
+    EXPECT_GT(s.value, 0.0) << name;
+  }
+  EXPECT_NEAR(find(shapingRules(stairs, leg, in), "swing_vertical").value, 0.1, 1e-12);
+  EXPECT_DOUBLE_EQ(find(shapingRules(stairs, leg, in), "riser_clearance").value, 0.025);
+  EXPECT_DOUBLE_EQ(find(shapingRules(flat, leg, in), "riser_clearance").value, 0.0);
+}
+
+TEST(ShapingRulesTest, LeansOnlyOnSlopesAndComRangeReachesTheHomeHeight) {
+  LegGeometry leg;
+  leg.home_com_height_m = 0.75;
+  ShapingInputs in;
+  in.com_height_m = 0.72;  // DESIGN.md's example: lower than the home posture
+  WalkGeometry ramp;
+  ramp.max_slope_up_rad = 6.0 * kPi / 180.0;
+  const auto flat_rules = shapingRules({}, leg, in);
+  EXPECT_EQ(find(flat_rules, "torso_lean_up").lo, find(flat_rules, "torso_lean_up").hi);
+  const auto ramp_rules = shapingRules(ramp, leg, in);
+  EXPECT_LT(find(ramp_rules, "torso_lean_up").lo, find(ramp_rules, "torso_lean_up").hi);
+  EXPECT_EQ(find(ramp_rules, "torso_lean_down").lo, find(ramp_rules, "torso_lean_down").hi);
+  const ShapingVariable com = find(flat_rules, "com_height");
+  EXPECT_DOUBLE_EQ(com.value, 0.72);
+  EXPECT_GE(com.hi, 0.75);
+  EXPECT_LE(com.lo, 0.72);
+}
+
+TEST(ShapingScoreTest, WithinEveryTargetScoresOneOrMore) {
+  PlanUsage u;
+  u.range_margin_rad = 5.0 * kPi / 180.0;
+  u.speed_ratio = 0.5;
+  u.torque_ratio = 0.6;
+  u.dynamic_zmp_margin_m = 0.03;
+  u.terrain_clearance_m = 0.0;  // a sole on the ground at lift-off
+  EXPECT_GE(shapingScore(u), 1.0 - 1e-12);
+}
+
+TEST(ShapingScoreTest, EachBrokenLimitMakesItNegativeAndNamesIt) {
+  PlanUsage u;
+  u.range_margin_rad = 1.0 * kPi / 180.0;  // inside, by less than the 2° target
+  u.dynamic_zmp_margin_m = 0.05;
+  u.terrain_clearance_m = 0.01;
+  EXPECT_NEAR(shapingScore(u), 0.5, 1e-12);
+  EXPECT_EQ(bindingLimit(u), "range");
+  PlanUsage torque = u;
+  torque.torque_ratio = 1.05;
+  EXPECT_LT(shapingScore(torque), 0.0);
+  EXPECT_EQ(bindingLimit(torque), "torque");
+  PlanUsage both = torque;
+  both.range_margin_rad = -1.0 * kPi / 180.0;
+  EXPECT_NEAR(shapingScore(both), -0.5 + -0.5, 1e-9);  // the sum of both breaks
+  PlanUsage clash = u;
+  clash.feet_clear = false;
+  EXPECT_LE(shapingScore(clash), -10.0);
+  PlanUsage ik = u;
+  ik.dynamic_zmp_margin_m = -1e6;  // a plan whose IK failed: floored, not unbounded
+  EXPECT_GE(shapingScore(ik), -10.0);
+}
+
+}  // namespace
+}  // namespace lag
