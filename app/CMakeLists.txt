@@ -6,6 +6,7 @@ add_library(rh1_app STATIC
   lag_model_adapter.cpp
   model_info.cpp
   mujoco_handles.cpp
+  progress_bar.cpp
   report.cpp
   robot_model.cpp
   scenario_parser.cpp

@@ -11,6 +11,7 @@
 #include "app/errors.hpp"
 #include "app/model_info.hpp"
 #include "app/mujoco_handles.hpp"
+#include "app/progress_bar.hpp"
 #include "app/report.hpp"
 #include "app/scenario_parser.hpp"
 #include "app/simulation.hpp"
@@ -86,7 +87,7 @@ int runOne(const std::string& file, const RunArgs& args) {
 
     RunOptions options;
     options.telemetry_path = telemetry;
-    options.progress = !args.quiet && ::isatty(STDERR_FILENO);
+    options.progress = !args.quiet && ProgressBar::wanted();
     options.force = args.force;
     if (!video.empty()) {
       try {

@@ -10,8 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <thread>
+
+#include "app/progress_bar.hpp"
 
 namespace rh1 {
 namespace {
@@ -51,14 +54,6 @@ std::string lastLine(const std::string& text) {
   const size_t begin = text.rfind('\n', end);
   return text.substr(begin == std::string::npos ? 0 : begin + 1,
                      end - (begin == std::string::npos ? 0 : begin + 1) + 1);
-}
-
-void progressLine(size_t done, size_t total, const std::vector<std::string>& running) {
-  std::string names;
-  for (const auto& n : running) names += (names.empty() ? "" : ", ") + n;
-  if (names.size() > 60) names = names.substr(0, 57) + "...";
-  std::fprintf(stderr, "\r\033[K[%zu/%zu] %s", done, total, names.c_str());
-  std::fflush(stderr);
 }
 
 }  // namespace
@@ -145,12 +140,8 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
   const size_t parallel = static_cast<size_t>(std::max(1, options.jobs));
   size_t next = 0, done = 0;
   InterruptGuard guard;
-
-  auto names = [&] {
-    std::vector<std::string> n;
-    for (const auto& r : running) n.push_back(jobs[r.index].name);
-    return n;
-  };
+  std::optional<ProgressBar> bar;
+  if (options.progress) bar.emplace(options.progress_label, static_cast<int>(jobs.size()));
   while (done < jobs.size()) {
     // start children up to the limit
     while (running.size() < parallel && next < jobs.size() && !g_interrupt) {
@@ -168,20 +159,20 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
       } catch (const std::exception& e) {
         results[index] = classifyResult(job, ExitStatus{}, 0, "", options.timeout_s);
         results[index].error = e.what();
+        if (bar) bar->advance(job.name);
         ++next;
         ++done;
         continue;
       }
       running.push_back(std::move(r));
       ++next;
-      if (options.progress) progressLine(done, jobs.size(), names());
     }
 
     // an interrupt kills every child and abandons the run
     if (g_interrupt) {
       for (auto& r : running) r.child->killGroup();
       for (auto& r : running) r.child->wait();
-      if (options.progress) std::fprintf(stderr, "\r\033[K");
+      if (bar) bar->finish();
       throw Interrupted{g_interrupt};
     }
 
@@ -197,6 +188,7 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
       if (child.done()) {
         results[it->index] = classifyResult(jobs[it->index], child.status(), child.elapsedSeconds(),
                                             fileTail(it->stderr_path), options.timeout_s);
+        if (bar) bar->advance(jobs[it->index].name);
         it = running.erase(it);
         ++done;
         changed = true;
@@ -204,10 +196,9 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
         ++it;
       }
     }
-    if (changed && options.progress) progressLine(done, jobs.size(), names());
     if (!changed) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  if (options.progress) std::fprintf(stderr, "\r\033[K");
+  if (bar) bar->finish();
   return results;
 }
 
@@ -230,7 +221,7 @@ RunnerOptions runnerOptions(const std::string& executable, int jobs, double time
   options.executable = executable;
   options.jobs = jobs > 0 ? jobs : availableCpus();
   options.timeout_s = timeout_s;
-  options.progress = ::isatty(STDERR_FILENO);
+  options.progress = ProgressBar::wanted();
   options.work_dir = work_dir;
   return options;
 }

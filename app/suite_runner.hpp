@@ -43,12 +43,13 @@ struct RunnerOptions {
   std::string executable = "/proc/self/exe";  // tests substitute a fault-injecting helper
   int jobs = 1;
   double timeout_s = 300;  // [s] per scenario
-  bool progress = false;   // a progress line on stderr
-  std::string work_dir;    // for the children's stderr files (must exist)
+  bool progress = false;   // a progress bar on stderr (ProgressBar)
+  std::string progress_label = "suite";
+  std::string work_dir;  // for the children's stderr files (must exist)
 };
 
 // The options suite and sweep both use: `jobs` <= 0 means every usable core; progress only on
-// a terminal.
+// a terminal outside CI (ProgressBar::wanted).
 RunnerOptions runnerOptions(const std::string& executable, int jobs, double timeout_s,
                             const std::string& work_dir);
 

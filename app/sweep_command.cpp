@@ -87,7 +87,8 @@ int sweepCommand(const SweepArgs& a) {
       jobs.push_back(job);
     }
 
-    const RunnerOptions options = runnerOptions(a.executable, a.jobs, a.timeout_s, work.path());
+    RunnerOptions options = runnerOptions(a.executable, a.jobs, a.timeout_s, work.path());
+    options.progress_label = "sweep";
     const std::vector<ScenarioResult> results = runScenarioJobs(jobs, options);
 
     // one row per variant, in grid order

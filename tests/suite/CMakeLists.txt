@@ -10,6 +10,7 @@ add_executable(suite_tests
   discovery_test.cpp
   isolation_test.cpp
   junit_test.cpp
+  progress_bar_test.cpp
   shard_test.cpp
   sweep_test.cpp
 )
