@@ -37,6 +37,10 @@ struct Frame {
   double speed_kmh = 0;
   std::string verdict;  // "OK" or "FAIL fall, torque"
   bool failing = false;
+  // the first failure (NaN before it): the HUD and the strip chart keep marking it, so a
+  // viewer can find the moment it all went wrong after the robot has fallen out of view
+  double first_failure_t = NAN;
+  std::string first_failure;
 };
 
 }  // namespace
@@ -49,6 +53,8 @@ struct VideoRecorder::Impl {
   double margin_limit;
   double frame_period;
   long next_frame = 0;
+  double first_failure_t = NAN;  // simulation side: when step.failures first became non-empty
+  std::string first_failure;
 
   std::mutex mutex;
   std::condition_variable changed;
@@ -191,15 +197,20 @@ struct VideoRecorder::Impl {
   }
 
   void drawHud(const mjrRect& viewport, const mjrContext& con, const Frame& f, mjvFigure& fig) {
-    char left[256], right[256];
-    std::snprintf(left, sizeof(left), "%s\ntime\nspeed\nZMP margin\nverdict", name.c_str());
+    char left[256], right[384];
+    std::snprintf(left, sizeof(left), "%s\ntime\nspeed\nZMP margin\nverdict%s", name.c_str(),
+                  std::isfinite(f.first_failure_t) ? "\nfirst failure" : "");
     char margin[32];
     if (std::isfinite(f.margin))
       std::snprintf(margin, sizeof(margin), "%.1f mm", f.margin * 1000);
     else
       std::snprintf(margin, sizeof(margin), "-");
-    std::snprintf(right, sizeof(right), " \n%.2f s\n%.2f km/h\n%s\n%s", f.t, f.speed_kmh, margin,
-                  f.verdict.c_str());
+    char first[96] = "";
+    if (std::isfinite(f.first_failure_t))
+      std::snprintf(first, sizeof(first), "\n%s at %.3f s", f.first_failure.c_str(),
+                    f.first_failure_t);
+    std::snprintf(right, sizeof(right), " \n%.2f s\n%.2f km/h\n%s\n%s%s", f.t, f.speed_kmh, margin,
+                  f.verdict.c_str(), first);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, left, right, &con);
     if (f.failing) {
       mjr_text(mjFONT_BIG, f.verdict.c_str(), &con, 0.5f, 0.92f, 1.0f, 0.2f, 0.15f);
@@ -213,6 +224,7 @@ struct VideoRecorder::Impl {
     std::snprintf(fig.title, sizeof(fig.title), "ZMP margin [mm]");
     std::snprintf(fig.linename[0], sizeof(fig.linename[0]), "margin");
     std::snprintf(fig.linename[1], sizeof(fig.linename[1]), "limit");
+    std::snprintf(fig.linename[2], sizeof(fig.linename[2]), "1st failure");
     fig.flg_legend = 1;
     fig.figurergba[3] = 0.5f;
     fig.linergb[0][0] = 1.0f, fig.linergb[0][1] = 0.3f, fig.linergb[0][2] = 0.2f;
@@ -233,6 +245,19 @@ struct VideoRecorder::Impl {
     fig.linedata[1][2] = static_cast<float>(f.t);
     fig.linedata[1][3] = static_cast<float>(margin_limit * 1000);
     fig.linepnt[1] = 2;
+    // the first failure as a vertical line across the plotted values, while in the window
+    if (std::isfinite(f.first_failure_t) && f.first_failure_t >= f.t - kChartSeconds) {
+      float lo = static_cast<float>(margin_limit * 1000), hi = lo;
+      for (const auto& [t, v] : margin_history) {
+        lo = std::min(lo, static_cast<float>(v));
+        hi = std::max(hi, static_cast<float>(v));
+      }
+      fig.linergb[2][0] = 1.0f, fig.linergb[2][1] = 0.0f, fig.linergb[2][2] = 1.0f;
+      fig.linedata[2][0] = fig.linedata[2][2] = static_cast<float>(f.first_failure_t);
+      fig.linedata[2][1] = lo - 1;
+      fig.linedata[2][3] = hi + 1;
+      fig.linepnt[2] = 2;
+    }
     const int w = viewport.width * 2 / 5, h = viewport.height / 4;
     const mjrRect chart = {viewport.left + viewport.width - w, viewport.bottom, w, h};
     mjr_figure(chart, &fig, &con);
@@ -294,6 +319,12 @@ void VideoRecorder::onStep(const StepView& step) {
   f->verdict = f->failing ? "FAIL" : "OK";
   for (size_t i = 0; i < step.failures.size(); ++i)
     f->verdict += (i ? ", " : " ") + step.failures[i].criterion;
+  if (f->failing && !std::isfinite(s.first_failure_t)) {
+    s.first_failure_t = step.failures.front().time;  // the judge's tick, not this frame's
+    s.first_failure = step.failures.front().criterion;
+  }
+  f->first_failure_t = s.first_failure_t;
+  f->first_failure = s.first_failure;
   {
     std::lock_guard<std::mutex> lock(s.mutex);
     s.ready.push_back(std::move(f));
