@@ -2,7 +2,7 @@
 """Plots of one rh1bench run, from its telemetry CSV (DESIGN.md, "Files it writes").
 
     scripts/plot_run.py TELEMETRY.csv [--report R.json] [--info INFO.json] [--plan PLAN.csv]
-                        --out DIR
+                        [--only NAME,...] [--prefix P] [--format png|svg] --out DIR
 
 Writes into DIR:
   zmp.png         measured vs reference ZMP, x and y against time (with the ZMP margin)
@@ -13,6 +13,13 @@ Writes into DIR:
   torques.png     support-leg torques of hip roll/pitch, knee, ankle pitch/roll against
                   their nominal torques (paper Fig. 5)
   knee_speed.png  knee speeds against their limit (paper Fig. 9)
+  torque_ratio.png  |torque| / nominal of every joint against time (the torque criterion)
+  joint_ranges.png  every joint's angle against its MJCF range (the joint-range criterion)
+
+--only picks some of them by name (e.g. zmp,torque_ratio,joint_ranges: the failure plots
+`rh1bench suite --out` renders), --prefix goes before each file name (NAME. gives
+NAME.zmp.png) and --format svg writes SVG. With --report, the first failure's time is
+marked on every plot against time (a red dotted line), where the video marks it too.
 
 Nominal torques and speed limits come from `rh1bench info --json`: pass its output as
 --info, or let the script run the binary (--bench, default build/app/rh1bench). Foot poses
@@ -83,6 +90,24 @@ def shade_support(ax, t, support):
             ax.axvspan(t[a], t[min(b, len(t) - 1)], color=colour, alpha=0.08, lw=0)
 
 
+def mark_failure(ax, label=True):
+    """The first failure's time as a red dotted line (nothing when the run did not fail)."""
+    if FAILURE["t"] is None:
+        return
+    ax.axvline(FAILURE["t"], color="tab:red", ls=":", lw=1.4,
+               label=f"first failure: {FAILURE['what']} at {FAILURE['t']:.3f} s" if label else None)
+
+
+def first_failure(report):
+    """(time, criterion) of the report's earliest failure, or (None, "")."""
+    failures = [f for f in (report or {}).get("failures") or []
+                if isinstance(f.get("time"), (int, float))]
+    if not failures:
+        return None, ""
+    f = min(failures, key=lambda f: f["time"])
+    return float(f["time"]), f.get("criterion", "")
+
+
 def min_span(ax, span):
     """At least `span` of y range, so that a constant signal does not magnify float noise."""
     lo, hi = ax.get_ylim()
@@ -99,7 +124,12 @@ def title_of(report, fallback):
     return f"{report.get('scenario', fallback)}: {verdict} ({ok})"
 
 
+OUTPUT = {"prefix": "", "format": "png"}  # set from the command line in main()
+FAILURE = {"t": None, "what": ""}  # the first failure, marked on plots against time
+
+
 def save(fig, out, name):
+    name = OUTPUT["prefix"] + os.path.splitext(name)[0] + "." + OUTPUT["format"]
     path = os.path.join(out, name)
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -112,6 +142,7 @@ def plot_zmp(c, report, out, title):
                              gridspec_kw={"height_ratios": [2, 2, 1.3]})
     for ax, axis in zip(axes[:2], ("x", "y")):
         shade_support(ax, t, c.get("support"))
+        mark_failure(ax, label=axis == "x")
         ax.plot(t, c[f"zmp_ref_{axis}"], color="tab:green", lw=1.5, label="reference")
         ax.plot(t, c[f"zmp_{axis}"], color="tab:red", lw=0.8, label="measured")
         ax.set_ylabel(f"ZMP {axis} [m]")
@@ -126,11 +157,12 @@ def plot_zmp(c, report, out, title):
         if limit is not None:
             ax.axhline(limit * 1000, color="tab:red", ls="--", lw=1, label="limit")
     ax.axhline(0, color="0.5", lw=0.6)
+    mark_failure(ax, label=False)
     ax.set_ylabel("margin [mm]")
     ax.set_xlabel("t [s]")
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
-    axes[0].set_title(title + " - ZMP measured vs reference")
+    axes[0].set_title(title + " - ZMP measured vs reference (bands: single support L/R)")
     fig.tight_layout()
     save(fig, out, "zmp.png")
 
@@ -314,6 +346,77 @@ def plot_knee_speed(c, limits, out, title):
     save(fig, out, "knee_speed.png")
 
 
+def plot_torque_ratio(c, limits, report, out, title):
+    """|tau| / nominal for every joint with a nominal torque; the six highest peaks named."""
+    t = c["t"]
+    ratios = {}
+    for name, j in limits.items():
+        tau, nominal = c.get(f"tau_{name}"), j.get("nominal_torque_nm")
+        if tau is not None and nominal:
+            ratios[name] = np.abs(tau) / nominal
+    fig, ax = plt.subplots(figsize=(10, 5))
+    shade_support(ax, t, c.get("support"))
+    if not ratios:
+        ax.text(0.5, 0.5, "no nominal torques (rh1bench info --json unavailable)",
+                ha="center", va="center", transform=ax.transAxes)
+    ranked = sorted(ratios, key=lambda n: -np.nanmax(ratios[n]))
+    for i, name in enumerate(ranked):
+        r = ratios[name]
+        if i < 6:
+            ax.plot(t, r, lw=0.9, label=f"{name} (peak {np.nanmax(r):.2f})")
+        else:
+            ax.plot(t, r, color="0.6", lw=0.5, alpha=0.6,
+                    label="other joints" if i == 6 else None)
+    # the scenario's limit is in the report only when it failed; 1 x nominal is DESIGN's default
+    limit = next((f["limit"] for f in (report or {}).get("failures") or []
+                  if f.get("criterion") == "torque"), 1.0)
+    ax.axhline(limit, color="tab:red", ls="--", lw=1, label=f"limit {limit:g}")
+    mark_failure(ax)
+    ax.set_ylabel("|torque| / nominal")
+    ax.set_xlabel("t [s]")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="upper right", fontsize=7, ncol=2)
+    ax.set_title(title + " - torque ratio per joint")
+    fig.tight_layout()
+    save(fig, out, "torque_ratio.png")
+
+
+def plot_joint_ranges(c, limits, out, title):
+    """Every joint's angle [deg] against its range (red: the bounds), one small panel each."""
+    t = c["t"]
+    names = [n for n in limits if f"q_{n}" in c] or \
+        [k[2:] for k in c if k.startswith("q_") and not k.startswith("qd_")]
+    cols = 3
+    rows = max(1, math.ceil(len(names) / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(12, 1.6 * rows + 0.8), sharex=True,
+                             squeeze=False)
+    for ax in axes.flat[len(names):]:
+        ax.set_visible(False)
+    for ax, name in zip(axes.flat, names):
+        q = np.degrees(c[f"q_{name}"])
+        lo, hi = limits.get(name, {}).get("range_deg", (None, None))
+        outside = lo is not None and (np.nanmin(q) < lo - 0.5 or np.nanmax(q) > hi + 0.5)
+        ax.plot(t, q, color="tab:red" if outside else "tab:blue", lw=0.8)
+        if lo is not None:
+            ax.axhline(lo, color="tab:red", ls="--", lw=0.8)
+            ax.axhline(hi, color="tab:red", ls="--", lw=0.8)
+            pad = 0.08 * (hi - lo)
+            ax.set_ylim(min(lo - pad, np.nanmin(q)), max(hi + pad, np.nanmax(q)))
+        mark_failure(ax, label=False)
+        ax.set_title(name + (" OUT OF RANGE" if outside else ""), fontsize=8,
+                     color="tab:red" if outside else "k")
+        ax.tick_params(labelsize=7)
+        ax.grid(alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("t [s]", fontsize=8)
+    fig.suptitle(title + " - joint angles [deg] against their ranges", fontsize=10)
+    fig.tight_layout()
+    save(fig, out, "joint_ranges.png")
+
+
+PLOTS = ("zmp", "path_top", "com_zmp", "torques", "knee_speed", "torque_ratio", "joint_ranges")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("telemetry", help="telemetry CSV (rh1bench run --telemetry)")
@@ -323,7 +426,15 @@ def main():
                         help="rh1bench binary run for `info --json` when --info is absent")
     parser.add_argument("--plan", help="plan CSV (rh1bench plan --csv) for the footsteps")
     parser.add_argument("--out", required=True, help="directory for the PNGs")
+    parser.add_argument("--only", help="comma-separated plots to make: " + ",".join(PLOTS))
+    parser.add_argument("--prefix", default="", help="before each file name, e.g. 'stand.'")
+    parser.add_argument("--format", default="png", choices=("png", "svg"))
     args = parser.parse_args()
+    only = args.only.split(",") if args.only else list(PLOTS)
+    unknown = [p for p in only if p not in PLOTS]
+    if unknown:
+        sys.exit(f"plot_run.py: unknown plot(s) {unknown}; known: {','.join(PLOTS)}")
+    OUTPUT["prefix"], OUTPUT["format"] = args.prefix, args.format
 
     c = read_csv(args.telemetry)
     missing = [k for k in ("t", "zmp_x", "zmp_y", "zmp_ref_x", "zmp_ref_y", "com_x", "com_y",
@@ -341,13 +452,20 @@ def main():
         feet = read_csv(args.plan)
     limits = joint_limits(model_info(args))
     title = title_of(report, os.path.splitext(os.path.basename(args.telemetry))[0])
+    FAILURE["t"], FAILURE["what"] = first_failure(report)
 
     os.makedirs(args.out, exist_ok=True)
-    plot_zmp(c, report, args.out, title)
-    plot_path(c, feet, args.out, title)
-    plot_com_zmp(c, args.out, title)
-    plot_torques(c, limits, args.out, title)
-    plot_knee_speed(c, limits, args.out, title)
+    makers = {
+        "zmp": lambda: plot_zmp(c, report, args.out, title),
+        "path_top": lambda: plot_path(c, feet, args.out, title),
+        "com_zmp": lambda: plot_com_zmp(c, args.out, title),
+        "torques": lambda: plot_torques(c, limits, args.out, title),
+        "knee_speed": lambda: plot_knee_speed(c, limits, args.out, title),
+        "torque_ratio": lambda: plot_torque_ratio(c, limits, report, args.out, title),
+        "joint_ranges": lambda: plot_joint_ranges(c, limits, args.out, title),
+    }
+    for name in only:
+        makers[name]()
 
 
 if __name__ == "__main__":
