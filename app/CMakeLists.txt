@@ -30,6 +30,8 @@ target_link_libraries(rh1_app PUBLIC lag rh1_render Threads::Threads mujoco::muj
 # the suite/merge/sweep subcommands (their own sources, kept apart from the single run)
 add_library(rh1_suite STATIC
   baseline.cpp
+  failure_artefacts.cpp
+  html_report.cpp
   junit.cpp
   shard.cpp
   suite_command.cpp
@@ -43,6 +45,8 @@ add_library(rh1_suite STATIC
   sweep_command.cpp
 )
 target_link_libraries(rh1_suite PUBLIC rh1_app CLI11::CLI11)
+# where scripts/plot_run.py is found for the failure plots
+target_compile_definitions(rh1_suite PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
 
 add_executable(rh1bench main.cpp)
 target_link_libraries(rh1bench PRIVATE rh1_suite rh1_app CLI11::CLI11)

@@ -9,6 +9,8 @@
 
 #include "app/atomic_file.hpp"
 #include "app/errors.hpp"
+#include "app/failure_artefacts.hpp"
+#include "app/html_report.hpp"
 #include "app/model_info.hpp"
 #include "app/mujoco_handles.hpp"
 #include "app/progress_bar.hpp"
@@ -36,23 +38,31 @@ int worse(int a, int b) {
 }
 
 // Runs one command body; every error becomes its exit code and a `rh1bench: WHERE: message`
-// line, so one bad file cannot take the others' results with it.
+// line, so one bad file cannot take the others' results with it. `said` receives the line.
 template <typename Body>
-int guarded(const std::string& file, Body body) {
+int guardedSaying(const std::string& file, std::string* said, Body body) {
   try {
     return body();
   } catch (const InputError& e) {
     printError(e.where(), e.message());
+    if (said) *said = (e.where().empty() ? "" : e.where() + ": ") + e.message();
     return kBadInput;
   } catch (const std::exception& e) {
     printError(file, std::string("internal error: ") + e.what());
+    if (said) *said = file + ": internal error: " + e.what();
     return kInternal;
   }
+}
+
+template <typename Body>
+int guarded(const std::string& file, Body body) {
+  return guardedSaying(file, nullptr, body);
 }
 
 struct RunArgs {
   std::vector<std::string> files;
   std::string report, telemetry, out_dir, video;
+  std::string html;     // the static results page (artefacts in --out, or beside it)
   bool videos = false;  // with --out: NAME.mp4 per scenario
   std::optional<int> width, height, fps;
   std::optional<std::string> camera;
@@ -61,10 +71,12 @@ struct RunArgs {
   bool quiet = false;
 };
 
-// Runs one file; never throws (see guarded).
-int runOne(const std::string& file, const RunArgs& args) {
-  return guarded(file, [&] {
+// Runs one file; never throws (see guarded). `record` receives the paths used, the report
+// and the error line.
+int simulateOne(const std::string& file, const RunArgs& args, ScenarioResult& record) {
+  return guardedSaying(file, &record.error, [&] {
     const Scenario scenario = parseScenarioFile(file);
+    record.job.name = scenario.name;
     std::string report = args.report, telemetry = args.telemetry;
     if (!args.out_dir.empty()) {
       report = (fs::path(args.out_dir) / (scenario.name + ".json")).string();
@@ -105,9 +117,13 @@ int runOne(const std::string& file, const RunArgs& args) {
       if (v.width % 2 || v.height % 2) throw InputError("", "--width and --height must be even");
       options.video = v;
     }
+    record.job.report_path = report;
+    record.job.telemetry_path = telemetry;
+    record.job.video_path = video;
     const RunResult result = runScenario(scenario, options);
+    record.report = reportJson(scenario, result);
     if (report_file) {
-      report_file->stream() << reportJson(scenario, result).dump(2) << '\n';
+      report_file->stream() << record.report.dump(2) << '\n';
       report_file->commit();
     }
     if (!args.quiet) std::cout << summaryText(scenario, result) << std::flush;
@@ -122,6 +138,55 @@ int runOne(const std::string& file, const RunArgs& args) {
   });
 }
 
+// Runs one file; `record` receives what the page and the failure artefacts need.
+int runOne(const std::string& file, const RunArgs& args, ScenarioResult& record) {
+  record.job.key = record.job.file = file;
+  record.job.name = fs::path(file).stem().string();
+  const int code = simulateOne(file, args, record);
+  record.outcome = code == kOk         ? Outcome::kAsExpected
+                   : code == kFailed   ? Outcome::kNotAsExpected
+                   : code == kBadInput ? Outcome::kBadInput
+                                       : Outcome::kError;
+  record.status.exited = true;
+  record.status.code = code;
+  return code;
+}
+
+// The video and plots of every run that was not as expected (the suite's rule), into `dir`.
+std::vector<Artefacts> runArtefacts(const std::vector<ScenarioResult>& records,
+                                    const std::string& dir) {
+  std::vector<Artefacts> artefacts(records.size());
+  std::vector<ArtefactJob> wanted;
+  std::vector<size_t> index;
+  for (size_t i = 0; i < records.size(); ++i) {
+    const ScenarioResult& r = records[i];
+    std::error_code ec;
+    const bool have_video = !r.job.video_path.empty() && fs::exists(r.job.video_path, ec);
+    if (have_video) artefacts[i].video = fs::path(r.job.video_path).filename().string();
+    if (r.outcome == Outcome::kAsExpected || !r.report.is_object() || !wasSimulated(r.report))
+      continue;
+    wanted.push_back(
+        {r.job.name, r.job.file, r.job.report_path, r.job.telemetry_path, !have_video});
+    index.push_back(i);
+  }
+  if (wanted.empty()) return artefacts;
+  TempDir work("rh1bench-artefacts-");
+  const std::vector<Artefacts> made = renderFailureArtefacts(
+      wanted, artefactOptions(dir, "/proc/self/exe", availableCpus(), 600, work.path()));
+  for (size_t k = 0; k < made.size(); ++k) {
+    Artefacts& to = artefacts[index[k]];
+    if (!made[k].video.empty()) to.video = made[k].video;
+    to.plots = made[k].plots;
+    to.warnings = made[k].warnings;
+    std::cout << "  artefacts of " << wanted[k].name << ": "
+              << (to.video.empty() ? "no video" : (fs::path(dir) / to.video).string()) << ", "
+              << to.plots.size() << " plots in " << dir << '\n';
+    for (const auto& w : to.warnings) printError(wanted[k].name, "warning: " + w);
+  }
+  std::cout << std::flush;
+  return artefacts;
+}
+
 int runCommand(const RunArgs& args) {
   if (args.files.size() > 1 &&
       (!args.report.empty() || !args.telemetry.empty() || !args.video.empty())) {
@@ -130,21 +195,56 @@ int runCommand(const RunArgs& args) {
                "(and --videos) for several");
     return kBadInput;
   }
-  if (args.videos && args.out_dir.empty()) {
+  RunArgs a = args;
+  // a page without --out keeps its reports, telemetry and artefacts in a folder beside it
+  if (!a.html.empty() && a.out_dir.empty()) a.out_dir = defaultArtefactDir(a.html);
+  if (a.videos && a.out_dir.empty()) {
     printError("", "--videos needs --out DIR");
     return kBadInput;
   }
-  if (!args.out_dir.empty()) {
+  if (!a.out_dir.empty()) {
     std::error_code ec;
-    fs::create_directories(args.out_dir, ec);
+    fs::create_directories(a.out_dir, ec);
     if (ec) {
-      printError(args.out_dir, "cannot create the output directory: " + ec.message());
+      printError(a.out_dir, "cannot create the output directory: " + ec.message());
       return kBadInput;
     }
   }
+  std::optional<AtomicFile> html_file;
+  if (!a.html.empty()) {
+    const int code = guarded(a.html, [&] {
+      std::error_code ec;
+      const fs::path parent = fs::path(a.html).parent_path();
+      if (!parent.empty()) fs::create_directories(parent, ec);
+      html_file.emplace(a.html);  // an unwritable page fails before any simulation
+      return kOk;
+    });
+    if (code != kOk) return code;
+  }
   int code = kOk;
-  for (const auto& f : args.files) code = worse(code, runOne(f, args));
-  return code;
+  std::vector<ScenarioResult> records(a.files.size());
+  for (size_t i = 0; i < a.files.size(); ++i) code = worse(code, runOne(a.files[i], a, records[i]));
+  // unasked, as the suite does: what failed gets its video and plots
+  if (a.out_dir.empty()) return code;
+  const int artefact_code = guarded(a.out_dir, [&] {
+    const std::vector<Artefacts> artefacts = runArtefacts(records, a.out_dir);
+    if (!html_file) return kOk;
+    HtmlPage page;
+    page.title = "rh1bench run";
+    int ok = 0;
+    for (size_t i = 0; i < records.size(); ++i) {
+      page.scenarios.push_back(htmlScenario(records[i], {}, artefacts[i]));
+      ok += records[i].outcome == Outcome::kAsExpected;
+    }
+    page.summary = std::to_string(records.size()) + " scenarios: " + std::to_string(ok) +
+                   " as expected, " + std::to_string(records.size() - ok) + " not";
+    page.artefact_prefix = relativeUrlPrefix(a.html, a.out_dir);
+    html_file->stream() << htmlReport(page);
+    html_file->commit();
+    if (!a.quiet) std::cout << "html " << a.html << '\n' << std::flush;
+    return kOk;
+  });
+  return worse(code, artefact_code);
 }
 
 // How near the plan comes to each kind of limit, so a gait can be tuned by numbers.
@@ -242,7 +342,12 @@ int main(int argc, char** argv) {
   run->add_option("FILE", run_args.files, "scenario files")->required()->check(CLI::ExistingFile);
   run->add_option("--report", run_args.report, "report JSON of the (single) scenario");
   run->add_option("--telemetry", run_args.telemetry, "telemetry CSV of the (single) scenario");
-  run->add_option("--out", run_args.out_dir, "directory for NAME.json and NAME.csv per scenario");
+  run->add_option("--out", run_args.out_dir,
+                  "directory for NAME.json and NAME.csv per scenario, and the video and plots "
+                  "of every scenario not as expected");
+  run->add_option("--html", run_args.html,
+                  "write a static results page (without --out, outputs go to FILE's stem + "
+                  "_files/)");
   run->add_option("--video", run_args.video, "render the (single) scenario to this MP4");
   run->add_flag("--videos", run_args.videos, "with --out: NAME.mp4 for every scenario");
   run->add_option("--width", run_args.width, "video width [px] (scenario's <video> default)");

@@ -15,6 +15,8 @@
 #include "app/atomic_file.hpp"
 #include "app/baseline.hpp"
 #include "app/errors.hpp"
+#include "app/failure_artefacts.hpp"
+#include "app/html_report.hpp"
 #include "app/junit.hpp"
 #include "app/shard.hpp"
 #include "app/suite_discovery.hpp"
@@ -68,6 +70,51 @@ void checkArgs(const SuiteArgs& a) {
   if (a.jobs < 0) throw InputError("", "-j must be at least 1");
 }
 
+// A scenario the suite counts as failed: its artefacts are rendered unasked.
+bool isProblem(const ScenarioResult& r, const std::vector<Regression>& regressions) {
+  return r.outcome != Outcome::kAsExpected || !regressions.empty();
+}
+
+// Video and plots of every failed or regressed scenario that was simulated; the existing
+// NAME.mp4 of a --videos run is kept. Warnings (no ffmpeg, no matplotlib) go to stderr.
+std::vector<Artefacts> failureArtefacts(const SuiteArgs& a, const std::string& dir,
+                                        const std::vector<ScenarioResult>& results,
+                                        const std::vector<std::vector<Regression>>& regressions,
+                                        int jobs, const std::string& work_dir) {
+  std::vector<Artefacts> artefacts(results.size());
+  std::vector<ArtefactJob> wanted;
+  std::vector<size_t> index;
+  for (size_t i = 0; i < results.size(); ++i) {
+    const ScenarioResult& r = results[i];
+    std::error_code ec;
+    const bool have_video = !r.job.video_path.empty() && fs::exists(r.job.video_path, ec);
+    if (have_video) artefacts[i].video = fs::path(r.job.video_path).filename().string();
+    if (!isProblem(r, regressions[i]) || !r.report.is_object() || !wasSimulated(r.report)) continue;
+    wanted.push_back(
+        {r.job.name, r.job.file, r.job.report_path, r.job.telemetry_path, !have_video});
+    index.push_back(i);
+  }
+  if (wanted.empty()) return artefacts;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw InputError(dir, "cannot create the artefact directory: " + ec.message());
+  const std::vector<Artefacts> made = renderFailureArtefacts(
+      wanted, artefactOptions(dir, a.executable, jobs, a.timeout_s, work_dir));
+  for (size_t k = 0; k < made.size(); ++k) {
+    Artefacts& to = artefacts[index[k]];
+    if (!made[k].video.empty()) to.video = made[k].video;
+    to.plots = made[k].plots;
+    to.warnings = made[k].warnings;
+    std::cout << "artefacts " << wanted[k].name << ": "
+              << (to.video.empty() ? "no video" : (fs::path(dir) / to.video).string()) << ", "
+              << to.plots.size() << " plots in " << dir << '\n';
+    for (const auto& w : to.warnings)
+      std::cerr << "rh1bench: warning: " << wanted[k].name << ": " << w << std::endl;
+  }
+  std::cout << std::flush;
+  return artefacts;
+}
+
 }  // namespace
 
 int suiteCommand(const SuiteArgs& a) {
@@ -96,8 +143,18 @@ int suiteCommand(const SuiteArgs& a) {
       fs::create_directories(a.out_dir, ec);
       if (ec) throw InputError(a.out_dir, "cannot create the output directory: " + ec.message());
     }
-    std::optional<AtomicFile> junit_file, baseline_file;
+    std::optional<AtomicFile> junit_file, baseline_file, html_file;
     if (!a.junit.empty()) junit_file.emplace(a.junit);
+    if (!a.html.empty()) {
+      std::error_code ec;
+      const fs::path parent = fs::path(a.html).parent_path();
+      if (!parent.empty()) fs::create_directories(parent, ec);
+      html_file.emplace(a.html);
+    }
+    // where the failures' videos and plots go: --out, else a folder beside the page
+    const std::string artefact_dir = !a.out_dir.empty() ? a.out_dir
+                                     : !a.html.empty()  ? defaultArtefactDir(a.html)
+                                                        : "";
     if (a.update_baseline) baseline_file.emplace(a.baseline);
 
     // one child per scenario
@@ -107,7 +164,10 @@ int suiteCommand(const SuiteArgs& a) {
       ScenarioJob job{e.key, e.file, e.name, "", "", "", e.duration_s};
       const fs::path dir = a.out_dir.empty() ? fs::path(work.path()) : fs::path(a.out_dir);
       job.report_path = (dir / (e.name + ".json")).string();
-      if (!a.out_dir.empty()) job.telemetry_path = (dir / (e.name + ".csv")).string();
+      // telemetry is kept with --out; for a page without --out it is only needed (in
+      // scratch) to plot what fails
+      if (!a.out_dir.empty() || !a.html.empty())
+        job.telemetry_path = (dir / (e.name + ".csv")).string();
       if (a.video) job.video_path = (dir / (e.name + ".mp4")).string();
       jobs.push_back(job);
     }
@@ -199,6 +259,31 @@ int suiteCommand(const SuiteArgs& a) {
       baseline_file->commit();
       std::cout << "baseline " << a.baseline << " updated (" << baseline.scenarios.size()
                 << " scenarios)\n";
+    }
+
+    // last, as they take the longest: the artefacts of what failed, and the page
+    std::vector<Artefacts> artefacts(results.size());
+    if (!artefact_dir.empty())
+      artefacts =
+          failureArtefacts(a, artefact_dir, results, regressions, options.jobs, work.path());
+    if (html_file) {
+      HtmlPage page;
+      page.title = "rh1bench suite " + a.dir + (shard ? " (shard " + shard->text() + ")" : "");
+      page.summary = line;
+      while (!page.summary.empty() && page.summary.back() == '\n') page.summary.pop_back();
+      page.notes = notes;
+      page.artefact_prefix = artefact_dir.empty() ? "" : relativeUrlPrefix(a.html, artefact_dir);
+      for (size_t i = 0; i < results.size(); ++i) {
+        const ScenarioResult& r = results[i];
+        HtmlScenario h = htmlScenario(r, regressions[i], artefacts[i]);
+        h.compared = compare;
+        if (compare && baseline.scenarios.contains(r.job.name))
+          h.baseline = baseline.scenarios[r.job.name];
+        page.scenarios.push_back(std::move(h));
+      }
+      html_file->stream() << htmlReport(page);
+      html_file->commit();
+      std::cout << "html " << a.html << '\n' << std::flush;
     }
     return code;
   } catch (const InputError& e) {

@@ -11,8 +11,9 @@ struct SuiteArgs {
   int jobs = 0;  // 0: one per available core
   std::string junit;
   std::string out_dir;
-  bool video = false;
-  std::string shard;  // "K/N", empty: all
+  std::string html;    // the static results page; artefacts beside it without --out
+  bool video = false;  // --video/--videos: NAME.mp4 for every scenario, not only failures
+  std::string shard;   // "K/N", empty: all
   std::string baseline;
   bool update_baseline = false;
   double timeout_s = 300;  // [s] per scenario

@@ -17,8 +17,13 @@ SuiteCommands::SuiteCommands(CLI::App& app) {
       ->default_val(cores)
       ->check(CLI::Range(1, 1024));
   suite_->add_option("--junit", s.junit, "write a JUnit XML file (one testcase per scenario)");
-  suite_->add_option("--out", s.out_dir, "directory for NAME.json and NAME.csv per scenario");
-  suite_->add_flag("--video", s.video, "with --out: NAME.mp4 per scenario too");
+  suite_->add_option("--out", s.out_dir,
+                     "directory for NAME.json and NAME.csv per scenario, and the video and "
+                     "plots of every scenario that failed or regressed");
+  suite_->add_flag("--video,--videos", s.video, "with --out: NAME.mp4 for every scenario");
+  suite_->add_option("--html", s.html,
+                     "write a static results page (plots and videos of what failed; without "
+                     "--out they go to FILE's stem + _files/)");
   suite_->add_option("--shard", s.shard, "run only shard K of N (1-based), e.g. 2/4");
   suite_->add_option("--baseline", s.baseline,
                      "compare the metrics with this baseline (e.g. scenarios/baseline.json)");

@@ -6,6 +6,7 @@ add_executable(fake_rh1bench fake_rh1bench.cpp)
 target_compile_definitions(fake_rh1bench PRIVATE RH1BENCH="$<TARGET_FILE:rh1bench>")
 
 add_executable(suite_tests
+  artefacts_test.cpp
   baseline_test.cpp
   discovery_test.cpp
   isolation_test.cpp
