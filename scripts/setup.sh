@@ -11,6 +11,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   libosmesa6-dev ffmpeg        # off-screen rendering and H.264 encoding
   python3-matplotlib python3-numpy
+  chromium libpng-dev          # the HTML report's browser test (headless) and its screenshot check
   libnlopt-cxx-dev             # derivative-free search for rh1bench tune
   libnlopt-cxx-dev             # derivative-free search for rh1bench tune
 )

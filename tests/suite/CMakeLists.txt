@@ -8,6 +8,7 @@ target_compile_definitions(fake_rh1bench PRIVATE RH1BENCH="$<TARGET_FILE:rh1benc
 add_executable(suite_tests
   artefacts_test.cpp
   baseline_test.cpp
+  browser_test.cpp
   discovery_test.cpp
   isolation_test.cpp
   junit_test.cpp
@@ -15,7 +16,9 @@ add_executable(suite_tests
   shard_test.cpp
   sweep_test.cpp
 )
-target_link_libraries(suite_tests PRIVATE rh1_suite GTest::gtest_main GTest::gmock)
+# libpng decodes the browser test's screenshot
+find_package(PNG REQUIRED)
+target_link_libraries(suite_tests PRIVATE rh1_suite GTest::gtest_main GTest::gmock PNG::PNG)
 target_compile_definitions(suite_tests PRIVATE
   RH1_SOURCE_DIR="${RH1_SOURCE_DIR}"
   RH1BENCH="$<TARGET_FILE:rh1bench>"
