@@ -6,14 +6,19 @@ add_executable(fake_rh1bench fake_rh1bench.cpp)
 target_compile_definitions(fake_rh1bench PRIVATE RH1BENCH="$<TARGET_FILE:rh1bench>")
 
 add_executable(suite_tests
+  artefacts_test.cpp
   baseline_test.cpp
+  browser_test.cpp
   discovery_test.cpp
   isolation_test.cpp
   junit_test.cpp
+  progress_bar_test.cpp
   shard_test.cpp
   sweep_test.cpp
 )
-target_link_libraries(suite_tests PRIVATE rh1_suite GTest::gtest_main GTest::gmock)
+# libpng decodes the browser test's screenshot
+find_package(PNG REQUIRED)
+target_link_libraries(suite_tests PRIVATE rh1_suite GTest::gtest_main GTest::gmock PNG::PNG)
 target_compile_definitions(suite_tests PRIVATE
   RH1_SOURCE_DIR="${RH1_SOURCE_DIR}"
   RH1BENCH="$<TARGET_FILE:rh1bench>"
