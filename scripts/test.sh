@@ -8,12 +8,13 @@ scripts/build.sh
 ctest --test-dir build --output-on-failure -j "$(nproc)" --timeout 900
 
 # every scenario, each in its own process (rh1bench suite), judged and compared with the
-# committed baseline; JUnit for the CI's test reporter, reports and telemetry beside it
+# committed baseline; JUnit for the CI's test reporter, reports and telemetry beside it, and
+# for whatever fails its video and plots, all linked from index.html
 out=build/scenario-results
 mkdir -p "$out"
 code=0
 build/app/rh1bench suite scenarios --junit "$out/junit.xml" --out "$out" \
-  --baseline scenarios/baseline.json | tee "$out/suite.txt" || code=$?
+  --html "$out/index.html" --baseline scenarios/baseline.json | tee "$out/suite.txt" || code=$?
 
 # the suite's last line: "suite: N scenarios: N ok, N failed (...)"
 summary=$(grep -E '^suite[^:]*: [0-9]+ scenarios: ' "$out/suite.txt" | tail -n 1 || true)
