@@ -40,6 +40,11 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends \
     "${missing[@]}" || { [ "$made_policy" -eq 0 ] || "${sudo_cmd[@]}" rm -f "$policy"; exit 1; }
   [ "$made_policy" -eq 0 ] || "${sudo_cmd[@]}" rm -f "$policy"
+  # under systemd the packages enable their units for the next boot: we installed them only
+  # for this test, so they stay off
+  if [ -d /run/systemd/system ] && command -v systemctl >/dev/null; then
+    "${sudo_cmd[@]}" systemctl disable --now munge slurmd slurmctld >/dev/null 2>&1 || true
+  fi
 fi
 
 # --- a private cluster ------------------------------------------------------------------
