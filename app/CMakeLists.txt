@@ -6,6 +6,7 @@ add_library(rh1_app STATIC
   judges.cpp
   lag_model_adapter.cpp
   model_info.cpp
+  nearest_fit.cpp
   mujoco_handles.cpp
   progress_bar.cpp
   report.cpp

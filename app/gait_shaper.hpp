@@ -8,6 +8,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -35,14 +36,21 @@ struct ShapingReport {
   double score_start = 0.0, score = 0.0;  // lag::shapingScore, before and after the search
   std::string binding_start, binding;     // the limit that sets each
   lag::PlanUsage usage;                   // of the chosen shaping (coarse plan)
-  int evaluations = 0;                    // coarse plans the search ran
+  // the chosen values' score in the plan at the model's tick (NaN: not checked there)
+  double fine_score = std::nan("");
+  int evaluations = 0;                    // plans the search ran, coarse and fine
   double wall_s = 0.0;
 };
 
 struct ShapingOptions {
-  int budget = 40;               // coarse plans at most
+  // coarse plans at most (a 4 ms plan of a walk costs about 0.3 % of its duration on this
+  // 2-core machine: 40 of them 12 %)
+  int budget = 40;
   double plan_dt_s = 0.004;      // [s] tick of the search's coarse plans
   double stop_score = 0.999;     // stop once every target margin is kept (1, to rounding)
+  // plans at the model's own tick when the coarse best keeps every limit but not every target
+  // and the fine plan breaks one (0: none; each costs about 7 coarse ones)
+  int fine_budget = 0;
   bool global = false;           // a global search first (tune), then the local one
   unsigned seed = 1;             // of the global search
   // extra objective terms (tune --closed-loop): called with the shaped scenario, returns a

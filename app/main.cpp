@@ -13,6 +13,7 @@
 #include "app/gait_shaper.hpp"
 #include "app/html_report.hpp"
 #include "app/model_info.hpp"
+#include "app/nearest_fit.hpp"
 #include "app/mujoco_handles.hpp"
 #include "app/progress_bar.hpp"
 #include "app/report.hpp"
@@ -279,7 +280,8 @@ void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagMode
 // Plans a walk without physics, writes the plan CSV, checks it against the limits.
 int planCommand(const std::string& file, const std::string& csv) {
   return guarded(file, [&] {
-    Scenario s = parseScenarioFile(file);
+    const Scenario as_written = parseScenarioFile(file);
+    Scenario s = as_written;
     if (!s.walk) throw InputError(file, "the scenario has no <walk> to plan");
     std::optional<AtomicFile> probe;  // an unwritable path fails before planning
     if (!csv.empty()) probe.emplace(csv);
@@ -304,6 +306,9 @@ int planCommand(const std::string& file, const std::string& csv) {
     if (plan.violations.empty()) return kOk;
     for (size_t i = 0; i < plan.violations.size(); ++i)
       printError(plan.violations_where[i], plan.violations[i].message());
+    printError(plan.violations_where.front(),
+               "nearest change that fits: " +
+                   findNearestFit(as_written, m, robot, d.get(), lag_model).text);
     return kFailed;
   });
 }

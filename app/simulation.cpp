@@ -10,6 +10,7 @@
 
 #include "app/errors.hpp"
 #include "app/gait_shaper.hpp"
+#include "app/nearest_fit.hpp"
 #include "app/judges.hpp"
 #include "app/mujoco_handles.hpp"
 #include "app/sensor_reader.hpp"
@@ -128,6 +129,11 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
     shapeScenario(scenario, m, robot, d, lag_model);
     const WalkPlan plan = planWalk(m, robot, scenario, d, lag_model);
     plan_failures = planFailures(plan);
+    // refused before physics: say what would fit (the planner's own search, not a hint)
+    if (!plan_failures.empty() && !options.force)
+      plan_failures.front().detail +=
+          "; nearest change that fits: " +
+          findNearestFit(as_written, m, robot, d, lag_model).text;
   }
   if (!plan_failures.empty() && !options.force) {
     RunResult result;

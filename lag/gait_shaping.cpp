@@ -29,8 +29,13 @@ WalkGeometry walkGeometry(const std::vector<Footstep>& feet, const std::vector<S
     g.max_forward_m = std::max(g.max_forward_m, s.lx);
     g.max_backward_m = std::max(g.max_backward_m, -s.lx);
   }
-  // level changes between each landing and its support foot (feet[n + 1] over feet[n])
+  // level changes between each landing and its support foot (feet[n + 1] over feet[n]), both
+  // standing level (a stair, as TorsoLean::stairs has it: on a ramp the feet are apart in
+  // height too, but that is the slope's)
   for (size_t i = 1; i + 1 < feet.size(); ++i) {
+    if (std::abs(slopeUnder(feet[i].pose)) > kLevelGround_rad ||
+        std::abs(slopeUnder(feet[i + 1].pose)) > kLevelGround_rad)
+      continue;
     const double dz = feet[i + 1].pose.p_W.z() - feet[i].pose.p_W.z();
     g.max_rise_m = std::max(g.max_rise_m, dz);
     g.max_descent_m = std::max(g.max_descent_m, -dz);
@@ -54,28 +59,51 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
   const double rise = std::max(walk.max_rise_m, walk.max_descent_m);
   const double slope = std::max(walk.max_slope_up_rad, walk.max_slope_down_rad);
 
+  // Between levels the starts below are the values the committed 6 and 10 cm stair gaits were
+  // found to need (a search outside the planner, before it had one); the search moves them.
   // The ZMP point under the ankle axis: the support ankle then carries the ZMP with the least
-  // torque, and the trailing ankle (the bound that long steps reach first) is nearest its foot.
-  v.push_back({"zmp_offset_x", leg.ankle_ahead_of_sole_centre_m, -0.07, 0.03,
-               format("under the ankle axis, %.3f m from the sole centre",
-                      leg.ankle_ahead_of_sole_centre_m)});
+  // torque, and the trailing ankle (the bound that long steps reach first) is nearest its
+  // foot. Between levels 2.5 cm further back: the trailing ankle reaches down to a tread below.
+  // Searched within 3.5 cm of the sole's heel and toe edges at most: the closed loop's ZMP
+  // runs a few centimetres off its reference, and a point nearer the edge leaves it no room
+  // (shaped stairs with the point 3 cm from the heel met the heel edge in simulation).
+  const double zmp_reach = leg.sole_half_length_m - 0.035;
+  const double zmp_x = leg.ankle_ahead_of_sole_centre_m - (stairs ? 0.025 : 0.0);
+  const double zmp_lo = stairs ? -zmp_reach : -0.07;
+  v.push_back({"zmp_offset_x", std::max(zmp_x, zmp_lo), zmp_lo, std::min(0.03, zmp_reach),
+               stairs ? format("2.5 cm behind the ankle axis (%.3f m from the sole centre)", zmp_x)
+                      : format("under the ankle axis, %.3f m from the sole centre", zmp_x)});
 
   // Toe-off relieves the trailing ankle by its own angle (toe_off.hpp). Lifting a flat foot
   // from the home crouch already needs about 10° more than the ankle has; a stride adds the
-  // shank's lean over half of it; a slope or a stair tilts the foot against the shank by its
-  // angle (a stair's rise over the stride).
+  // shank's lean over half of it; a slope tilts the foot against the shank by its angle.
+  // Between levels 25°, turned about the toe on the tread's edge.
   const double lean_rad = std::atan2(0.5 * stride, leg.home_com_height_m);
-  const double stair_rad = stairs ? std::atan2(rise, std::max(stride, 0.1)) : 0.0;
-  const double toe = std::clamp(10.0 + (lean_rad + slope + stair_rad) / kDeg, 0.0, 30.0);
+  const double toe =
+      stairs ? 25.0 : std::clamp(10.0 + (lean_rad + slope) / kDeg, 0.0, 30.0);
   v.push_back({"toe_off_deg", toe, 0.0, 30.0,
-               format("lift-off behind the hip: 10 deg from the crouch + %.1f deg of stride, "
-                      "slope and rise",
-                      toe - 10.0)});
+               stairs ? std::string("between levels: 25 deg")
+                      : format("lift-off behind the hip: 10 deg from the crouch + %.1f deg of "
+                               "stride and slope",
+                               toe - 10.0)});
+
+  // When in the swing the toe-off peaks and the foot is level again: (0.4, 0.85) on one
+  // level; between levels (0.3, 0.95), the toe kept down over the nosing until the landing.
+  // (searched between levels only: on one level the angle alone does it, and two fewer
+  // dimensions let a short search converge)
+  if (stairs) {
+    v.push_back({"toe_off_peak", 0.3, 0.2, 0.6, "peaks at 0.3 of the swing"});
+    v.push_back({"toe_off_end", 0.95, 0.7, 0.98, "level again at 0.95 of the swing"});
+  } else {
+    v.push_back(fixed("toe_off_peak", 0.4, "peaks at 0.4 of the swing"));
+    v.push_back(fixed("toe_off_end", 0.85, "level again at 0.85 of the swing"));
+  }
 
   // The heel rises a little before lift-off: the trailing knee starts bending with the foot
-  // still down instead of reversing at lift-off (the knee's speed bound).
-  const double lead = std::min(0.05, 0.5 * in.double_support_s);
-  v.push_back({"toe_off_lead", lead, 0.0, std::min(in.double_support_s, 0.1),
+  // still down instead of reversing at lift-off (the knee's speed bound). Between levels for
+  // half the double support.
+  const double lead = std::min(stairs ? 0.1 : 0.05, 0.5 * in.double_support_s);
+  v.push_back({"toe_off_lead", lead, 0.0, std::min(in.double_support_s, stairs ? 0.12 : 0.1),
                format("the heel rises %.3f s before lift-off", lead)});
 
   // Where the user's (or the home) COM height is, within what the legs reach: higher
@@ -86,7 +114,8 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
                format("the file's com_height or the home posture's, %.4f m", in.com_height_m)});
 
   v.push_back({"swing_height", in.swing_height_m, std::max(0.01, in.swing_height_m - 0.015),
-               in.swing_height_m + 0.03, format("the file's swing_height or its default, %.3f m", in.swing_height_m)});
+               in.swing_height_m + 0.03,
+               format("the file's swing_height or its default, %.3f m", in.swing_height_m)});
 
   if (stairs) {
     // Rise first, then move over the nosing: the share of the swing that climbs the rise
@@ -96,8 +125,9 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
     v.push_back({"swing_vertical", share, 0.0, 0.35,
                  format("a %.2f share of the swing lifts straight over the %.3f m rise", share,
                         rise)});
-    // The COM rises after the trailing foot has lifted (and falls before the lead lands).
-    const double lag = 0.2 * in.step_time_s;
+    // The COM rises after the trailing foot has lifted (and falls before the lead lands), the
+    // later the higher the rise: a step time per 0.42 m of rise (0.3 s at 10 cm, 1.24 s steps)
+    const double lag = std::min(0.35, rise / 0.42) * in.step_time_s;
     v.push_back({"com_height_lag", lag, 0.0, 0.35 * in.step_time_s,
                  format("the COM changes level %.3f s off the double support's centre", lag)});
     v.push_back({"torso_lean_stairs_deg", 5.0, 0.0, 10.0,
@@ -121,9 +151,14 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
   v.push_back(fixed("riser_clearance", stairs ? 0.025 : 0.0,
                     stairs ? "toes 25 mm short of a riser" : "no risers"));
   // Backwards down stairs is the climb in reverse time: land on the toe, lower the heel.
-  v.push_back(fixed("toe_off_reversed", walk.descends_backwards ? 1.0 : 0.0,
-                    walk.descends_backwards ? "backwards down a level: toe-first landing"
-                                            : "heel-first landing"));
+  // Down a level only (no rise anywhere), forwards or backwards, the foot lands toe first and
+  // lowers its heel (the climb's toe-off in reverse time): the lead leg reaches the tread
+  // below with its toe instead of its heel.
+  const bool down_only = walk.max_descent_m > kLevelChange_m && walk.max_rise_m <= kLevelChange_m;
+  v.push_back(fixed("toe_off_reversed", down_only || walk.descends_backwards ? 1.0 : 0.0,
+                    down_only || walk.descends_backwards
+                        ? "down a level: toe-first landing, the heel lowered after"
+                        : "heel-first landing"));
   return v;
 }
 
@@ -135,9 +170,9 @@ struct Term {
 };
 
 std::vector<Term> terms(const PlanUsage& u, const ShapingTargets& t) {
-  return {{"range", u.range_margin_rad / t.range_rad},
-          {"speed", (1.0 - u.speed_ratio) / t.speed},
-          {"torque", (1.0 - u.torque_ratio) / t.torque},
+  return {{"range", (u.range_margin_rad - t.range_allowance_rad) / t.range_rad},
+          {"speed", (1.0 - t.ratio_allowance - u.speed_ratio) / t.speed},
+          {"torque", (1.0 - t.ratio_allowance - u.torque_ratio) / t.torque},
           {"zmp", u.dynamic_zmp_margin_m / t.dynamic_zmp_m},
           {"terrain", (u.terrain_clearance_m + t.terrain_depth_m) / t.terrain_depth_m},
           {"feet", u.feet_clear ? 1e9 : -10.0},

@@ -2,11 +2,9 @@
   <description>Walking 0.10 m steps, a 50 N shove on the torso for 0.1 s (5 N s) backwards
     at mid single support on the right foot, then walking on. The ankles balance up to 90 % of
     their rated torque; the rest of the divergent-component error moves the flying foot's
-    landing (stepping strategy). 5 N s is the largest backward impulse that passes every
-    criterion (5.5 N s: the ZMP comes within 2 mm of the heel edge); 10 N s is survived, 12 N s
-    falls.</description>
-  <gait shaping="off" step_time="0.8" double_support="0.1" toe_off_deg="14" toe_off_lead="0.05"
-        zmp_offset_x="-0.04" swing_height="0.025"/>
+    landing (stepping strategy). Only format v1's gait is written; the planner shapes the
+    rest (rh1bench plan prints it).</description>
+  <gait step_time="0.8" double_support="0.1" swing_height="0.025"/>
   <walk>
     <step lx="0.05" ly="0.18"/>
     <step lx="0.10" ly="0.18" repeat="10"/>

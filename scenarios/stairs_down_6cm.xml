@@ -5,19 +5,14 @@
     the left; the left follows to 0.035 m behind it). Facing down the stairs Rh-1 cannot descend them: a
     stance hip low enough for the 0.58 m lead leg to reach 6 cm down sits behind its own ankle
     at the ankle's -25 deg (README, stairs). Played backwards, the climb's joint path keeps
-    its ranges and speeds, and reversing time leaves the accelerations as they were; the
-    toe-off runs in reverse (toe_off_reversed): each foot lifts flat, lands on its toe and
-    lowers its heel in the first 0.1 s of the double support. The same gait as the climb
-    otherwise. The footholds suit these stairs: with the stairs 0.5 cm nearer or further it
-    still passes, 1.5 cm either way it fails.</description>
+    its ranges and speeds. Only format v1's gait is written: the planner chooses the
+    toe-first landing (the toe-off in reverse time) and the rest (rh1bench plan prints it).</description>
   <terrain>
     <stairs x="-1.195" count="4" rise="0.06" tread="0.30" width="1.6"/>
     <box pos="0.605 0 0.12" size="0.6 0.8 0.12"/>
   </terrain>
-  <gait shaping="off" step_time="1.2" double_support="0.2" com_height="0.74" com_height_lag="0.15"
-        toe_off_deg="25" toe_off_peak="0.3" toe_off_end="0.95" toe_off_lead="0.1"
-        toe_off_reversed="on" zmp_offset_x="-0.07" swing_height="0.05"/>
-  <walk terrain="follow" riser_clearance="0.025">
+  <gait step_time="1.2" double_support="0.2" com_height="0.74" swing_height="0.05"/>
+  <walk terrain="follow">
     <step lx="-0.1" ly="0.18" repeat="2"/>
     <step lx="-0.035" ly="0.18"/>
     <step lx="-0.265" ly="0.18"/>

@@ -8,6 +8,7 @@ add_executable(app_tests
   walk_request_test.cpp
   walk_test.cpp
   stand_test.cpp
+  stripped_suite_test.cpp
 )
 target_link_libraries(app_tests PRIVATE rh1_app GTest::gtest_main)
 target_compile_definitions(app_tests PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}"

@@ -42,6 +42,12 @@ RunResult pushedWalk(const Vec3& force_N) {
   Scenario s = parseScenarioFile(kScenarios + "push_lateral.xml");
   if (s.pushes.size() != 1) throw std::runtime_error("push_lateral.xml: expected one push");
   s.pushes[0].force = force_N;
+  // the fixed gait these pushes were measured on (push_lateral.xml's before the planner shaped
+  // it): the tests are of the controller's push handling, not of the shaping
+  s.gait.shaping_auto = false;
+  s.gait.toe_off_deg = 14;
+  s.gait.toe_off_lead = 0.05;
+  s.gait.zmp_offset_x = -0.04;
   return runScenario(s, {});
 }
 
@@ -160,8 +166,9 @@ TEST_F(WalkTest, TenNewtonSecondsSidewaysIsSurvived) {
 TEST_F(WalkTest, ToeStubbingARiserIsAFall) {
   Scenario s = parseScenarioFile(kScenarios + "stairs_up_6cm.xml");
   ASSERT_TRUE(s.walk);
-  ASSERT_GT(s.gait.swing_vertical, 0.0);
+  // as if the file wrote swing_vertical="0": the shaping keeps it, and shapes the rest
   s.gait.swing_vertical = 0.0;
+  s.gait.given.insert("swing_vertical");
   bool in_terrain = false;
   for (const lag::PlanViolation& v : planOf(s).violations)
     in_terrain |= v.kind == lag::PlanViolation::Kind::kTerrainClearance;

@@ -44,7 +44,7 @@ TEST(ShapingRulesTest, ToeOffGrowsWithTheStrideAndStaysWithinItsBound) {
   short_steps.max_forward_m = 0.05;
   long_steps.max_forward_m = 0.20;
   huge.max_forward_m = 0.2;
-  huge.max_rise_m = 0.3;  // a stair no toe-off relieves: the rule stops at its 30° bound
+  huge.max_slope_up_rad = 0.7;  // 40°: no toe-off relieves that, the rule stops at its 30° bound
   const double a = find(shapingRules(short_steps, leg, in), "toe_off_deg").value;
   const double b = find(shapingRules(long_steps, leg, in), "toe_off_deg").value;
   EXPECT_GT(b, a);

@@ -1,0 +1,29 @@
+<scenario name="nc_stairs_up_step_to_8cm" duration="30" version="1" expect="fail" expect_reason="joint_limits">
+  <description>Up four 8 cm stairs (0.30 m treads) with a step-to gait: the left foot steps
+    onto each tread, the right one joins it. A finding about the planner: shaped, the
+    0.30 m lead steps still ask the knee for 100 deg and 5.26 rad/s at the first step up, and
+    no step time up to twice the asked fits (the plan check's nearest-fit search); at 5, 6
+    and 7 cm the same. The suite's stairs_up_5cm/6cm/10cm (lead 0.265 m, follow 0.035 m) pass. Written from the format v1 reference alone, as a
+    newcomer would: only v1's gait attributes, the planner shapes the rest.</description>
+  <terrain>
+    <stairs x="0.45" count="4" rise="0.08" tread="0.30" width="1.6"/>
+    <box pos="2.35 0 0.16" size="0.7 0.8 0.16"/>
+  </terrain>
+  <gait step_time="1.2" double_support="0.2" swing_height="0.04"/>
+  <walk terrain="follow">
+    <step lx="0.15" ly="0.18"/>
+    <step lx="0.15" ly="0.18"/>
+    <step lx="0.30" ly="0.18"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0.30" ly="0.18"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0.30" ly="0.18"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0.30" ly="0.18"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0.30" ly="0.18"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+  <criteria fall="forbid" min_zmp_margin="0.005" joint_limits="strict" max_torque_ratio="1.0" max_final_error="0.10"/>
+  <video camera="side"/>
+</scenario>
