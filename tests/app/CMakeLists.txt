@@ -19,3 +19,7 @@ gtest_discover_tests(app_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # closed loop against bare MuJoCo on the same work; run by scripts/bench, not by ctest
 add_executable(closed_loop_bench closed_loop_bench.cpp)
 target_link_libraries(closed_loop_bench PRIVATE rh1_app)
+
+# planning (shaping + plan check) against the walk's time; run by scripts/bench, not by ctest
+add_executable(plan_bench plan_bench.cpp)
+target_link_libraries(plan_bench PRIVATE rh1_app)

@@ -1,0 +1,56 @@
+// Planning cost against the walk's own time (not a test; scripts/bench runs it): the
+// shaping search and the plan check `run` makes before physics, each timed, best of N, as a
+// share of the walk's simulated duration. The aim is under 10 %: planning must keep up with
+// walking on the real robot.
+// Usage: plan_bench SCENARIO.xml [repeats]
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+
+#include "app/gait_shaper.hpp"
+#include "app/mujoco_handles.hpp"
+#include "app/scenario_parser.hpp"
+#include "app/simulation.hpp"
+#include "app/world_builder.hpp"
+
+using namespace rh1;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: plan_bench SCENARIO.xml [repeats]\n");
+    return 2;
+  }
+  const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+  try {
+    const Scenario as_written = parseScenarioFile(argv[1]);
+    ModelPtr model = buildWorld(as_written);
+    const mjModel* m = model.get();
+    const RobotModel robot = readRobotModel(m, as_written.robot_model);
+    DataPtr d = makeData(m);
+    placeRobot(m, d.get(), robot);
+    const LagModel lag_model = buildLagModel(m, as_written.robot_model);
+    double best_shape = 1e300, best_plan = 1e300, walk_s = 0;
+    int plans = 0;
+    for (int r = 0; r < repeats; ++r) {
+      Scenario s = as_written;
+      const auto t0 = std::chrono::steady_clock::now();
+      const ShapingReport report = shapeScenario(s, m, robot, d.get(), lag_model);
+      const auto t1 = std::chrono::steady_clock::now();
+      const WalkPlan plan = planWalk(m, robot, s, d.get(), lag_model);
+      const auto t2 = std::chrono::steady_clock::now();
+      best_shape = std::min(best_shape, std::chrono::duration<double>(t1 - t0).count());
+      best_plan = std::min(best_plan, std::chrono::duration<double>(t2 - t1).count());
+      walk_s = plan.samples.empty() ? 0.0 : plan.samples.back().t_s;
+      plans = report.evaluations;
+    }
+    std::printf("%-22s walk %5.1f s: shaping %5.2f s (%2d plans) + plan check %4.2f s = %5.1f %% "
+                "of the walk (best of %d)\n",
+                as_written.name.c_str(), walk_s, best_shape, plans, best_plan,
+                100.0 * (best_shape + best_plan) / walk_s, repeats);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "plan_bench: %s\n", e.what());
+    return 3;
+  }
+}
