@@ -142,6 +142,7 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
   InterruptGuard guard;
   std::optional<ProgressBar> bar;
   if (options.progress) bar.emplace(options.progress_label, static_cast<int>(jobs.size()));
+  ProgressBar* shared = bar ? nullptr : options.shared_bar;
   while (done < jobs.size()) {
     // start children up to the limit
     while (running.size() < parallel && next < jobs.size() && !g_interrupt) {
@@ -160,6 +161,7 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
         results[index] = classifyResult(job, ExitStatus{}, 0, "", options.timeout_s);
         results[index].error = e.what();
         if (bar) bar->advance(job.name);
+        if (shared) shared->advance(job.name);
         ++next;
         ++done;
         continue;
@@ -189,6 +191,7 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
         results[it->index] = classifyResult(jobs[it->index], child.status(), child.elapsedSeconds(),
                                             fileTail(it->stderr_path), options.timeout_s);
         if (bar) bar->advance(jobs[it->index].name);
+        if (shared) shared->advance(jobs[it->index].name);
         it = running.erase(it);
         ++done;
         changed = true;

@@ -12,6 +12,8 @@
 
 namespace rh1 {
 
+class ProgressBar;
+
 struct ScenarioJob {
   std::string key;             // stable id (suite: path relative to DIR; sweep: variant)
   std::string file;            // scenario file given to the child
@@ -45,6 +47,9 @@ struct RunnerOptions {
   double timeout_s = 300;  // [s] per scenario
   bool progress = false;   // a progress bar on stderr (ProgressBar)
   std::string progress_label = "suite";
+  // when set (and `progress` is false): a bar owned by the caller, advanced once per finished
+  // job, for commands that run several batches under one bar (envelope)
+  ProgressBar* shared_bar = nullptr;
   std::string work_dir;  // for the children's stderr files (must exist)
 };
 

@@ -191,9 +191,8 @@ std::vector<std::string> gridPoint(const std::vector<SweepParam>& params, size_t
   return values;
 }
 
-std::string variantXml(const std::string& file, const std::vector<SweepParam>& params,
-                       const std::vector<std::string>& values, const std::string& variant_name) {
-  tinyxml2::XMLDocument doc;
+XMLElement* loadVariantDocument(tinyxml2::XMLDocument& doc, const std::string& file,
+                                const std::string& variant_name) {
   if (doc.LoadFile(file.c_str()) != tinyxml2::XML_SUCCESS)
     throw InputError(fileLine(file, doc.ErrorLineNum()), "cannot read the scenario XML");
   XMLElement* root = doc.RootElement();
@@ -210,6 +209,13 @@ std::string variantXml(const std::string& file, const std::vector<SweepParam>& p
             "model", fs::absolute(fs::path(file).parent_path() / p).lexically_normal().c_str());
     }
   }
+  return root;
+}
+
+std::string variantXml(const std::string& file, const std::vector<SweepParam>& params,
+                       const std::vector<std::string>& values, const std::string& variant_name) {
+  tinyxml2::XMLDocument doc;
+  XMLElement* root = loadVariantDocument(doc, file, variant_name);
 
   for (size_t i = 0; i < params.size(); ++i) {
     std::vector<std::string> parts = split(params[i].path, '.');

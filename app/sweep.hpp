@@ -15,6 +15,11 @@
 
 #include "app/suite_runner.hpp"
 
+namespace tinyxml2 {
+class XMLDocument;
+class XMLElement;
+}  // namespace tinyxml2
+
 namespace rh1 {
 
 struct SweepParam {
@@ -41,6 +46,12 @@ std::vector<std::string> gridPoint(const std::vector<SweepParam>& params, size_t
 // Throws InputError when a path matches no element. The caller validates the result.
 std::string variantXml(const std::string& file, const std::vector<SweepParam>& params,
                        const std::vector<std::string>& values, const std::string& variant_name);
+
+// Loads the scenario `file` into `doc` for a variant written elsewhere: its name becomes
+// `variant_name` and a relative <robot model> is made absolute. Returns the <scenario>
+// element; throws InputError when the file cannot be read or is not a scenario.
+tinyxml2::XMLElement* loadVariantDocument(tinyxml2::XMLDocument& doc, const std::string& file,
+                                          const std::string& variant_name);
 
 // CSV: `variant, <param paths>, outcome, passed, verdict_ok, min_zmp_margin, zmp_margin_p01,
 // max_torque_ratio, worst_torque_joint, max_speed_ratio, max_joint_limit_excess_deg,
