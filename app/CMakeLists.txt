@@ -32,6 +32,8 @@ target_link_libraries(rh1_app PUBLIC lag rh1_render Threads::Threads mujoco::muj
 # the suite/merge/sweep subcommands (their own sources, kept apart from the single run)
 add_library(rh1_suite STATIC
   baseline.cpp
+  envelope.cpp
+  envelope_command.cpp
   failure_artefacts.cpp
   html_report.cpp
   junit.cpp

@@ -36,14 +36,18 @@ SuiteCommands::SuiteCommands(CLI::App& app) {
   // merge
   MergeArgs& m = merge_args_;
   merge_ = app.add_subcommand("merge",
-                              "combine the JUnit files, report directories or sweep "
-                              "CSVs of shards");
-  merge_->add_option("IN", m.inputs, "JUnit files (*.xml), report directories, sweep CSVs")
+                              "combine the JUnit files, report directories, sweep "
+                              "CSVs or envelope JSONs of shards");
+  merge_
+      ->add_option("IN", m.inputs,
+                   "JUnit files (*.xml), report directories, sweep CSVs, envelope JSONs")
       ->required()
       ->check(CLI::ExistingPath);
   merge_->add_option("--junit", m.junit, "merged JUnit file");
   merge_->add_option("--out", m.out_dir, "directory receiving the reports of every shard");
   merge_->add_option("--csv", m.csv, "merged sweep CSV");
+  merge_->add_option("--envelope", m.envelope,
+                     "merged envelope JSON (*.json inputs; the polar plot goes beside it)");
 
   // sweep
   SweepArgs& w = sweep_args_;
@@ -63,12 +67,45 @@ SuiteCommands::SuiteCommands(CLI::App& app) {
   sweep_->add_option("--timeout", w.timeout_s, "per-variant limit [s]; the child is killed")
       ->default_val(w.timeout_s)
       ->check(CLI::PositiveNumber);
+
+  // envelope
+  EnvelopeArgs& e = envelope_args_;
+  envelope_ = app.add_subcommand(
+      "envelope",
+      "measure the walking envelope of a base scenario by bisection: speed by direction, "
+      "pushes, ramps, stairs (JSON + polar plot)");
+  envelope_->add_option("FILE", e.file, "the base walking scenario")
+      ->required()
+      ->check(CLI::ExistingFile);
+  envelope_->add_option("-j,--jobs", e.jobs, "probes run in parallel")
+      ->default_val(cores)
+      ->check(CLI::Range(1, 1024));
+  envelope_->add_option("--shard", e.shard,
+                        "measure only shard K of N of the quantities, e.g. 2/4");
+  envelope_
+      ->add_option("--out", e.out_dir,
+                   "directory for envelope.json, envelope.png and every probe's XML and "
+                   "report")
+      ->default_val(e.out_dir);
+  envelope_->add_flag("--quick", e.quick, "3 probes per quantity instead of 5");
+  envelope_->add_option("--iterations", e.iterations, "probes per quantity (overrides --quick)")
+      ->check(CLI::Range(1, 30));
+  envelope_->add_option("--only", e.only, "measure only these quantities, e.g. speed_0,push_left")
+      ->delimiter(',');
+  envelope_->add_option("--walk-steps", e.walk_steps, "steps of the generated speed walks")
+      ->default_val(e.walk_steps)
+      ->check(CLI::Range(2, 200));
+  envelope_->add_flag("!--no-plot", e.plot, "no envelope.png");
+  envelope_->add_option("--timeout", e.timeout_s, "per-probe limit [s]; the child is killed")
+      ->default_val(e.timeout_s)
+      ->check(CLI::PositiveNumber);
 }
 
 std::optional<int> SuiteCommands::run() {
   if (*suite_) return suiteCommand(suite_args_);
   if (*merge_) return mergeCommand(merge_args_);
   if (*sweep_) return sweepCommand(sweep_args_);
+  if (*envelope_) return envelopeCommand(envelope_args_);
   return std::nullopt;
 }
 

@@ -1,9 +1,10 @@
-// The `suite`, `merge` and `sweep` subcommands of rh1bench.
+// The `suite`, `merge`, `sweep` and `envelope` subcommands of rh1bench.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <optional>
 
+#include "app/envelope_command.hpp"
 #include "app/suite_command.hpp"
 #include "app/suite_merge.hpp"
 #include "app/sweep_command.hpp"
@@ -21,9 +22,11 @@ class SuiteCommands {
   CLI::App* suite_ = nullptr;
   CLI::App* merge_ = nullptr;
   CLI::App* sweep_ = nullptr;
+  CLI::App* envelope_ = nullptr;
   SuiteArgs suite_args_;
   MergeArgs merge_args_;
   SweepArgs sweep_args_;
+  EnvelopeArgs envelope_args_;
 };
 
 }  // namespace rh1

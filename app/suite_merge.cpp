@@ -4,11 +4,14 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
 #include <optional>
 
 #include "app/atomic_file.hpp"
+#include "app/envelope.hpp"
+#include "app/envelope_command.hpp"
 #include "app/errors.hpp"
 #include "app/junit.hpp"
 #include "app/sweep.hpp"
@@ -68,7 +71,7 @@ int copyReports(const std::vector<std::string>& dirs, const std::string& out) {
 int mergeCommand(const MergeArgs& a) {
   try {
     // sort the inputs by kind
-    std::vector<std::string> junits, dirs, csvs;
+    std::vector<std::string> junits, dirs, csvs, envelopes;
     for (const auto& in : a.inputs) {
       std::error_code ec;
       if (fs::is_directory(in, ec))
@@ -77,8 +80,12 @@ int mergeCommand(const MergeArgs& a) {
         junits.push_back(in);
       else if (fs::path(in).extension() == ".csv")
         csvs.push_back(in);
+      else if (fs::path(in).extension() == ".json")
+        envelopes.push_back(in);
       else
-        throw InputError(in, "not a JUnit file (*.xml), a report directory or a sweep CSV");
+        throw InputError(in,
+                         "not a JUnit file (*.xml), a report directory, a sweep CSV or an "
+                         "envelope JSON");
     }
     auto pair = [](const std::vector<std::string>& ins, const std::string& out, const char* kind,
                    const char* flag) {
@@ -90,6 +97,7 @@ int mergeCommand(const MergeArgs& a) {
     pair(junits, a.junit, "JUnit (*.xml)", "--junit OUT.xml");
     pair(dirs, a.out_dir, "report directory", "--out DIR");
     pair(csvs, a.csv, "sweep CSV (*.csv)", "--csv OUT.csv");
+    pair(envelopes, a.envelope, "envelope (*.json)", "--envelope OUT.json");
 
     if (!junits.empty()) {
       const std::string merged = mergeJunitFiles(junits, firstSuiteName(junits.front()));
@@ -99,6 +107,26 @@ int mergeCommand(const MergeArgs& a) {
     if (!csvs.empty()) {
       writeFileAtomically(a.csv, mergeSweepCsv(csvs));
       std::cout << "merged " << csvs.size() << " sweep CSVs into " << a.csv << '\n';
+    }
+    if (!envelopes.empty()) {
+      std::vector<nlohmann::json> parts;
+      for (const auto& path : envelopes) {
+        std::ifstream in(path);
+        if (!in) throw InputError(path, "cannot read the file");
+        try {
+          parts.push_back(nlohmann::json::parse(in));
+        } catch (const nlohmann::json::exception& e) {
+          throw InputError(path, std::string("not JSON: ") + e.what());
+        }
+      }
+      writeFileAtomically(a.envelope, mergeEnvelopeJson(parts, envelopes).dump(2) + "\n");
+      std::cout << "merged " << envelopes.size() << " envelope JSONs into " << a.envelope << '\n';
+      const std::string png = fs::path(a.envelope).replace_extension(".png").string();
+      const std::string warning = plotEnvelope(a.envelope, png);
+      if (!warning.empty())
+        std::cerr << "rh1bench: " << png << ": warning: " << warning << std::endl;
+      else
+        std::cout << "plotted " << png << '\n';
     }
     if (!dirs.empty()) {
       const int n = copyReports(dirs, a.out_dir);
