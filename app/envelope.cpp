@@ -270,7 +270,9 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
       }
       const double c = w.cruise_lx;
       const int n = static_cast<int>(std::ceil((2.8 - 0.5 * c) / c));
-      steps = {{0.5 * c, w.ly}, {c, w.ly, n}, {0, w.ly}};
+      steps.push_back({0.5 * c, w.ly});
+      steps.push_back({c, w.ly, n});
+      steps.push_back({0, w.ly});
     } else {
       // 4 stairs, 0.30 m treads, with the footholds of stairs_up_6cm.xml (a tread at a time:
       // the lead foot 0.265 m onto each tread, the other following 0.035 m) and, down, of
@@ -286,7 +288,9 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
                   {"width", envelopeNumber(kWidth)}});
         addChild(terrain, "box",
                  {{"pos", vec3(2.4, 0, 0.5 * top)}, {"size", vec3(0.6, 0.8, 0.5 * top)}});
-        steps = {{0.1, w.ly, 4}, {0.02, w.ly}, {0, w.ly}};
+        steps.push_back({0.1, w.ly, 4});
+        steps.push_back({0.02, w.ly});
+        steps.push_back({0, w.ly});
         for (int i = 0; i < kStairsCount; ++i) {
           steps.push_back({0.265, w.ly});
           steps.push_back({0.035, w.ly});
@@ -302,7 +306,7 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
                   {"width", envelopeNumber(kWidth)}});
         addChild(terrain, "box",
                  {{"pos", vec3(0.605, 0, 0.5 * top)}, {"size", vec3(0.6, 0.8, 0.5 * top)}});
-        steps = {{-0.1, w.ly, 2}};
+        steps.push_back({-0.1, w.ly, 2});
         for (int i = 0; i < kStairsCount; ++i) {
           steps.push_back({-0.035, w.ly});
           steps.push_back({-0.265, w.ly});

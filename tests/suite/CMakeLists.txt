@@ -10,6 +10,7 @@ add_executable(suite_tests
   baseline_test.cpp
   browser_test.cpp
   discovery_test.cpp
+  envelope_test.cpp
   isolation_test.cpp
   junit_test.cpp
   progress_bar_test.cpp
