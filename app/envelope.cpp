@@ -70,8 +70,15 @@ XMLElement* addChild(XMLElement* parent, const char* name,
   return e;
 }
 
+// Heights: 9 significant digits, as computed.
+std::string preciseNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.9g", v);
+  return text;
+}
+
 std::string vec3(double x, double y, double z) {
-  return envelopeNumber(x) + " " + envelopeNumber(y) + " " + envelopeNumber(z);
+  return envelopeNumber(x) + " " + envelopeNumber(y) + " " + preciseNumber(z);
 }
 
 // A <walk> with `steps`; `follow`: terrain following.
@@ -248,7 +255,9 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
       // up: flat, the ramp from x 0.6 (1.6 m long), a plateau at its top; down: from a
       // plateau at the ramp's height, down it onto the floor. Walked with the base's cruise
       // step to 2.8 m, terrain following
-      const double h = kRampLength * std::tan(value * kPi / 180);
+      // the height rounded up to a micrometre, so that a ramp down from it never ends below
+      // the floor (the world builder refuses that) for the digits written
+      const double h = std::ceil(kRampLength * std::tan(value * kPi / 180) * 1e6) / 1e6;
       if (q.sense > 0) {
         addChild(terrain, "ramp",
                  {{"x", envelopeNumber(kRampX)},
@@ -263,7 +272,7 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
                  {{"pos", vec3(kRampX - 1.2, 0, 0.5 * h)}, {"size", vec3(1.2, 0.8, 0.5 * h)}});
         addChild(terrain, "ramp",
                  {{"x", envelopeNumber(kRampX)},
-                  {"z", envelopeNumber(h)},
+                  {"z", preciseNumber(h)},
                   {"length", envelopeNumber(kRampLength)},
                   {"width", envelopeNumber(kWidth)},
                   {"angle_deg", envelopeNumber(-value)}});

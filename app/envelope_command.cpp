@@ -17,6 +17,7 @@
 #include "app/shard.hpp"
 #include "app/suite_process.hpp"
 #include "app/suite_runner.hpp"
+#include "app/world_builder.hpp"
 
 namespace rh1 {
 namespace {
@@ -131,8 +132,10 @@ int envelopeCommand(const EnvelopeArgs& a) {
         writeFileAtomically(file.string(), xml);
         double duration_s = 0;
         try {
-          // messages name the user's file (the variant's lines follow it, reformatted)
-          duration_s = parseScenarioText(xml, a.file).duration;
+          // the variant as the child will read it
+          const Scenario parsed = parseScenarioText(xml, file.string());
+          buildWorld(parsed);  // the terrain must build too, as `validate` checks
+          duration_s = parsed.duration;
         } catch (const InputError& e) {
           // a value the format does not take (e.g. out of an attribute's range) fails it
           Probe p;

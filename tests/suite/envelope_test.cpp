@@ -12,6 +12,7 @@
 #include "app/envelope.hpp"
 #include "app/errors.hpp"
 #include "app/scenario_parser.hpp"
+#include "app/world_builder.hpp"
 #include "suite_test_util.hpp"
 
 namespace rh1 {
@@ -217,6 +218,11 @@ TEST(Envelope, RampAndStairsVariantsFollowTheGeneratedTerrain) {
   EXPECT_LT(s.terrain.boxes[0].pos[0] - s.terrain.boxes[0].size[0], 0);
   EXPECT_NEAR(s.terrain.boxes[0].pos[0] + s.terrain.boxes[0].size[0], 0.6, 1e-9);
 
+  // the ramp down ends on the floor, never below it, whatever the digits written
+  for (double angle : {7.0, 8.0, 5.15625, 15.5})
+    EXPECT_NO_THROW(buildWorld(variant(kWalkSlow, "ramp_down", angle))) << angle;
+  EXPECT_NO_THROW(buildWorld(variant(kWalkSlow, "ramp_up", 15.5)));
+
   s = variant(kWalkSlow, "stairs_up", 0.08);
   ASSERT_EQ(s.terrain.stairs.size(), 1u);
   EXPECT_EQ(s.terrain.stairs[0].count, 4);
@@ -238,6 +244,7 @@ TEST(Envelope, RampAndStairsVariantsFollowTheGeneratedTerrain) {
   for (const auto& st : steps) x += st.lx;
   EXPECT_LT(x, s.terrain.stairs[0].x);  // backwards off the bottom step
   EXPECT_GT(s.terrain.boxes[0].pos[0] - s.terrain.boxes[0].size[0], -0.01);  // starts on top
+  EXPECT_NO_THROW(buildWorld(s));
 }
 
 // A fake closed loop: passes iff value <= 0.37.
