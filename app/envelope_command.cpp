@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <string>
 
 #include "app/atomic_file.hpp"
 #include "app/envelope.hpp"
@@ -125,7 +126,8 @@ int envelopeCommand(const EnvelopeArgs& a) {
       std::vector<double> values;
       for (size_t i = 0; i < quantities.size(); ++i) {
         const EnvelopeQuantity& q = quantities[i];
-        const double value = bisections[i].next();
+        // the value as the variant writes it, so that the JSON says what was run
+        const double value = std::stod(envelopeNumber(bisections[i].next()));
         const std::string name = base.name + "_" + q.name + "_p" + std::to_string(round + 1);
         const std::string xml = envelopeVariantXml(a.file, base, q, value, name, variant_options);
         const fs::path file = dir / (name + ".xml");
