@@ -458,5 +458,22 @@ TEST(Envelope, QuickEndToEndRunWritesTheJsonAndThePlot) {
     EXPECT_THAT(r.err, HasSubstr("warning: no plot"));
 }
 
+TEST(Envelope, WithoutPythonThePlotIsAWarningAndTheJsonStands) {
+  TempDir scratch("rh1-envelope-noplot-");
+  const fs::path dir(scratch.path());
+  writeFile(dir / "walk.xml", shortWalk("walk"));
+  ::setenv("RH1_PYTHON", (dir / "no-python3").c_str(), 1);  // inherited by the child
+  const BenchRun r =
+      runBench({"envelope", (dir / "walk.xml").string(), "--iterations", "1", "--only", "speed_0",
+                "--walk-steps", "2", "--out", (dir / "out").string()},
+               dir);
+  ::unsetenv("RH1_PYTHON");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("warning: no plot"));
+  EXPECT_THAT(r.err, HasSubstr("python3-matplotlib"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "envelope.json"));
+  EXPECT_FALSE(fs::exists(dir / "out" / "envelope.png"));
+}
+
 }  // namespace
 }  // namespace rh1
