@@ -294,7 +294,11 @@ int planCommand(const std::string& file, const std::string& csv) {
     const LagModel lag_model = buildLagModel(m, s.robot_model);
     const ShapingReport shaping = shapeScenario(s, m, robot, d.get(), lag_model);
     const WalkPlan plan = planWalk(m, robot, s, d.get(), lag_model);
-    if (!csv.empty()) writePlanCsv(csv, plan, robot);
+    if (!csv.empty()) {
+      std::vector<GaitValue> gait;
+      for (const ShapedValue& v : shaping.values) gait.push_back({v.attribute, v.value});
+      writePlanCsv(csv, plan, robot, gait);
+    }
     const double t_end = plan.samples.empty() ? 0 : plan.samples.back().t_s;
     std::cout << s.name << ": planned " << plan.samples.size() << " ticks (" << t_end << " s)";
     std::cout << (!plan.violations.empty()

@@ -273,7 +273,8 @@ std::vector<Failure> planFailures(const WalkPlan& plan) {
   return out;
 }
 
-void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotModel& robot) {
+void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotModel& robot,
+                  const std::vector<GaitValue>& gait) {
   AtomicFile file(path);
   std::ostream& out = file.stream();
   out << "t,support,zmp_ref_x,zmp_ref_y,com_x,com_y,com_z,com_ddx,com_ddy,lfoot_x,lfoot_y,"
@@ -281,7 +282,9 @@ void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotMode
          "rfoot_pitch,rfoot_yaw";
   for (const char* prefix : {",q_", ",qd_", ",tau_"})
     for (const auto& j : robot.joints) out << prefix << j.name;
-  out << ",zmp_dyn_x,zmp_dyn_y\n";
+  out << ",zmp_dyn_x,zmp_dyn_y,step";
+  for (const GaitValue& g : gait) out << ",shape_" << g.attribute;
+  out << '\n';
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof(buf), ",%.7g", v);
@@ -311,6 +314,8 @@ void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotMode
     for (long j = 0; j < n; ++j)
       put(checked && plan.joints[i].tau.size() == n ? plan.joints[i].tau[j] : std::nan(""));
     for (int k = 0; k < 2; ++k) put(checked ? plan.zmp_dynamics[i][k] : std::nan(""));
+    out << ',' << s.phase.step;
+    for (const GaitValue& g : gait) put(g.value);
     out << '\n';
   }
   file.commit();

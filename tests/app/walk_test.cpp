@@ -115,7 +115,7 @@ TEST_F(WalkTest, PlanCsvHasTheContractColumnsAndOneRowPerTick) {
   placeRobot(m.get(), d.get(), robot);
   const WalkPlan plan = planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
   const std::string path = ::testing::TempDir() + "plan.csv";
-  writePlanCsv(path, plan, robot);
+  writePlanCsv(path, plan, robot, {{"toe_off_deg", 12.5}, {"zmp_offset_x", -0.045}});
   std::ifstream in(path);
   std::string header, line;
   std::getline(in, header);
@@ -126,10 +126,18 @@ TEST_F(WalkTest, PlanCsvHasTheContractColumnsAndOneRowPerTick) {
   // then the additions: speeds, predicted torques, the dynamics' ZMP
   EXPECT_THAT(header, ::testing::HasSubstr(",q_r_wrist_roll,qd_l_hip_yaw,"));
   EXPECT_THAT(header, ::testing::HasSubstr(",qd_r_wrist_roll,tau_l_hip_yaw,"));
-  EXPECT_THAT(header, ::testing::EndsWith(",tau_r_wrist_roll,zmp_dyn_x,zmp_dyn_y"));
+  // and the step with the gait values the walk uses (the shaping's, one set per walk)
+  EXPECT_THAT(header, ::testing::EndsWith(
+                          ",tau_r_wrist_roll,zmp_dyn_x,zmp_dyn_y,step,shape_toe_off_deg,"
+                          "shape_zmp_offset_x"));
   size_t rows = 0;
-  while (std::getline(in, line)) ++rows;
+  std::string last;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
   EXPECT_EQ(rows, plan.samples.size());
+  EXPECT_THAT(last, ::testing::EndsWith(",12.5,-0.045"));
 }
 
 // The ZMP the planned whole-body motion needs, against the support the plan stands on: well
