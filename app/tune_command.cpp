@@ -12,6 +12,7 @@
 #include "app/errors.hpp"
 #include "app/gait_shaper.hpp"
 #include "app/mujoco_handles.hpp"
+#include "app/progress_bar.hpp"
 #include "app/scenario_parser.hpp"
 #include "app/simulation.hpp"
 #include "app/world_builder.hpp"
@@ -76,15 +77,16 @@ int tuneCommand(const TuneArgs& args) {
     options.stop_score = 1e9;  // spend the budget: widest margins, not the first fit
     options.budget = args.budget > 0 ? args.budget : (args.closed_loop ? 40 : 150);
     if (args.closed_loop) options.closed_loop = closedLoopScore;
-    const bool tty = ::isatty(STDERR_FILENO) && !std::getenv("CI");
-    options.progress = [&](int k, double best) {
-      if (!tty) return;
-      std::fprintf(stderr, "\rtune: %s %d/%d, best score %.3f   ",
-                   args.closed_loop ? "run" : "plan", k, options.budget, best);
-      std::fflush(stderr);
+    // the shared bar (done/total, elapsed, ETA), on a terminal only; the fine stage's few
+    // plans may run past the budget's count
+    ProgressBar bar("tune", options.budget + options.fine_budget);
+    options.progress = [&](int, double best) {
+      char item[64];
+      std::snprintf(item, sizeof(item), "best score %.3f", best);
+      bar.advance(item);
     };
     const ShapingReport after = shapeScenario(s, m, robot, d.get(), lag_model, options);
-    if (tty) std::fprintf(stderr, "\n");
+    bar.finish();
 
     // the tuned values, checked at the model's own tick as `run` will plan them
     const WalkPlan plan = planWalk(m, robot, s, d.get(), lag_model);
