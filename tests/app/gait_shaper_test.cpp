@@ -2,7 +2,7 @@
 // v1's gait alone is refused by the plan check with shaping off and fits with shaping on; the
 // file's own shaping attributes are kept exactly; tune turns the refused file into one that
 // plans within every limit, the same way for the same seed.
-#include "app/gait_shaper.hpp"
+#include "app/control/gait_shaper.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,11 +10,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "app/mujoco_handles.hpp"
-#include "app/scenario_parser.hpp"
-#include "app/simulation.hpp"
-#include "app/tune_command.hpp"
-#include "app/world_builder.hpp"
+#include "app/sim/mujoco_handles.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sim/simulation.hpp"
+#include "app/cli/tune_command.hpp"
+#include "app/scenario/world_builder.hpp"
 
 namespace rh1 {
 namespace {

@@ -7,10 +7,10 @@
 
 #include <Eigen/Geometry>
 
-#include "app/mujoco_handles.hpp"
-#include "app/robot_model.hpp"
-#include "app/scenario_parser.hpp"
-#include "app/world_builder.hpp"
+#include "app/sim/mujoco_handles.hpp"
+#include "app/scenario/robot_model.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/scenario/world_builder.hpp"
 
 namespace rh1 {
 namespace {

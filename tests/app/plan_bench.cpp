@@ -8,11 +8,11 @@
 #include <cstdlib>
 #include <exception>
 
-#include "app/gait_shaper.hpp"
-#include "app/mujoco_handles.hpp"
-#include "app/scenario_parser.hpp"
-#include "app/simulation.hpp"
-#include "app/world_builder.hpp"
+#include "app/control/gait_shaper.hpp"
+#include "app/sim/mujoco_handles.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sim/simulation.hpp"
+#include "app/scenario/world_builder.hpp"
 
 using namespace rh1;
 

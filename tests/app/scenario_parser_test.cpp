@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "app/errors.hpp"
-#include "app/scenario_parser.hpp"
+#include "app/core/errors.hpp"
+#include "app/scenario/scenario_parser.hpp"
 
 namespace rh1 {
 namespace {

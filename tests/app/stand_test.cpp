@@ -8,10 +8,10 @@
 #include <limits>
 #include <sstream>
 
-#include "app/errors.hpp"
-#include "app/mujoco_handles.hpp"
-#include "app/scenario_parser.hpp"
-#include "app/simulation.hpp"
+#include "app/core/errors.hpp"
+#include "app/sim/mujoco_handles.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sim/simulation.hpp"
 
 namespace rh1 {
 namespace {

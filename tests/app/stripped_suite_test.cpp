@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "app/scenario_parser.hpp"
-#include "app/simulation.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sim/simulation.hpp"
 
 namespace rh1 {
 namespace {

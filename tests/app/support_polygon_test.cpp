@@ -1,7 +1,7 @@
 // ZMP and support-polygon math on hand-computed contact sets.
 #include <gtest/gtest.h>
 
-#include "app/support_polygon.hpp"
+#include "app/judge/support_polygon.hpp"
 
 namespace rh1 {
 namespace {

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <string>
 
-#include "app/mujoco_handles.hpp"
-#include "app/scenario_parser.hpp"
-#include "app/simulation.hpp"
+#include "app/sim/mujoco_handles.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sim/simulation.hpp"
 
 namespace rh1 {
 namespace {

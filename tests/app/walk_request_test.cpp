@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "app/errors.hpp"
-#include "app/walk_request.hpp"
+#include "app/core/errors.hpp"
+#include "app/control/walk_request.hpp"
 
 namespace rh1 {
 namespace {

@@ -8,15 +8,15 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "app/gait_shaper.hpp"
-#include "app/lag_model_adapter.hpp"
-#include "app/mujoco_handles.hpp"
-#include "app/scenario_parser.hpp"
-#include "app/sensor_reader.hpp"
-#include "app/simulation.hpp"
-#include "app/walk_controller.hpp"
-#include "app/walk_plan.hpp"
-#include "app/world_builder.hpp"
+#include "app/control/gait_shaper.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/sim/mujoco_handles.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sim/sensor_reader.hpp"
+#include "app/sim/simulation.hpp"
+#include "app/control/walk_controller.hpp"
+#include "app/control/walk_plan.hpp"
+#include "app/scenario/world_builder.hpp"
 
 namespace rh1 {
 namespace {

@@ -1,4 +1,4 @@
-#include "lag/foot_force_control.hpp"
+#include "lag/control/foot_force_control.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "lag/footsteps.hpp"
+#include "lag/gait/footsteps.hpp"
 
 #include <vector>
 

@@ -1,4 +1,4 @@
-#include "lag/gait_planner.hpp"
+#include "lag/planning/gait_planner.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Gait shaping's rules and score (lag/gait_shaping.hpp): each rule with its limit hit and not
 // hit, and the score's sign and binding term.
-#include "lag/gait_shaping.hpp"
+#include "lag/planning/gait_shaping.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "lag/gait_planner.hpp"
+#include "lag/planning/gait_planner.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "lag/preview_control.hpp"
+#include "lag/planning/preview_control.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Eigenvalues>
 
-#include "lag/riccati.hpp"
+#include "lag/math/riccati.hpp"
 
 namespace lag {
 namespace {

@@ -1,4 +1,4 @@
-#include "lag/quintic.hpp"
+#include "lag/math/quintic.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,12 +1,12 @@
 // The stepping strategy: when it moves a landing and by how much, and the planner's flying
 // foot blending onto the moved landing with its motion continuous.
-#include "lag/step_adjustment.hpp"
+#include "lag/control/step_adjustment.hpp"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "lag/gait_planner.hpp"
+#include "lag/planning/gait_planner.hpp"
 
 namespace lag {
 namespace {

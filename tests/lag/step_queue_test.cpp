@@ -1,4 +1,4 @@
-#include "lag/step_queue.hpp"
+#include "lag/gait/step_queue.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "lag/swing_trajectory.hpp"
+#include "lag/gait/swing_trajectory.hpp"
 
 #include <stdexcept>
 

@@ -1,10 +1,10 @@
 // Toe-off: the foot turns about its toe, the pitch rises from 0 and returns to 0, and the
 // heel rise before lift-off (lead) keeps the toe where it stands.
-#include "lag/toe_off.hpp"
+#include "lag/gait/toe_off.hpp"
 
 #include <gtest/gtest.h>
 
-#include "lag/gait_planner.hpp"
+#include "lag/planning/gait_planner.hpp"
 
 namespace lag {
 namespace {

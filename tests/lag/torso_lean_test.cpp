@@ -1,6 +1,6 @@
 // The pelvis's lean into slopes: the profile's levels and timing, the planner's samples (off
 // by default, following the ground when asked) and the stabilizer holding the planned lean.
-#include "lag/torso_lean.hpp"
+#include "lag/gait/torso_lean.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "lag/dcm_stabilizer.hpp"
-#include "lag/footsteps.hpp"
-#include "lag/gait_planner.hpp"
+#include "lag/control/dcm_stabilizer.hpp"
+#include "lag/gait/footsteps.hpp"
+#include "lag/planning/gait_planner.hpp"
 
 namespace lag {
 namespace {

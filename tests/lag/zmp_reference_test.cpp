@@ -1,4 +1,4 @@
-#include "lag/zmp_reference.hpp"
+#include "lag/planning/zmp_reference.hpp"
 
 #include <algorithm>
 #include <vector>

@@ -6,9 +6,9 @@
 #include <limits>
 #include <random>
 
-#include "app/lag_model_adapter.hpp"
-#include "lag/dynamics.hpp"
-#include "lag/kinematic_tree.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "lag/model/dynamics.hpp"
+#include "lag/model/kinematic_tree.hpp"
 #include "tests/lag_mujoco/mujoco_models.hpp"
 
 namespace rh1 {

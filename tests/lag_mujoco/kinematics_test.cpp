@@ -6,11 +6,11 @@
 
 #include <Eigen/Geometry>
 
-#include "app/lag_model_adapter.hpp"
-#include "lag/kinematic_tree.hpp"
-#include "lag/leg_ik.hpp"
-#include "lag/moving_part_com.hpp"
-#include "lag/se3.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "lag/model/kinematic_tree.hpp"
+#include "lag/model/leg_ik.hpp"
+#include "lag/model/moving_part_com.hpp"
+#include "lag/math/se3.hpp"
 #include "tests/lag_mujoco/mujoco_models.hpp"
 
 namespace rh1 {

@@ -4,13 +4,13 @@
 
 #include <random>
 
-#include "app/lag_model_adapter.hpp"
-#include "app/robot_model.hpp"
-#include "lag/base_estimator.hpp"
-#include "lag/dynamics.hpp"
-#include "lag/leg_ik.hpp"
-#include "lag/support_torques.hpp"
-#include "lag/whole_body_reference.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/scenario/robot_model.hpp"
+#include "lag/control/base_estimator.hpp"
+#include "lag/model/dynamics.hpp"
+#include "lag/model/leg_ik.hpp"
+#include "lag/whole_body/support_torques.hpp"
+#include "lag/whole_body/whole_body_reference.hpp"
 #include "tests/lag_mujoco/mujoco_models.hpp"
 
 namespace {

@@ -5,9 +5,9 @@
 
 #include <Eigen/Geometry>
 
-#include "app/lag_model_adapter.hpp"
-#include "lag/kinematic_tree.hpp"
-#include "lag/leg_ik.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "lag/model/kinematic_tree.hpp"
+#include "lag/model/leg_ik.hpp"
 #include "tests/lag_mujoco/mujoco_models.hpp"
 
 namespace rh1 {

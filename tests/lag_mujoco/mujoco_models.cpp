@@ -9,7 +9,7 @@
 
 #include <Eigen/Geometry>
 
-#include "app/world_builder.hpp"
+#include "app/scenario/world_builder.hpp"
 
 namespace rh1::testing {
 

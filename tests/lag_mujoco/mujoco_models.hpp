@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "app/lag_model_adapter.hpp"
-#include "app/mujoco_handles.hpp"
-#include "lag/kinematic_tree.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/sim/mujoco_handles.hpp"
+#include "lag/model/kinematic_tree.hpp"
 
 namespace rh1::testing {
 

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "app/lag_model_adapter.hpp"
-#include "app/robot_model.hpp"
-#include "lag/plan_checks.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/scenario/robot_model.hpp"
+#include "lag/whole_body/plan_checks.hpp"
 #include "tests/lag_mujoco/mujoco_models.hpp"
 
 namespace rh1 {

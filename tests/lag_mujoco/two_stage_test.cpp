@@ -1,13 +1,13 @@
 // Kajita's second preview stage: the whole-body motion's own ZMP (its inverse dynamics' centre
 // of pressure) must come onto the reference, the planner without a model must be the first
 // stage exactly, and a step change must keep the corrected COM continuous.
-#include "lag/two_stage_planner.hpp"
+#include "lag/whole_body/two_stage_planner.hpp"
 
 #include <gtest/gtest.h>
 
-#include "app/lag_model_adapter.hpp"
-#include "app/robot_model.hpp"
-#include "lag/support_torques.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/scenario/robot_model.hpp"
+#include "lag/whole_body/support_torques.hpp"
 #include "tests/lag_mujoco/mujoco_models.hpp"
 
 namespace rh1 {

@@ -4,13 +4,13 @@
 
 #include <random>
 
-#include "app/lag_model_adapter.hpp"
-#include "app/robot_model.hpp"
-#include "lag/gait_planner.hpp"
-#include "lag/motion_rates.hpp"
-#include "lag/plan_checks.hpp"
-#include "lag/support_torques.hpp"
-#include "lag/whole_body_reference.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/scenario/robot_model.hpp"
+#include "lag/planning/gait_planner.hpp"
+#include "lag/model/motion_rates.hpp"
+#include "lag/whole_body/plan_checks.hpp"
+#include "lag/whole_body/support_torques.hpp"
+#include "lag/whole_body/whole_body_reference.hpp"
 #include "tests/lag_mujoco/mujoco_models.hpp"
 
 namespace rh1 {

@@ -4,7 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "app/html_report.hpp"
+#include "app/output/html_report.hpp"
 #include "artefacts_test_util.hpp"
 
 namespace rh1 {

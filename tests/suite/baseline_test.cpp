@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "app/baseline.hpp"
-#include "app/errors.hpp"
+#include "app/suite/baseline.hpp"
+#include "app/core/errors.hpp"
 #include "suite_test_util.hpp"
 
 namespace rh1 {

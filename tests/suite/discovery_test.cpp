@@ -2,8 +2,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "app/errors.hpp"
-#include "app/suite_discovery.hpp"
+#include "app/core/errors.hpp"
+#include "app/suite/suite_discovery.hpp"
 #include "suite_test_util.hpp"
 
 namespace rh1 {

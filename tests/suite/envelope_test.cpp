@@ -9,10 +9,10 @@
 #include <cmath>
 #include <set>
 
-#include "app/envelope.hpp"
-#include "app/errors.hpp"
-#include "app/scenario_parser.hpp"
-#include "app/world_builder.hpp"
+#include "app/sweep/envelope.hpp"
+#include "app/core/errors.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/scenario/world_builder.hpp"
 #include "suite_test_util.hpp"
 
 namespace rh1 {

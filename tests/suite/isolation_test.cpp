@@ -10,7 +10,7 @@
 #include <map>
 #include <thread>
 
-#include "app/suite_command.hpp"
+#include "app/cli/suite_command.hpp"
 #include "suite_test_util.hpp"
 
 namespace rh1 {

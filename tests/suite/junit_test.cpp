@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
 
-#include "app/errors.hpp"
-#include "app/junit.hpp"
+#include "app/core/errors.hpp"
+#include "app/suite/junit.hpp"
 #include "suite_test_util.hpp"
 
 namespace rh1 {

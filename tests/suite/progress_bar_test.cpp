@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "app/progress_bar.hpp"
+#include "app/output/progress_bar.hpp"
 #include "suite_test_util.hpp"
 
 namespace rh1 {

@@ -6,8 +6,8 @@
 
 #include <set>
 
-#include "app/errors.hpp"
-#include "app/shard.hpp"
+#include "app/core/errors.hpp"
+#include "app/suite/shard.hpp"
 #include "suite_test_util.hpp"
 
 namespace rh1 {

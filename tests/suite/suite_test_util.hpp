@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "app/suite_process.hpp"
-#include "app/suite_runner.hpp"
+#include "app/suite/suite_process.hpp"
+#include "app/suite/suite_runner.hpp"
 
 namespace rh1::testing {
 

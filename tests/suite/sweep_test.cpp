@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 #include <tinyxml2.h>
 
-#include "app/errors.hpp"
-#include "app/scenario_parser.hpp"
-#include "app/sweep.hpp"
+#include "app/core/errors.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sweep/sweep.hpp"
 #include "suite_test_util.hpp"
 
 namespace rh1 {

@@ -1,0 +1,425 @@
+// rh1bench: the command line (DESIGN.md, "Command line").
+// Exit codes: 0 all as expected, 1 a scenario failed its criteria, 2 bad input, 3 internal.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "app/core/atomic_file.hpp"
+#include "app/core/errors.hpp"
+#include "app/output/failure_artefacts.hpp"
+#include "app/control/gait_shaper.hpp"
+#include "app/output/html_report.hpp"
+#include "app/scenario/model_info.hpp"
+#include "app/control/nearest_fit.hpp"
+#include "app/sim/mujoco_handles.hpp"
+#include "app/output/progress_bar.hpp"
+#include "app/output/report.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sim/simulation.hpp"
+#include "app/cli/suite_commands.hpp"
+#include "app/cli/tune_command.hpp"
+#include "app/control/walk_plan.hpp"
+#include "app/scenario/world_builder.hpp"
+#include "render/video_encoder.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace rh1;
+
+constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kInternal = 3;
+
+void printError(const std::string& where, const std::string& message) {
+  std::cerr << "rh1bench: " << (where.empty() ? "" : where + ": ") << message << std::endl;
+}
+
+int worse(int a, int b) {
+  return std::max(a, b);
+}
+
+// Runs one command body; every error becomes its exit code and a `rh1bench: WHERE: message`
+// line, so one bad file cannot take the others' results with it. `said` receives the line.
+template <typename Body>
+int guardedSaying(const std::string& file, std::string* said, Body body) {
+  try {
+    return body();
+  } catch (const InputError& e) {
+    printError(e.where(), e.message());
+    if (said) *said = (e.where().empty() ? "" : e.where() + ": ") + e.message();
+    return kBadInput;
+  } catch (const std::exception& e) {
+    printError(file, std::string("internal error: ") + e.what());
+    if (said) *said = file + ": internal error: " + e.what();
+    return kInternal;
+  }
+}
+
+template <typename Body>
+int guarded(const std::string& file, Body body) {
+  return guardedSaying(file, nullptr, body);
+}
+
+struct RunArgs {
+  std::vector<std::string> files;
+  std::string report, telemetry, out_dir, video;
+  std::string html;     // the static results page (artefacts in --out, or beside it)
+  bool videos = false;  // with --out: NAME.mp4 per scenario
+  std::optional<int> width, height, fps;
+  std::optional<std::string> camera;
+  bool no_shadows = false;
+  bool force = false;
+  bool quiet = false;
+};
+
+// Runs one file; never throws (see guarded). `record` receives the paths used, the report
+// and the error line.
+int simulateOne(const std::string& file, const RunArgs& args, ScenarioResult& record) {
+  return guardedSaying(file, &record.error, [&] {
+    const Scenario scenario = parseScenarioFile(file);
+    record.job.name = scenario.name;
+    std::string report = args.report, telemetry = args.telemetry;
+    if (!args.out_dir.empty()) {
+      report = (fs::path(args.out_dir) / (scenario.name + ".json")).string();
+      telemetry = (fs::path(args.out_dir) / (scenario.name + ".csv")).string();
+    }
+    std::string video = args.video;
+    if (!args.out_dir.empty() && args.videos)
+      video = (fs::path(args.out_dir) / (scenario.name + ".mp4")).string();
+    // missing output directories are made; an unwritable path fails now, not after minutes
+    // of simulation
+    for (const std::string* path : {&report, &telemetry, &video}) {
+      const fs::path parent = fs::path(*path).parent_path();
+      std::error_code ec;
+      if (!path->empty() && !parent.empty()) fs::create_directories(parent, ec);
+      if (ec) throw InputError(*path, "cannot create its directory: " + ec.message());
+    }
+    // (the report file is opened before simulating)
+    std::optional<AtomicFile> report_file;
+    if (!report.empty()) report_file.emplace(report);
+
+    RunOptions options;
+    options.telemetry_path = telemetry;
+    options.progress = !args.quiet && ProgressBar::wanted();
+    options.force = args.force;
+    if (!video.empty()) {
+      try {
+        render::VideoEncoder::checkOutputWritable(video);
+      } catch (const std::exception& e) {
+        throw InputError(video, e.what());
+      }
+      VideoSettings v;
+      v.path = video;
+      v.width = args.width.value_or(scenario.video.width);
+      v.height = args.height.value_or(scenario.video.height);
+      v.fps = args.fps.value_or(scenario.video.fps);
+      v.camera = args.camera.value_or(scenario.video.camera);
+      v.shadows = !args.no_shadows;
+      if (v.width % 2 || v.height % 2) throw InputError("", "--width and --height must be even");
+      options.video = v;
+    }
+    record.job.report_path = report;
+    record.job.telemetry_path = telemetry;
+    record.job.video_path = video;
+    const RunResult result = runScenario(scenario, options);
+    record.report = reportJson(scenario, result);
+    if (report_file) {
+      report_file->stream() << record.report.dump(2) << '\n';
+      report_file->commit();
+    }
+    if (!args.quiet) std::cout << summaryText(scenario, result) << std::flush;
+    if (!result.video_error.empty()) {
+      // the verdict and report stand; the missing video is an environment failure
+      printError(video, "video not written: " + result.video_error);
+      return kInternal;
+    }
+    if (!video.empty() && !args.quiet)
+      std::cout << "  video " << video << " (" << result.video_frames << " frames)\n";
+    return result.verdict_ok ? kOk : kFailed;
+  });
+}
+
+// Runs one file; `record` receives what the page and the failure artefacts need.
+int runOne(const std::string& file, const RunArgs& args, ScenarioResult& record) {
+  record.job.key = record.job.file = file;
+  record.job.name = fs::path(file).stem().string();
+  const int code = simulateOne(file, args, record);
+  record.outcome = code == kOk         ? Outcome::kAsExpected
+                   : code == kFailed   ? Outcome::kNotAsExpected
+                   : code == kBadInput ? Outcome::kBadInput
+                                       : Outcome::kError;
+  record.status.exited = true;
+  record.status.code = code;
+  return code;
+}
+
+// The video and plots of every run that was not as expected (the suite's rule), into `dir`.
+std::vector<Artefacts> runArtefacts(const std::vector<ScenarioResult>& records,
+                                    const std::string& dir) {
+  std::vector<Artefacts> artefacts(records.size());
+  std::vector<ArtefactJob> wanted;
+  std::vector<size_t> index;
+  for (size_t i = 0; i < records.size(); ++i) {
+    const ScenarioResult& r = records[i];
+    std::error_code ec;
+    const bool have_video = !r.job.video_path.empty() && fs::exists(r.job.video_path, ec);
+    if (have_video) artefacts[i].video = fs::path(r.job.video_path).filename().string();
+    if (r.outcome == Outcome::kAsExpected || !r.report.is_object() || !wasSimulated(r.report))
+      continue;
+    wanted.push_back(
+        {r.job.name, r.job.file, r.job.report_path, r.job.telemetry_path, !have_video});
+    index.push_back(i);
+  }
+  if (wanted.empty()) return artefacts;
+  TempDir work("rh1bench-artefacts-");
+  const std::vector<Artefacts> made = renderFailureArtefacts(
+      wanted, artefactOptions(dir, "/proc/self/exe", availableCpus(), 600, work.path()));
+  for (size_t k = 0; k < made.size(); ++k) {
+    Artefacts& to = artefacts[index[k]];
+    if (!made[k].video.empty()) to.video = made[k].video;
+    to.plots = made[k].plots;
+    to.warnings = made[k].warnings;
+    std::cout << "  artefacts of " << wanted[k].name << ": "
+              << (to.video.empty() ? "no video" : (fs::path(dir) / to.video).string()) << ", "
+              << to.plots.size() << " plots in " << dir << '\n';
+    for (const auto& w : to.warnings) printError(wanted[k].name, "warning: " + w);
+  }
+  std::cout << std::flush;
+  return artefacts;
+}
+
+int runCommand(const RunArgs& args) {
+  if (args.files.size() > 1 &&
+      (!args.report.empty() || !args.telemetry.empty() || !args.video.empty())) {
+    printError("",
+               "--report, --telemetry and --video take one scenario; use --out DIR "
+               "(and --videos) for several");
+    return kBadInput;
+  }
+  RunArgs a = args;
+  // a page without --out keeps its reports, telemetry and artefacts in a folder beside it
+  if (!a.html.empty() && a.out_dir.empty()) a.out_dir = defaultArtefactDir(a.html);
+  if (a.videos && a.out_dir.empty()) {
+    printError("", "--videos needs --out DIR");
+    return kBadInput;
+  }
+  if (!a.out_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(a.out_dir, ec);
+    if (ec) {
+      printError(a.out_dir, "cannot create the output directory: " + ec.message());
+      return kBadInput;
+    }
+  }
+  std::optional<AtomicFile> html_file;
+  if (!a.html.empty()) {
+    const int code = guarded(a.html, [&] {
+      std::error_code ec;
+      const fs::path parent = fs::path(a.html).parent_path();
+      if (!parent.empty()) fs::create_directories(parent, ec);
+      html_file.emplace(a.html);  // an unwritable page fails before any simulation
+      return kOk;
+    });
+    if (code != kOk) return code;
+  }
+  int code = kOk;
+  std::vector<ScenarioResult> records(a.files.size());
+  for (size_t i = 0; i < a.files.size(); ++i) code = worse(code, runOne(a.files[i], a, records[i]));
+  // unasked, as the suite does: what failed gets its video and plots
+  if (a.out_dir.empty()) return code;
+  const int artefact_code = guarded(a.out_dir, [&] {
+    const std::vector<Artefacts> artefacts = runArtefacts(records, a.out_dir);
+    if (!html_file) return kOk;
+    HtmlPage page;
+    page.title = "rh1bench run";
+    int ok = 0;
+    for (size_t i = 0; i < records.size(); ++i) {
+      page.scenarios.push_back(htmlScenario(records[i], {}, artefacts[i]));
+      ok += records[i].outcome == Outcome::kAsExpected;
+    }
+    page.summary = std::to_string(records.size()) + " scenarios: " + std::to_string(ok) +
+                   " as expected, " + std::to_string(records.size() - ok) + " not";
+    page.artefact_prefix = relativeUrlPrefix(a.html, a.out_dir);
+    html_file->stream() << htmlReport(page);
+    html_file->commit();
+    if (!a.quiet) std::cout << "html " << a.html << '\n' << std::flush;
+    return kOk;
+  });
+  return worse(code, artefact_code);
+}
+
+// How near the plan comes to each kind of limit, so a gait can be tuned by numbers.
+void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagModel& lag_model) {
+  if (plan.joints.empty()) return;
+  const lag::PeakUsage u = lag::peakUsage(plan.joints, lagJointLimits(lag_model, robot));
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  std::printf("  nearest a bound: %s %.2f deg (bound %.1f, margin %.2f deg) at t = %.3f s\n",
+              u.range.what.c_str(), u.range.value * kDeg, u.range.limit * kDeg,
+              u.range_margin_rad * kDeg, u.range.t_s);
+  std::printf("  peak speed:      %s %.3f rad/s = %.3f x its limit at t = %.3f s\n",
+              u.speed.what.c_str(), u.speed.value, u.speed_ratio, u.speed.t_s);
+  if (u.has_torque)
+    std::printf("  peak torque:     %s %.2f N.m = %.3f x nominal at t = %.3f s\n",
+                u.torque.what.c_str(), u.torque.value, u.torque_ratio, u.torque.t_s);
+  // at lift-off and landing a sole lies on the ground, so only a sole inside it is news
+  if (plan.terrain_clearance.clearance_m < -0.0005) {
+    const lag::TerrainClearance& c = plan.terrain_clearance;
+    std::printf(
+        "  swing sole:      %s %.1f mm inside the terrain at worst, t = %.3f s, at (%.3f, %.3f, "
+        "%.3f)\n",
+        c.sole.c_str(), -c.clearance_m * 1000, c.t_s, c.point_W.x(), c.point_W.y(), c.point_W.z());
+  }
+  if (!std::isnan(plan.min_dynamic_zmp_margin))
+    std::printf("  dynamic ZMP:     %.1f mm inside the planned support at worst, t = %.3f s\n",
+                plan.min_dynamic_zmp_margin * 1000, plan.min_dynamic_zmp_margin_t);
+  std::cout << std::flush;
+}
+
+// Plans a walk without physics, writes the plan CSV, checks it against the limits.
+int planCommand(const std::string& file, const std::string& csv) {
+  return guarded(file, [&] {
+    const Scenario as_written = parseScenarioFile(file);
+    Scenario s = as_written;
+    if (!s.walk) throw InputError(file, "the scenario has no <walk> to plan");
+    std::optional<AtomicFile> probe;  // an unwritable path fails before planning
+    if (!csv.empty()) probe.emplace(csv);
+    probe.reset();
+    ModelPtr model = buildWorld(s);
+    const mjModel* m = model.get();
+    const RobotModel robot = readRobotModel(m, s.robot_model);
+    DataPtr d = makeData(m);
+    placeRobot(m, d.get(), robot);
+    const LagModel lag_model = buildLagModel(m, s.robot_model);
+    const ShapingReport shaping = shapeScenario(s, m, robot, d.get(), lag_model);
+    const WalkPlan plan = planWalk(m, robot, s, d.get(), lag_model);
+    if (!csv.empty()) {
+      std::vector<GaitValue> gait;
+      for (const ShapedValue& v : shaping.values) gait.push_back({v.attribute, v.value});
+      writePlanCsv(csv, plan, robot, gait);
+    }
+    const double t_end = plan.samples.empty() ? 0 : plan.samples.back().t_s;
+    std::cout << s.name << ": planned " << plan.samples.size() << " ticks (" << t_end << " s)";
+    std::cout << (!plan.violations.empty()
+                      ? ", breaks a limit\n"
+                      : ", within every joint range, speed and nominal torque; swing feet clear of "
+                        "each other and of the terrain\n");
+    printPeakUsage(plan, robot, lag_model);
+    std::cout << shapingSummary(shaping) << std::flush;
+    if (plan.violations.empty()) return kOk;
+    for (size_t i = 0; i < plan.violations.size(); ++i)
+      printError(plan.violations_where[i], plan.violations[i].message());
+    printError(plan.violations_where.front(),
+               "nearest change that fits: " +
+                   findNearestFit(as_written, m, robot, d.get(), lag_model).text);
+    return kFailed;
+  });
+}
+
+int validateCommand(const std::vector<std::string>& files) {
+  int code = kOk;
+  for (const auto& file : files) {
+    code = worse(code, guarded(file, [&] {
+                   const Scenario s = parseScenarioFile(file);
+                   ModelPtr m = buildWorld(s);  // terrain and model must build too
+                   readRobotModel(m.get(), s.robot_model);
+                   std::cout << file << ": ok (" << s.name << ")\n";
+                   return kOk;
+                 }));
+  }
+  return code;
+}
+
+int infoCommand(const std::string& model_path, bool json) {
+  return guarded(model_path, [&] {
+    ModelPtr m = loadModelFile(model_path);
+    const RobotModel robot = readRobotModel(m.get(), model_path);
+    if (json)
+      std::cout << modelInfoJson(m.get(), robot, model_path).dump(2) << '\n';
+    else
+      std::cout << modelInfoText(m.get(), robot, model_path);
+    return kOk;
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  installMujocoHandlers();
+  CLI::App app{"rh1bench: MuJoCo test bench for the Local Axis Gait on the Rh-1 humanoid"};
+  app.require_subcommand(1);
+
+  RunArgs run_args;
+  auto* run = app.add_subcommand("run", "simulate scenarios and judge them");
+  run->add_option("FILE", run_args.files, "scenario files")->required()->check(CLI::ExistingFile);
+  run->add_option("--report", run_args.report, "report JSON of the (single) scenario");
+  run->add_option("--telemetry", run_args.telemetry, "telemetry CSV of the (single) scenario");
+  run->add_option("--out", run_args.out_dir,
+                  "directory for NAME.json and NAME.csv per scenario, and the video and plots "
+                  "of every scenario not as expected");
+  run->add_option("--html", run_args.html,
+                  "write a static results page (without --out, outputs go to FILE's stem + "
+                  "_files/)");
+  run->add_option("--video", run_args.video, "render the (single) scenario to this MP4");
+  run->add_flag("--videos", run_args.videos, "with --out: NAME.mp4 for every scenario");
+  run->add_option("--width", run_args.width, "video width [px] (scenario's <video> default)");
+  run->add_option("--height", run_args.height, "video height [px]");
+  run->add_option("--fps", run_args.fps, "video frame rate")->check(CLI::Range(1, 240));
+  run->add_option("--camera", run_args.camera, "follow | side | front | fixed")
+      ->check(CLI::IsMember({"follow", "side", "front", "fixed"}));
+  run->add_flag("--no-shadows", run_args.no_shadows, "faster video, no shadow mapping");
+  run->add_flag("--force", run_args.force,
+                "simulate a walk even when its plan breaks a limit (to watch the failure)");
+  run->add_flag("-q,--quiet", run_args.quiet, "no summary, no progress");
+
+  std::string plan_file, plan_csv;
+  auto* plan =
+      app.add_subcommand("plan", "the LAG plan alone, no physics, checked against the limits");
+  plan->add_option("FILE", plan_file, "scenario file")->required()->check(CLI::ExistingFile);
+  plan->add_option("--csv", plan_csv, "plan CSV, one row per control tick");
+
+  std::vector<std::string> validate_files;
+  auto* validate = app.add_subcommand("validate", "parse and check scenario files only");
+  validate->add_option("FILE", validate_files, "scenario files")
+      ->required()
+      ->check(CLI::ExistingFile);
+
+  TuneArgs tune_args;
+  auto* tune = app.add_subcommand(
+      "tune", "search the shaping (NLopt) for the widest margins; write them out as attributes");
+  tune->add_option("FILE", tune_args.file, "scenario file")->required()->check(CLI::ExistingFile);
+  tune->add_option("--out", tune_args.out, "the tuned scenario file")->required();
+  tune->add_flag("--closed-loop", tune_args.closed_loop,
+                 "judge each candidate in simulation too (ZMP margin, torque ratio)");
+  tune->add_option("--budget", tune_args.budget,
+                   "plans (runs with --closed-loop) at most [150; 40 closed loop]")
+      ->check(CLI::Range(2, 100000));
+  tune->add_option("--seed", tune_args.seed, "seed of the global search [1]");
+
+  bool info_json = false;
+  std::string model_path = defaultRobotModelPath();
+  auto* info = app.add_subcommand("info", "the model: joints, ranges, limits, masses");
+  info->add_flag("--json", info_json, "as JSON");
+  info->add_option("--model", model_path, "MJCF file")->check(CLI::ExistingFile);
+
+  SuiteCommands suite_commands(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    printError("", e.what());
+    return kBadInput;
+  }
+  if (*run) return runCommand(run_args);
+  if (*validate) return validateCommand(validate_files);
+  if (*plan) return planCommand(plan_file, plan_csv);
+  if (*tune) return tuneCommand(tune_args);
+  if (*info) return infoCommand(model_path, info_json);
+  if (auto code = suite_commands.run()) return *code;
+  return kBadInput;
+}

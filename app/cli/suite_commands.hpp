@@ -1,0 +1,32 @@
+// The `suite`, `merge`, `sweep` and `envelope` subcommands of rh1bench.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <optional>
+
+#include "app/sweep/envelope_command.hpp"
+#include "app/cli/suite_command.hpp"
+#include "app/suite/suite_merge.hpp"
+#include "app/sweep/sweep_command.hpp"
+
+namespace rh1 {
+
+class SuiteCommands {
+ public:
+  // Registers the subcommands on `app`.
+  explicit SuiteCommands(CLI::App& app);
+  // After parsing: the exit code when one of these subcommands was chosen.
+  std::optional<int> run();
+
+ private:
+  CLI::App* suite_ = nullptr;
+  CLI::App* merge_ = nullptr;
+  CLI::App* sweep_ = nullptr;
+  CLI::App* envelope_ = nullptr;
+  SuiteArgs suite_args_;
+  MergeArgs merge_args_;
+  SweepArgs sweep_args_;
+  EnvelopeArgs envelope_args_;
+};
+
+}  // namespace rh1

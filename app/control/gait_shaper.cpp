@@ -1,0 +1,343 @@
+#include "app/control/gait_shaper.hpp"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlopt.hpp>
+
+#include "app/core/errors.hpp"
+#include "lag/gait/footsteps.hpp"
+
+namespace rh1 {
+namespace {
+
+// The shaping attributes of <gait> and <walk>, read and written by name (lag's variables are
+// named after them).
+bool isWalkAttribute(const std::string& name) { return name == "riser_clearance"; }
+
+double getAttribute(const Scenario& s, const std::string& name) {
+  const GaitSpec& g = s.gait;
+  if (name == "zmp_offset_x") return g.zmp_offset_x;
+  if (name == "toe_off_deg") return g.toe_off_deg;
+  if (name == "toe_off_lead") return g.toe_off_lead;
+  if (name == "toe_off_peak") return g.toe_off_peak;
+  if (name == "toe_off_end") return g.toe_off_end;
+  if (name == "com_height") return g.com_height.value_or(0.0);
+  if (name == "swing_height") return g.swing_height;
+  if (name == "swing_vertical") return g.swing_vertical;
+  if (name == "com_height_lag") return g.com_height_lag;
+  if (name == "torso_lean_stairs_deg") return g.torso_lean_stairs_deg;
+  if (name == "torso_lean_up") return g.torso_lean_up;
+  if (name == "torso_lean_down") return g.torso_lean_down;
+  if (name == "toe_off_reversed") return g.toe_off_reversed ? 1.0 : 0.0;
+  if (name == "riser_clearance") return s.walk ? s.walk->riser_clearance : 0.0;
+  throw std::logic_error("unknown shaping attribute " + name);
+}
+
+void setAttribute(Scenario& s, const std::string& name, double v) {
+  GaitSpec& g = s.gait;
+  if (name == "zmp_offset_x") g.zmp_offset_x = v;
+  else if (name == "toe_off_deg") g.toe_off_deg = v;
+  else if (name == "toe_off_lead") g.toe_off_lead = std::min(v, g.double_support);
+  // the peak comes before the level-out, whichever of the two the file sets
+  else if (name == "toe_off_peak") g.toe_off_peak = std::min(v, g.toe_off_end - 0.05);
+  else if (name == "toe_off_end") g.toe_off_end = std::max(v, g.toe_off_peak + 0.05);
+  else if (name == "com_height") g.com_height = v;
+  else if (name == "swing_height") g.swing_height = v;
+  else if (name == "swing_vertical") g.swing_vertical = v;
+  else if (name == "com_height_lag") g.com_height_lag = v;
+  else if (name == "torso_lean_stairs_deg") g.torso_lean_stairs_deg = v;
+  else if (name == "torso_lean_up") g.torso_lean_up = v;
+  else if (name == "torso_lean_down") g.torso_lean_down = v;
+  else if (name == "toe_off_reversed") g.toe_off_reversed = v > 0.5;
+  else if (name == "riser_clearance") {
+    if (s.walk) s.walk->riser_clearance = v;
+  } else
+    throw std::logic_error("unknown shaping attribute " + name);
+}
+
+// Format v1's own com_height and swing_height are where the shaping starts (the rules take
+// them in ShapingInputs), not values to keep: only attributes beyond v1 are kept exactly.
+bool givenInFile(const Scenario& s, const std::string& name) {
+  if (name == "com_height" || name == "swing_height") return false;
+  if (isWalkAttribute(name)) return s.walk && s.walk->given.count(name) > 0;
+  return s.gait.given.count(name) > 0;
+}
+
+lag::LegGeometry legGeometry(const mjModel* m, const RobotModel& robot, const mjData* d,
+                             const WalkSetup& setup) {
+  lag::LegGeometry leg;
+  const int site = robot.sole_sites[0];
+  const int ankle = mj_name2id(m, mjOBJ_JOINT, "l_ankle_pitch");
+  if (ankle >= 0) {
+    const double* R = d->site_xmat + 9 * site;  // row-major: column 0 is the sole's x axis
+    double ahead = 0.0;
+    for (int k = 0; k < 3; ++k) ahead += (d->xanchor[3 * ankle + k] - d->site_xpos[3 * site + k]) * R[3 * k];
+    leg.ankle_ahead_of_sole_centre_m = ahead;
+  }
+  leg.sole_half_length_m = setup.sole.half_length;
+  const double sole_z = 0.5 * (setup.request.left0.p_W.z() + setup.request.right0.p_W.z());
+  leg.home_com_height_m = setup.request.p_W_com0.z() - sole_z;
+  return leg;
+}
+
+// The coarse plans' score holds 0.5° and 2 % back from each limit: at 4 ms a walk's joint
+// angles come out up to 0.3° and its ratios about 1 % off the 1 ms plan `run` checks
+// (nc_curve_left_r1: 0.005° inside coarse, 0.005° past fine).
+lag::ShapingTargets coarseTargets(double plan_dt_s) {
+  lag::ShapingTargets t;
+  (void)plan_dt_s;  // measured: holding margins back moved the search off the rules' values
+  return t;         // and cost closed-loop ZMP margin on flat walks; kept at 0
+
+}
+
+}  // namespace
+
+lag::PlanUsage planUsage(const WalkPlan& plan, const RobotModel& robot, const LagModel& lag_model) {
+  lag::PlanUsage u;
+  if (plan.joints.empty()) {
+    u.complete = false;
+    return u;
+  }
+  const lag::PeakUsage peak = lag::peakUsage(plan.joints, lagJointLimits(lag_model, robot));
+  u.range_margin_rad = peak.range_margin_rad;
+  u.speed_ratio = peak.speed_ratio;
+  u.torque_ratio = peak.has_torque ? peak.torque_ratio : 0.0;
+  if (!std::isnan(plan.min_dynamic_zmp_margin)) u.dynamic_zmp_margin_m = plan.min_dynamic_zmp_margin;
+  u.terrain_clearance_m = std::min(plan.terrain_clearance.clearance_m, 1.0);
+  for (const lag::PlanViolation& v : plan.violations)
+    if (v.kind == lag::PlanViolation::Kind::kFootClearance) u.feet_clear = false;
+  return u;
+}
+
+ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& robot,
+                            const mjData* initial, const LagModel& lag_model,
+                            const ShapingOptions& options) {
+  ShapingReport report;
+  if (!s.walk || !s.gait.shaping_auto) return report;
+  const auto wall_start = std::chrono::steady_clock::now();
+  report.applied = true;
+
+  // the walk's geometry, from its footsteps as the file lays them out (terrain followed)
+  const WalkSetup setup = makeWalkSetup(m, robot, s, initial, options.plan_dt_s);
+  const std::vector<lag::Footstep> feet =
+      lag::planFootsteps(setup.request.left0, setup.request.right0, setup.request.first_swing,
+                         setup.request.steps);
+  const lag::WalkGeometry geometry = lag::walkGeometry(feet, setup.request.steps);
+  const lag::LegGeometry leg = legGeometry(m, robot, initial, setup);
+  lag::ShapingInputs inputs;
+  inputs.step_time_s = s.gait.step_time;
+  inputs.double_support_s = s.gait.double_support;
+  inputs.com_height_m = s.gait.com_height.value_or(leg.home_com_height_m);
+  inputs.swing_height_m = s.gait.swing_height;
+
+  // the rules' values for everything the file leaves open; the file's own are kept
+  std::vector<size_t> free;  // indices into report.values
+  for (const lag::ShapingVariable& v : lag::shapingRules(geometry, leg, inputs)) {
+    ShapedValue sv;
+    sv.attribute = v.attribute;
+    sv.given = givenInFile(s, v.attribute);
+    sv.why = v.why;
+    if (sv.given) {
+      sv.start = sv.value = getAttribute(s, v.attribute);
+      sv.why = "written in the file";
+    } else {
+      sv.start = sv.value = v.value;
+      setAttribute(s, v.attribute, v.value);
+      sv.free = v.hi > v.lo;
+    }
+    report.values.push_back(sv);
+    if (sv.free) free.push_back(report.values.size() - 1);
+  }
+  std::vector<double> lo, hi;
+  {
+    const std::vector<lag::ShapingVariable> rules = lag::shapingRules(geometry, leg, inputs);
+    for (size_t i : free) {
+      lo.push_back(rules[i].lo);
+      hi.push_back(rules[i].hi);
+    }
+  }
+
+  // one coarse plan of the walk with the free quantities at x (each in [0, 1] of its range)
+  Scenario trial = s;
+  auto apply = [&](const std::vector<double>& x, Scenario& target) {
+    for (size_t k = 0; k < free.size(); ++k)
+      setAttribute(target, report.values[free[k]].attribute, lo[k] + x[k] * (hi[k] - lo[k]));
+  };
+  lag::PlanUsage best_usage;
+  double best = -1e300;
+  std::vector<double> best_x(free.size());
+  double dt = options.plan_dt_s;  // the coarse search's tick; 0 at the fine stage
+  auto evaluate = [&](const std::vector<double>& x) {
+    apply(x, trial);
+    lag::PlanUsage usage;
+    try {
+      usage = planUsage(planWalk(m, robot, trial, initial, lag_model, dt), robot, lag_model);
+    } catch (const InputError&) {
+      usage.complete = false;  // a gait the planner refuses
+    } catch (const std::exception&) {
+      usage.complete = false;  // the COM never settles, or an IK that cannot be solved
+    }
+    double score = lag::shapingScore(usage, coarseTargets(dt));
+    if (options.closed_loop && score > 0.0) score = std::min(score, options.closed_loop(trial));
+    ++report.evaluations;
+    if (score > best) {
+      best = score;
+      best_x = x;
+      best_usage = usage;
+    }
+    if (options.progress) options.progress(report.evaluations, best);
+    return score;
+  };
+
+  std::vector<double> x0(free.size());
+  for (size_t k = 0; k < free.size(); ++k)
+    x0[k] = hi[k] > lo[k] ? (report.values[free[k]].start - lo[k]) / (hi[k] - lo[k]) : 0.0;
+  report.score_start = evaluate(x0);
+  report.binding_start = lag::bindingLimit(best_usage, coarseTargets(dt));
+
+  if (!free.empty() && report.score_start < options.stop_score && options.budget > 1) {
+    auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) {
+      return (*static_cast<decltype(evaluate)*>(data))(x);
+    };
+    const unsigned n = static_cast<unsigned>(free.size());
+    int left = options.budget - 1;
+    if (options.global && left > 2) {
+      nlopt::srand(options.seed);
+      nlopt::opt global(nlopt::GN_CRS2_LM, n);
+      global.set_lower_bounds(std::vector<double>(n, 0.0));
+      global.set_upper_bounds(std::vector<double>(n, 1.0));
+      global.set_max_objective(objective, &evaluate);
+      global.set_maxeval(left * 2 / 3);
+      global.set_stopval(options.stop_score);
+      std::vector<double> x = x0;
+      double f = 0.0;
+      try {
+        global.optimize(x, f);
+      } catch (const std::exception&) {
+        // NLopt's roundoff or forced stops: the best point seen is kept below
+      }
+      left = options.budget - report.evaluations;
+    }
+    if (best < options.stop_score && left > 1) {
+      nlopt::opt local(nlopt::LN_SBPLX, n);
+      local.set_lower_bounds(std::vector<double>(n, 0.0));
+      local.set_upper_bounds(std::vector<double>(n, 1.0));
+      local.set_max_objective(objective, &evaluate);
+      local.set_maxeval(left);
+      local.set_stopval(options.stop_score);
+      local.set_initial_step(0.15);
+      local.set_xtol_abs(0.005);
+      std::vector<double> x = best_x;
+      double f = 0.0;
+      try {
+        local.optimize(x, f);
+      } catch (const std::exception&) {
+      }
+    }
+  }
+
+  // The fine stage: the plan check `run` makes works at the model's tick, where a level
+  // change's accelerations come out sharper than at the coarse one (on stairs a coarse fit by
+  // 3 mm of dynamic ZMP was 70 mm out at 1 ms). If the coarse best breaks a limit there, the
+  // local search goes on at that tick for a few more plans.
+  // (a coarse best that keeps every target margin is left alone: 2° of range and 10 % of
+  // torque cover the difference)
+  if (!free.empty() && options.fine_budget > 0 && best > 0.0 && best < options.stop_score) {
+    const std::vector<double> coarse_x = best_x;
+    dt = 0.0;
+    best = -1e300;
+    const double fine = evaluate(coarse_x);
+    if (fine < 0.0) {
+      auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) {
+        return (*static_cast<decltype(evaluate)*>(data))(x);
+      };
+      const unsigned n = static_cast<unsigned>(free.size());
+      nlopt::opt local(nlopt::LN_SBPLX, n);
+      local.set_lower_bounds(std::vector<double>(n, 0.0));
+      local.set_upper_bounds(std::vector<double>(n, 1.0));
+      local.set_max_objective(objective, &evaluate);
+      local.set_maxeval(options.fine_budget);
+      local.set_stopval(0.2);
+      local.set_initial_step(0.05);
+      std::vector<double> x = coarse_x;
+      double f = 0.0;
+      try {
+        local.optimize(x, f);
+      } catch (const std::exception&) {
+      }
+    }
+    report.fine_score = best;
+  }
+
+  apply(best_x, s);
+  for (size_t k = 0; k < free.size(); ++k)
+    report.values[free[k]].value = getAttribute(s, report.values[free[k]].attribute);
+  report.score = best;
+  report.usage = best_usage;
+  report.binding = lag::bindingLimit(best_usage, coarseTargets(dt));
+  report.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return report;
+}
+
+std::string shapingSummary(const ShapingReport& r) {
+  if (!r.applied) return "  shaping:         off (the fixed gait, as written)\n";
+  char buf[512];
+  std::string out;
+  std::snprintf(buf, sizeof(buf),
+                "  shaping:         auto, worst normalised margin %.2f -> %.2f (binding %s -> "
+                "%s; 1 keeps every target), %d plans in %.2f s\n",
+                r.score_start, r.score, r.binding_start.c_str(), r.binding.c_str(), r.evaluations,
+                r.wall_s);
+  out += buf;
+  for (const ShapedValue& v : r.values) {
+    if (!v.given && !v.free && v.value == 0.0) continue;  // not needed by this walk
+    if (v.given)
+      std::snprintf(buf, sizeof(buf), "    %-22s %8.4g  (written in the file)\n",
+                    v.attribute.c_str(), v.value);
+    else if (std::abs(v.value - v.start) > 1e-9)
+      std::snprintf(buf, sizeof(buf), "    %-22s %8.4g  (rule %.4g: %s; moved by the search)\n",
+                    v.attribute.c_str(), v.value, v.start, v.why.c_str());
+    else
+      std::snprintf(buf, sizeof(buf), "    %-22s %8.4g  (%s)\n", v.attribute.c_str(), v.value,
+                    v.why.c_str());
+    out += buf;
+  }
+  return out;
+}
+
+std::string writeShapedScenario(const Scenario& s, const ShapingReport& report) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(s.file.c_str()) != tinyxml2::XML_SUCCESS)
+    throw InputError(s.file, std::string("cannot read the scenario again: ") + doc.ErrorStr());
+  tinyxml2::XMLElement* root = doc.RootElement();
+  tinyxml2::XMLElement* gait = root->FirstChildElement("gait");
+  if (!gait) gait = root->InsertNewChildElement("gait");
+  tinyxml2::XMLElement* walk = root->FirstChildElement("walk");
+  // the model path as this run resolved it: the tuned file may live in another folder
+  if (tinyxml2::XMLElement* robot = root->FirstChildElement("robot"))
+    robot->SetAttribute("model", std::filesystem::absolute(s.robot_model).string().c_str());
+  // the values as found, used exactly: the shaping that chose them is done
+  gait->SetAttribute("shaping", "off");
+  for (const ShapedValue& v : report.values) {
+    if (v.given) continue;
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.5g", v.value);
+    if (v.attribute == "toe_off_reversed")
+      gait->SetAttribute("toe_off_reversed", v.value > 0.5 ? "on" : "off");
+    else if (isWalkAttribute(v.attribute) && walk)
+      walk->SetAttribute(v.attribute.c_str(), buf);
+    else if (!isWalkAttribute(v.attribute))
+      gait->SetAttribute(v.attribute.c_str(), buf);
+  }
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  return printer.CStr();
+}
+
+}  // namespace rh1

@@ -1,0 +1,78 @@
+// Gait shaping of a scenario (<gait shaping="auto">, DESIGN.md "Gait shaping"): lag's rules
+// give every shaping quantity the file does not write out a starting value; a derivative-free
+// search (NLopt) then moves the free ones within their bounds to widen the plan's worst
+// normalised margin to every limit (lag::shapingScore), judged by the same plan check `run`
+// makes, over the real terrain. The file's own attributes are kept exactly; step timing and
+// the footsteps are never touched.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/scenario/robot_model.hpp"
+#include "app/scenario/scenario.hpp"
+#include "app/control/walk_plan.hpp"
+#include "lag/planning/gait_shaping.hpp"
+
+namespace rh1 {
+
+struct ShapedValue {
+  std::string attribute;
+  double start = 0.0;  // the rule's value (or the file's)
+  double value = 0.0;  // what the walk uses
+  bool given = false;  // written in the file: kept exactly
+  bool free = false;   // moved by the search
+  std::string why;
+};
+
+struct ShapingReport {
+  bool applied = false;  // false: shaping="off" or no walk
+  std::vector<ShapedValue> values;
+  double score_start = 0.0, score = 0.0;  // lag::shapingScore, before and after the search
+  std::string binding_start, binding;     // the limit that sets each
+  lag::PlanUsage usage;                   // of the chosen shaping (coarse plan)
+  // the chosen values' score in the plan at the model's tick (NaN: not checked there)
+  double fine_score = std::nan("");
+  int evaluations = 0;                    // plans the search ran, coarse and fine
+  double wall_s = 0.0;
+};
+
+struct ShapingOptions {
+  // coarse plans at most (a 4 ms plan of a walk costs about 0.3 % of its duration on this
+  // 2-core machine: 40 of them 12 %)
+  int budget = 40;
+  double plan_dt_s = 0.004;      // [s] tick of the search's coarse plans
+  double stop_score = 0.999;     // stop once every target margin is kept (1, to rounding)
+  // plans at the model's own tick when the coarse best keeps every limit but not every target
+  // and the fine plan breaks one (0: none; each costs about 7 coarse ones)
+  int fine_budget = 0;
+  bool global = false;           // a global search first (tune), then the local one
+  unsigned seed = 1;             // of the global search
+  // extra objective terms (tune --closed-loop): called with the shaped scenario, returns a
+  // score in the same units (>= 1: the targets kept); the objective is the smaller of the two
+  std::function<double(const Scenario&)> closed_loop;
+  std::function<void(int evaluation, double best)> progress;
+};
+
+// The plan check's figures in the shaping score's terms.
+lag::PlanUsage planUsage(const WalkPlan& plan, const RobotModel& robot, const LagModel& lag_model);
+
+// Shapes `scenario` in place (its <gait>/<walk> values) and says what it chose and why.
+// `initial`: the placed start state.
+ShapingReport shapeScenario(Scenario& scenario, const mjModel* m, const RobotModel& robot,
+                            const mjData* initial, const LagModel& lag_model,
+                            const ShapingOptions& options = {});
+
+// `plan`'s summary of the choice, one line per quantity.
+std::string shapingSummary(const ShapingReport& report);
+
+// The scenario file's text with every shaped value written out as an explicit attribute
+// (tune --out). Throws InputError when the file cannot be read.
+std::string writeShapedScenario(const Scenario& scenario, const ShapingReport& report);
+
+}  // namespace rh1

@@ -1,0 +1,29 @@
+// "When nothing fits, say what would": for a walk whose plan breaks a limit even shaped, the
+// nearest change of the user's own quantities that the planner finds to fit. Two directions
+// are tried, each by bisection over the same plan check `run` makes (shaped as `run` shapes):
+// shorter steps (every lx and yaw scaled, on flat ground only: scaled footholds on terrain
+// would walk somewhere else) and slower steps (step_time and double_support scaled, up to 2×).
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/scenario/robot_model.hpp"
+#include "app/scenario/scenario.hpp"
+
+namespace rh1 {
+
+struct NearestFit {
+  bool found = false;
+  // e.g. "steps of 0.180 m fit (the longest asked: 0.190 m)", or what was tried
+  std::string text;
+};
+
+// `scenario` as parsed (shaping is applied to each candidate as `run` would). `initial`: the
+// placed start state. Costs up to 12 shaped plans; call it only for a plan that breaks a limit.
+NearestFit findNearestFit(const Scenario& scenario, const mjModel* m, const RobotModel& robot,
+                          const mjData* initial, const LagModel& lag_model);
+
+}  // namespace rh1

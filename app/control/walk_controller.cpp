@@ -1,0 +1,189 @@
+#include "app/control/walk_controller.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "lag/model/motion_rates.hpp"
+
+namespace rh1 {
+namespace {
+
+// the ankle stabilizer may take an ankle up to this share of its nominal torque
+constexpr double kAnkleTorqueShare = 0.9;
+
+// [m] sideways ZMP shifts of the stabilizer up to this leave the planned load split alone
+constexpr double kSplitDeadband_m = 0.02;
+
+// [N] left and right normal loads: the plan's right share moved by a ZMP shift along the line
+// from the left sole centre to the right's
+std::pair<double, double> desiredLoads(const lag::GaitSample& plan, const Eigen::Vector2d& shift,
+                                       double total_N) {
+  const Eigen::Vector2d across = (plan.right.pose.p_W - plan.left.pose.p_W).head<2>();
+  double share = plan.right_share;
+  if (across.squaredNorm() > 1e-6) share += shift.dot(across) / across.squaredNorm();
+  share = std::clamp(share, 0.0, 1.0);
+  return {(1.0 - share) * total_N, share * total_N};
+}
+
+}  // namespace
+
+WalkController::WalkController(const mjModel* m, const RobotModel& robot, const Scenario& s,
+                               const mjData* initial)
+    : robot_(robot),
+      lag_(buildLagModel(m, s.robot_model)),
+      sites_(lag::FootSites::fromTree(lag_.tree)),
+      dt_(m->opt.timestep),
+      gains_(defaultGains(robot)) {
+  setup_ = makeWalkSetup(m, robot, s, initial);
+  setup_.whole_body.q_nominal = lagConfiguration(lag_, m->key_qpos + robot.home_key * m->nq).q;
+  planner_ = makePlanner(setup_, s, lag_);
+  changes_ = std::make_unique<StepChanges>(setup_, s);
+
+  const lag::WholeBodyParams& params = setup_.whole_body;
+  solver_ = std::make_unique<lag::WholeBodyReferenceSolver>(
+      lag_.tree, lag::WholeBodyLayout::fromTree(lag_.tree), params);
+
+  estimator_ = std::make_unique<lag::BaseEstimator>(lag_.tree, lag_.tree.requireBody("torso"),
+                                                    sites_.left, sites_.right, dt_);
+  omega_ = std::sqrt(planner_->params().gravity_mps2 / planner_->params().com_height_m);
+  const char* prefix[2] = {"l_", "r_"};
+  for (int f = 0; f < 2; ++f) {
+    ankle_pitch_[f] = robot.jointIndex(std::string(prefix[f]) + "ankle_pitch");
+    ankle_roll_[f] = robot.jointIndex(std::string(prefix[f]) + "ankle_roll");
+  }
+
+  // prime samples k-1 = k (at rest) and k+1
+  advance();
+  config_[0] = config_[1] = config_[2];
+  sample_[0] = sample_[1] = sample_[2];
+  advance();
+  reference_.q = config_[1].q;
+}
+
+void WalkController::advance() {
+  config_[0] = config_[1];
+  config_[1] = config_[2];
+  sample_[0] = sample_[1];
+  sample_[1] = sample_[2];
+  changes_->applyDue(planner_->time(), *planner_);
+  if (!planner_->finished()) sample_[2] = planner_->step();
+  solver_->solve(sample_[2], whole_body_);
+  config_[2] = whole_body_.config;
+}
+
+void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) {
+  if (tick_++ > 0) advance();
+  const lag::Configuration& c = config_[1];
+  lag::centralRates(config_[0], config_[1], config_[2], dt_, v_, vd_);
+  lag::feedForwardTorques(lag_.tree, sites_, c, v_, vd_, sample_[1].support, ws_, ff_,
+                          sample_[1].right_share);
+
+  const long n = static_cast<long>(robot_.joints.size());
+  const auto qd_ref = v_.tail(n);
+  const lag::GaitSample& plan = sample_[1];
+
+  // a landing: the stance foot of the single support just ended tells how far the feet have
+  // drifted from the plan, and the steps not yet started are fitted to the ground there
+  if (plan.phase.kind == lag::PhaseKind::kDouble &&
+      sample_[0].phase.kind == lag::PhaseKind::kSingle) {
+    const bool left = sample_[0].support == lag::SupportPhase::kLeft;
+    const Eigen::Vector3d& planned = (left ? plan.left : plan.right).pose.p_W;
+    const Eigen::Vector2d drift = (state.sole_position_W[left ? 0 : 1] - planned).head<2>();
+    changes_->landed(drift, *planner_);
+  }
+
+  // balance: estimate the COM from encoders and IMU, feed its DCM error back into the ZMP
+  // (ankle torques) and the torso tilt into the pelvis target of the leg IK
+  const Eigen::Matrix3d R_W_torso = state.imu_quat.normalized().toRotationMatrix();
+  const lag::BaseEstimate& est = estimator_->update(
+      state.q, R_W_torso, plan.left.pose, plan.right.pose, plan.support, plan.right_share);
+  const double heading = std::atan2(c.X_WB.rotation()(1, 0), c.X_WB.rotation()(0, 0));
+  const lag::StabilizerOutput stab =
+      lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,
+                     plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
+                     ff_.F_left[5], ff_.F_right[5], R_W_torso, heading, plan.pelvis_pitch_rad);
+  // stepping: a DCM error that the ankles cannot absorb before touchdown moves the landing
+  // (not on followed terrain: a moved landing would need the terrain under it fitted again)
+  if (plan.phase.kind == lag::PhaseKind::kSingle && !setup_.follow_terrain) {
+    if (adjusted_step_ != plan.phase.step) {
+      adjusted_step_ = plan.phase.step;
+      landing_shift_.setZero();
+    }
+    const Eigen::Vector2d dcm_error =
+        (est.p_W_com + est.v_W_com / omega_ - plan.p_W_com - plan.v_W_com / omega_).head<2>();
+    const bool left_flies = plan.support == lag::SupportPhase::kRight;
+    if (const auto change =
+            lag::landingAdjustment(step_gains_, omega_, dcm_error, planner_->timeToLanding(),
+                                   heading, landing_shift_, left_flies)) {
+      planner_->shiftSwingLanding(*change);
+      landing_shift_ += *change;
+    }
+  }
+
+  // the split of the weight with both feet down: the plan's, moved by the stabilizer's
+  // sideways ZMP shift beyond kSplitDeadband_m (a push the ankles answer by loading one foot
+  // more must not be undone; ordinary walking corrections leave the plan's split). The force
+  // sensors read the legs' push on the feet (negative z, foot frame); the feet's equal
+  // weights cancel in the difference. A swing foot that lands early engages the loop too.
+  const Eigen::Vector2d sideways(-std::sin(heading), std::cos(heading));
+  const double side_shift = sideways.dot(stab.zmp_desired - plan.zmp_ref_W);
+  const double beyond =
+      std::copysign(std::max(0.0, std::abs(side_shift) - kSplitDeadband_m), side_shift);
+  const std::pair<double, double> loads =
+      desiredLoads(plan, beyond * sideways, ff_.F_left[5] + ff_.F_right[5]);
+  const double measured_left = -state.foot_force[0].z(), measured_right = -state.foot_force[1].z();
+  const double swing_load = plan.support == lag::SupportPhase::kRight  ? measured_left
+                            : plan.support == lag::SupportPhase::kLeft ? measured_right
+                                                                       : 0.0;
+  const bool engaged = force_split_.engaged(plan.support == lag::SupportPhase::kDouble, swing_load,
+                                            loads.first + loads.second);
+  const double dz =
+      force_split_.update(loads.first, loads.second, measured_left, measured_right, engaged, dt_);
+  Eigen::Isometry3d X_W_left = plan.left.pose.X_W(), X_W_right = plan.right.pose.X_W();
+  X_W_left.translation().z() += 0.5 * dz;
+  X_W_right.translation().z() -= 0.5 * dz;
+
+  Eigen::VectorXd& q_ref = reference_.q;
+  q_ref = c.q;
+  Eigen::Isometry3d X_WB = c.X_WB;
+  X_WB.linear() = stab.R_correction * X_WB.linear();
+  const lag::WholeBodyLayout& layout = solver_->layout();
+  lag::setLegAngles(layout.left, lag::solveLegIk(lag_.tree, layout.left, X_WB, X_W_left), q_ref);
+  lag::setLegAngles(layout.right, lag::solveLegIk(lag_.tree, layout.right, X_WB, X_W_right), q_ref);
+
+  tau =
+      ff_.tau + gains_.kp.cwiseProduct(q_ref - state.q) + gains_.kd.cwiseProduct(qd_ref - state.qd);
+  // the ankle strategy gets only the headroom the ankles have under their rated torque; a
+  // larger balance demand is the stepping strategy's (above)
+  const Eigen::Vector2d* ankle[2] = {&stab.ankle_left, &stab.ankle_right};
+  auto addWithin = [&](int j, double extra) {
+    const double cap = kAnkleTorqueShare * robot_.joints[static_cast<size_t>(j)].nominal_torque;
+    tau[j] += std::clamp(extra, std::min(0.0, -cap - tau[j]), std::max(0.0, cap - tau[j]));
+  };
+  for (int f = 0; f < 2; ++f) {
+    addWithin(ankle_pitch_[f], (*ankle[f])[0]);
+    addWithin(ankle_roll_[f], (*ankle[f])[1]);
+  }
+
+  const lag::GaitSchedule& schedule = planner_->schedule();
+  reference_.walk_begin_s = schedule.startDuration();
+  reference_.walk_end_s = schedule.startDuration() + schedule.numSteps() * schedule.stepTime() -
+                          planner_->params().double_support_s;
+  reference_.stride_s = 2 * schedule.stepTime();
+  reference_.zmp = sample_[1].zmp_ref_W;
+  reference_.load_ref_left = ff_.F_left[5];
+  reference_.load_ref_right = ff_.F_right[5];
+  reference_.foot_height_split = dz;
+  reference_.com_ref = plan.p_W_com;
+  reference_.com_estimate = est.p_W_com;
+  reference_.planned_base_xy = c.X_WB.translation().head<2>();
+  reference_.upcoming_footsteps.clear();
+  const auto& feet = planner_->footsteps();
+  for (size_t i = static_cast<size_t>(planner_->numStartedSteps()) + 1; i < feet.size(); ++i) {
+    const auto& p = feet[i].pose;
+    reference_.upcoming_footsteps.emplace_back(p.p_W.x(), p.p_W.y(), p.p_W.z(), p.yaw());
+  }
+}
+
+}  // namespace rh1

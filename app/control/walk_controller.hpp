@@ -1,0 +1,75 @@
+// Closed-loop walking: the LAG plan (footsteps, swing feet, preview-control COM) turned into
+// joint references by the whole-body reference (leg IK with the model's COM on the plan's),
+// tracked by joint PD plus a model-based feed-forward (lag's inverse dynamics on the planned
+// supports) plus a stabilizer on the measured torso attitude.
+//
+// State estimate: joint encoders, the torso IMU and the foot force/torque sensors only; the
+// start pose comes from where the bench placed the robot (as a real robot's odometry would be
+// initialised). MuJoCo's true base state is never read while walking.
+#pragma once
+
+#include <memory>
+
+#include "app/control/controller.hpp"
+#include "app/control/joint_gains.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/scenario/robot_model.hpp"
+#include "app/scenario/scenario.hpp"
+#include "app/control/walk_plan.hpp"
+#include "app/control/walk_request.hpp"
+#include "lag/control/base_estimator.hpp"
+#include "lag/control/dcm_stabilizer.hpp"
+#include "lag/control/foot_force_control.hpp"
+#include "lag/control/step_adjustment.hpp"
+#include "lag/whole_body/support_torques.hpp"
+#include "lag/whole_body/two_stage_planner.hpp"
+#include "lag/whole_body/whole_body_reference.hpp"
+
+namespace rh1 {
+
+class WalkController : public Controller {
+ public:
+  // `initial`: the placed start state (read here only). Throws InputError for a walk the
+  // planner refuses, naming the scenario file.
+  WalkController(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+                 const mjData* initial);
+  std::string name() const override { return "lag_walk"; }
+  std::string estimator() const override { return "imu+encoders"; }
+  void compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) override;
+  const ControlReference& reference() const override { return reference_; }
+
+ private:
+  // Plans and solves the whole-body reference one tick ahead (for central differences).
+  void advance();
+
+  const RobotModel& robot_;
+  LagModel lag_;
+  lag::FootSites sites_;
+  double dt_;
+  WalkSetup setup_;
+  std::unique_ptr<lag::TwoStagePlanner> planner_;
+  std::unique_ptr<StepChanges> changes_;
+  std::unique_ptr<lag::WholeBodyReferenceSolver> solver_;
+  PdGains gains_;
+
+  // reference samples k-1, k, k+1 and their planner samples
+  lag::Configuration config_[3];
+  lag::GaitSample sample_[3];
+  lag::WholeBodyReference whole_body_;  // the latest solve (k+1), its storage reused
+  Eigen::VectorXd v_, vd_;              // rates of the reference, reused tick to tick
+  lag::SupportWorkspace ws_;
+  lag::SupportDynamics ff_;
+  ControlReference reference_;
+  long tick_ = 0;
+
+  std::unique_ptr<lag::BaseEstimator> estimator_;
+  lag::StabilizerGains stabilizer_gains_;
+  lag::StepAdjustmentGains step_gains_;
+  lag::FootForceDifferenceControl force_split_;              // both feet down: the weight's split
+  int adjusted_step_ = 0;                                    // the step whose landing was moved
+  Eigen::Vector2d landing_shift_ = Eigen::Vector2d::Zero();  // [m] and by how much
+  double omega_ = 0;                    // [1/s] natural frequency of the cart-table, sqrt(g / Zc)
+  int ankle_pitch_[2], ankle_roll_[2];  // joint indices, left and right
+};
+
+}  // namespace rh1

@@ -1,0 +1,221 @@
+#include "app/sim/simulation.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+
+#include "app/core/errors.hpp"
+#include "app/control/gait_shaper.hpp"
+#include "app/control/nearest_fit.hpp"
+#include "app/judge/judges.hpp"
+#include "app/sim/mujoco_handles.hpp"
+#include "app/sim/sensor_reader.hpp"
+#include "app/control/stand_controller.hpp"
+#include "app/output/telemetry_writer.hpp"
+#include "app/scenario/terrain_probe.hpp"
+#include "app/output/video_recorder.hpp"
+#include "app/control/walk_controller.hpp"
+#include "app/control/walk_plan.hpp"
+#include "app/scenario/world_builder.hpp"
+
+namespace rh1 {
+namespace {
+
+struct ResolvedPush {
+  const PushEvent* event;
+  int body;
+};
+
+std::vector<ResolvedPush> resolvePushes(const mjModel* m, const Scenario& s) {
+  std::vector<ResolvedPush> out;
+  for (const auto& p : s.pushes) {
+    const int body = mj_name2id(m, mjOBJ_BODY, p.body.c_str());
+    if (body <= 0)
+      throw InputError(fileLine(s.file, p.line),
+                       "<push> attribute 'body': the model has no body '" + p.body + "'");
+    out.push_back({&p, body});
+  }
+  return out;
+}
+
+// Sets xfrc_applied for the pushes active at time t (forces at the bodies' centres of mass).
+void applyPushes(mjData* d, const std::vector<ResolvedPush>& pushes) {
+  for (const auto& p : pushes) mju_zero(d->xfrc_applied + 6 * p.body, 6);
+  for (const auto& p : pushes) {
+    if (d->time >= p.event->at && d->time < p.event->at + p.event->duration)
+      mju_addTo(d->xfrc_applied + 6 * p.body, p.event->force.data(), 3);
+  }
+}
+
+}  // namespace
+
+void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot) {
+  mj_resetDataKeyframe(m, d, robot.home_key);
+  mj_forward(m, d);
+  double lift = -1e9;
+  for (int s = 0; s < 2; ++s) {
+    const double* p = d->site_xpos + 3 * robot.sole_sites[s];
+    lift = std::max(lift, terrainHeight(m, d, p[0], p[1]) - p[2]);
+  }
+  const int root_qpos = m->jnt_qposadr[m->body_jntadr[robot.root_body]];
+  d->qpos[root_qpos + 2] += lift;
+  mj_forward(m, d);
+}
+
+namespace {
+
+class Progress {
+ public:
+  Progress(bool enabled, const std::string& name, double duration)
+      : enabled_(enabled), name_(name), duration_(duration) {}
+  void update(double t) {
+    if (!enabled_ || t < next_) return;
+    next_ = t + 0.25;
+    std::fprintf(stderr, "\r%s  %6.2f / %.2f s", name_.c_str(), t, duration_);
+    std::fflush(stderr);
+  }
+  ~Progress() {
+    if (enabled_) std::fprintf(stderr, "\r\033[K");
+  }
+
+ private:
+  bool enabled_;
+  std::string name_;
+  double duration_, next_ = 0;
+};
+
+std::unique_ptr<Controller> makeController(const Scenario& s, const mjModel* m,
+                                           const RobotModel& robot, const mjData* initial) {
+  if (s.walk) return std::make_unique<WalkController>(m, robot, s, initial);
+  return std::make_unique<StandController>(m, robot);
+}
+
+}  // namespace
+
+bool verdictMatches(const Scenario& s, bool passed, const std::vector<Failure>& failures) {
+  if (s.expect == "pass") return passed;
+  if (passed) return false;
+  if (s.expect_reason.empty()) return true;
+  return std::any_of(failures.begin(), failures.end(),
+                     [&](const Failure& f) { return f.criterion == s.expect_reason; });
+}
+
+RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
+  Scenario scenario = as_written;  // with the shaping the planner chooses (gait_shaper.hpp)
+  ModelPtr model = buildWorld(scenario);
+  const mjModel* m = model.get();
+  const RobotModel robot = readRobotModel(m, scenario.robot_model);
+  const std::vector<ResolvedPush> pushes = resolvePushes(m, scenario);
+  // open the telemetry before simulating: an unwritable path is bad input, not a late crash
+  std::optional<TelemetryWriter> telemetry;
+  if (!options.telemetry_path.empty()) telemetry.emplace(options.telemetry_path, robot);
+
+  DataPtr data = makeData(m);
+  mjData* d = data.get();
+  placeRobot(m, d, robot);
+  const double* base = d->xpos + 3 * robot.root_body;
+  const Eigen::Vector2d start_xy(base[0], base[1]);
+  const double standing_height = base[2] - terrainHeight(m, d, base[0], base[1]);
+
+  // a walk is planned and checked whole before any physics: a plan that breaks a joint range,
+  // speed or nominal torque, or brings the swing foot onto the support foot, fails here
+  std::vector<Failure> plan_failures;
+  if (scenario.walk) {
+    const LagModel lag_model = buildLagModel(m, scenario.robot_model);
+    shapeScenario(scenario, m, robot, d, lag_model);
+    const WalkPlan plan = planWalk(m, robot, scenario, d, lag_model);
+    plan_failures = planFailures(plan);
+    // refused before physics: say what would fit (the planner's own search, not a hint)
+    if (!plan_failures.empty() && !options.force)
+      plan_failures.front().detail +=
+          "; nearest change that fits: " +
+          findNearestFit(as_written, m, robot, d, lag_model).text;
+  }
+  if (!plan_failures.empty() && !options.force) {
+    RunResult result;
+    result.controller = "lag_walk";
+    result.estimator = "none (not simulated)";
+    Judges judges(m, robot, scenario.criteria, standing_height, start_xy);
+    result.metrics = judges.finish(d, start_xy, 0.0);
+    result.failures = plan_failures;
+    result.passed = false;
+    result.simulated = false;
+    result.verdict_ok = verdictMatches(scenario, false, result.failures);
+    if (telemetry) telemetry->commit();
+    return result;
+  }
+
+  std::unique_ptr<Controller> controller = options.controller_factory
+                                               ? options.controller_factory(m, robot, scenario, d)
+                                               : makeController(scenario, m, robot, d);
+  Judges judges(m, robot, scenario.criteria, standing_height, start_xy);
+  SensorState sensors;
+  Eigen::VectorXd tau(robot.joints.size());
+  Progress progress(options.progress, scenario.name, scenario.duration);
+  std::unique_ptr<VideoRecorder> video;
+  std::string video_error;
+  if (options.video) {
+    try {
+      video = std::make_unique<VideoRecorder>(m, robot, scenario, *options.video);
+    } catch (const std::exception& e) {
+      video_error = e.what();
+    }
+  }
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  const long steps = std::lround(scenario.duration / m->opt.timestep);
+  for (long k = 0; k < steps; ++k) {
+    // positions, velocities and contacts of this state; then control; then accelerations
+    // and integration. Force/torque sensors are acceleration-stage sensors, so the controller
+    // sees those of the previous tick (a 1 ms delay, as on the real robot).
+    mj_step1(m, d);
+    readSensors(m, d, robot, sensors);
+    controller->compute(sensors, tau);
+    for (size_t i = 0; i < robot.joints.size(); ++i) {
+      const int a = robot.joints[i].actuator_id;
+      d->ctrl[a] = std::clamp(tau[static_cast<long>(i)], m->actuator_ctrlrange[2 * a],
+                              m->actuator_ctrlrange[2 * a + 1]);
+    }
+    applyPushes(d, pushes);
+    mj_step2(m, d);
+
+    judges.sample(m, d, controller->reference());
+    if (telemetry) telemetry->row(m, d, judges.last(), controller->reference());
+    if (options.on_step || video) {
+      const StepView view{m,       d, judges.last(), controller->reference(), judges.failures(),
+                          start_xy};
+      if (options.on_step) options.on_step(view);
+      if (video) video->onStep(view);
+    }
+    progress.update(d->time);
+    if (judges.shouldStop(d->time)) break;
+  }
+  if (video) {
+    try {
+      video->finish();
+    } catch (const std::exception& e) {
+      video_error = e.what();
+    }
+  }
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  RunResult result;
+  result.controller = controller->name();
+  result.estimator = controller->estimator();
+  result.metrics = judges.finish(d, controller->reference().planned_base_xy, wall);
+  result.failures = judges.failures();
+  result.failures.insert(result.failures.begin(), plan_failures.begin(), plan_failures.end());
+  result.passed = result.failures.empty();
+  result.verdict_ok = verdictMatches(scenario, result.passed, result.failures);
+  result.video_error = video_error;
+  result.video_frames = video ? video->framesWritten() : 0;
+  if (telemetry) telemetry->commit();
+  return result;
+}
+
+}  // namespace rh1

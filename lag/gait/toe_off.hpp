@@ -1,0 +1,35 @@
+// Toe-off of the swing foot: the heel leaves the ground first and the foot turns about its
+// toe, then levels out before landing flat.
+//
+// Why: Rh-1's ankles pitch only ±25° (Table I). A swing foot kept flat, as the paper's
+// interpolators keep it, needs the ankle to bend as much as the shank leans; lifting a foot
+// that is still behind the hip asks for 28–30° at 1–2 cm of lift and 0.2 m steps. Turning
+// the foot toe-down by θ relieves the ankle by θ. The toe follows the flat trajectory's toe
+// point, so clearance is never less than the flat foot's.
+#pragma once
+
+#include "lag/gait/foot_pose.hpp"
+
+namespace lag {
+
+struct ToeOff {
+  double max_pitch_rad = 0.0;  // [rad] peak toe-down pitch; 0: the paper's flat swing foot
+  double toe_offset_m = 0.11;  // [m] sole centre to toe tip, along the foot's x axis
+  double peak_fraction = 0.4;  // of the swing time, where the pitch peaks
+  double end_fraction = 0.85;  // of the swing time, where the foot is flat again
+  // [s] the heel starts to rise this long before lift-off, while the foot still stands (in
+  // the double support before its swing): the trailing knee then bends before the foot
+  // leaves the ground instead of reversing from straightening to fast bending at lift-off
+  double lead_s = 0.0;
+  // The whole profile in reverse time, for walking backwards down stairs (the time reverse
+  // of climbing them forwards): the swing foot turns toe-down late, lands on its toe and
+  // lowers its heel in the first lead_s of the double support; it lifts flat.
+  bool reversed = false;
+};
+
+// The swing foot's state at t_s of a swing of T_s, turned about its toe. t_s in [−lead_s, 0)
+// is the heel rise before lift-off (`flat` is then the standing foot); reversed, t_s in
+// (T_s, T_s + lead_s] is the heel coming down after the landing.
+FootState applyToeOff(const FootState& flat, double t_s, double T_s, const ToeOff& toe_off);
+
+}  // namespace lag

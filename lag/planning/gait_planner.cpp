@@ -1,0 +1,234 @@
+#include "lag/planning/gait_planner.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace lag {
+namespace {
+
+const GaitParams& validated(const GaitParams& p) {
+  if (!(p.dt_s > 0.0)) throw std::invalid_argument("gait: dt must be > 0");
+  if (!(p.double_support_s > 0.0)) throw std::invalid_argument("gait: double_support must be > 0");
+  if (!(p.step_time_s > p.double_support_s + p.dt_s)) {
+    throw std::invalid_argument("gait: step_time must exceed double_support by at least a tick");
+  }
+  if (!(p.com_height_m > 0.0)) throw std::invalid_argument("gait: com_height must be > 0");
+  if (!(p.swing_height_m >= 0.0)) throw std::invalid_argument("gait: swing_height must be >= 0");
+  if (!(p.swing_vertical_fraction >= 0.0 && p.swing_vertical_fraction < 0.5))
+    throw std::invalid_argument("gait: swing_vertical must be in [0, 0.5)");
+  if (!(p.preview_s >= p.dt_s)) throw std::invalid_argument("gait: preview must be >= dt");
+  if (!(p.gravity_mps2 > 0.0)) throw std::invalid_argument("gait: gravity must be > 0");
+  return p;
+}
+
+int previewSamples(const GaitParams& p) {
+  return static_cast<int>(std::lround(p.preview_s / p.dt_s));
+}
+
+PreviewGains gainsFor(const GaitParams& p) {
+  const CartTable model{p.dt_s, p.com_height_m, p.gravity_mps2};
+  const PreviewWeights weights{p.zmp_error_weight,
+                               p.jerk_rate_weight.value_or(defaultJerkRateWeight(p.dt_s))};
+  return computePreviewGains(model, weights, previewSamples(p));
+}
+
+FootState standing(const FootPose& pose) {
+  FootState state;
+  state.pose = pose;
+  return state;
+}
+
+// where p lies from the left foot's load point (0) to the right's (1), clamped
+double shareBetween(const Eigen::Vector2d& left, const Eigen::Vector2d& right,
+                    const Eigen::Vector2d& p) {
+  const Eigen::Vector2d seg = right - left;
+  if (seg.squaredNorm() < 1e-12) return 0.5;
+  return std::clamp((p - left).dot(seg) / seg.squaredNorm(), 0.0, 1.0);
+}
+
+}  // namespace
+
+double defaultJerkRateWeight(double dt_s) {
+  constexpr double kKajitaR = 1e-6;    // Kajita 2003, with Qe = 1
+  constexpr double kKajitaT_s = 5e-3;  // [s]
+  return kKajitaR * (kKajitaT_s / dt_s) * (kKajitaT_s / dt_s);
+}
+
+GaitPlanner::GaitPlanner(const GaitParams& params, const WalkRequest& walk)
+    : params_(validated(params)),
+      p_W_com0_(walk.p_W_com0),
+      queue_(walk.left0, walk.right0, walk.first_swing, walk.steps),
+      schedule_(params.step_time_s, params.double_support_s, queue_.numSteps()),
+      zmp_(queue_.footsteps(), schedule_, p_W_com0_.head<2>()),
+      com_z_(queue_.footsteps(), schedule_, p_W_com0_.z(), params.com_height_m,
+             params.com_height_lag_s),
+      pelvis_pitch_(torsoLeanProfile(queue_.footsteps(), schedule_, params.torso_lean)),
+      gains_(gainsFor(params)),
+      controller_(CartTable{params.dt_s, params.com_height_m, params.gravity_mps2}, gains_),
+      window_(previewSamples(params) + 1) {
+  controller_.reset(p_W_com0_.head<2>());
+  rebuild();
+}
+
+void GaitPlanner::rebuild() {
+  // the schedule, references and preview window all follow from the footsteps
+  schedule_ = GaitSchedule(params_.step_time_s, params_.double_support_s, queue_.numSteps());
+  std::vector<Footstep> zmp_points = queue_.footsteps();
+  for (Footstep& f : zmp_points)
+    f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(params_.zmp_offset_x_m, 0, 0);
+  zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>());
+  com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m,
+                            params_.com_height_lag_s);
+  pelvis_pitch_ = torsoLeanProfile(queue_.footsteps(), schedule_, params_.torso_lean);
+  for (int j = 0; j < window_.size(); ++j) {
+    window_.set(j, zmp_.at(static_cast<double>(tick_ + j) * params_.dt_s));
+  }
+}
+
+void GaitPlanner::replaceFutureSteps(const StepCommand& command) {
+  queue_.apply(command);
+  rebuild();
+}
+
+void GaitPlanner::replaceFutureSteps(std::vector<StepParams> steps) {
+  // once the final double support has begun the ZMP is heading for the final midpoint
+  const bool closing =
+      (last_phase_.kind == PhaseKind::kEnd ||
+       (last_phase_.kind == PhaseKind::kDouble && last_phase_.step == schedule_.numSteps()));
+  if (closing && !steps.empty()) {
+    throw std::logic_error("replaceFutureSteps: the walk is already closing, cannot add steps");
+  }
+  queue_.replaceFuture(std::move(steps));
+  rebuild();
+}
+
+FootState GaitPlanner::swingFoot(int step, double t_s) {
+  // one trajectory per step, built when it lifts; a shifted landing is blended in on top
+  if (!swing_ || swing_step_ != step) {
+    const std::vector<Footstep>& feet = queue_.footsteps();
+    swing_.emplace(feet[step - 1].pose, feet[step + 1].pose, schedule_.singleSupportTime(),
+                   params_.swing_height_m, params_.swing_vertical_fraction);
+    swing_step_ = step;
+    blends_.clear();
+  }
+  FootState flat = swing_->evaluate(t_s);
+  const double T = schedule_.singleSupportTime();
+  for (const LandingBlend& b : blends_) {
+    const QuinticState s = b.share.evaluate(t_s - b.from_s);
+    flat.pose.p_W.head<2>() += s.pos * b.shift;
+    flat.v_W.head<2>() += s.vel * b.shift;
+  }
+  return applyToeOff(flat, t_s, T, params_.toe_off);
+}
+
+void GaitPlanner::shiftSwingLanding(const Eigen::Vector2d& shift) {
+  if (last_phase_.kind != PhaseKind::kSingle || timeToLanding() <= 0)
+    throw std::logic_error("shiftSwingLanding: no foot is flying");
+  const int step = last_phase_.step;
+  swingFoot(step, last_phase_.t_s);  // the trajectory exists before it is blended
+  // 0 -> 1 from now to landing, at rest at both ends
+  blends_.push_back(
+      {last_phase_.t_s, shift,
+       Quintic(schedule_.singleSupportTime() - last_phase_.t_s, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0})});
+  queue_.shiftLanding(step, shift);
+  rebuild();
+}
+
+double GaitPlanner::timeToLanding() const {
+  if (last_phase_.kind != PhaseKind::kSingle) return 0.0;
+  return last_phase_.duration_s - last_phase_.t_s;
+}
+
+GaitSample GaitPlanner::step() {
+  const double t = time();
+  const Phase phase = schedule_.at(t);
+  const std::vector<Footstep>& feet = queue_.footsteps();
+
+  // a step is fixed from the tick its swing foot lifts
+  if (phase.kind != PhaseKind::kStart) queue_.markStarted(phase.step);
+  last_phase_ = phase;
+
+  GaitSample sample;
+  sample.t_s = t;
+  sample.phase = phase;
+
+  // the feet: which one stands where, and the swing foot's state
+  const int n = phase.step;
+  const int older = phase.kind == PhaseKind::kStart ? 0 : n;  // feet[older], feet[older + 1]
+  const FootState stance = standing(feet[older].pose);
+  FootState other = standing(feet[older + 1].pose);
+  const bool stance_is_left = feet[older].side == Side::kLeft;
+  if (phase.kind == PhaseKind::kSingle) {
+    other = swingFoot(n, phase.t_s);
+    sample.support = stance_is_left ? SupportPhase::kLeft : SupportPhase::kRight;
+  }
+  // the foot that lifts next raises its heel in the last toe_off.lead_s before lift-off
+  FootState standing_foot = stance;
+  const bool before_lift = phase.kind == PhaseKind::kStart || phase.kind == PhaseKind::kDouble;
+  const double to_lift_s = phase.duration_s - phase.t_s;
+  const ToeOff& toe = params_.toe_off;
+  if (!toe.reversed && before_lift && older + 1 <= schedule_.numSteps() && toe.lead_s > 0 &&
+      to_lift_s < toe.lead_s) {
+    standing_foot = applyToeOff(stance, -to_lift_s, schedule_.singleSupportTime(), toe);
+  }
+  // reversed: the foot that has just landed on its toe lowers its heel
+  if (toe.reversed && phase.kind == PhaseKind::kDouble && n >= 1 && phase.t_s < toe.lead_s) {
+    other = applyToeOff(other, schedule_.singleSupportTime() + phase.t_s,
+                        schedule_.singleSupportTime(), toe);
+  }
+  sample.left = stance_is_left ? standing_foot : other;
+  sample.right = stance_is_left ? other : standing_foot;
+
+  if (sample.support == SupportPhase::kDouble) {
+    // measured between the feet's ZMP points on the ground (a rising heel's pose has moved)
+    const Eigen::Vector2d p_stance = zmp_.footPoint(older), p_other = zmp_.footPoint(older + 1);
+    sample.right_share = stance_is_left ? shareBetween(p_stance, p_other, window_.front())
+                                        : shareBetween(p_other, p_stance, window_.front());
+  } else {
+    sample.right_share = sample.support == SupportPhase::kRight ? 1.0 : 0.0;
+  }
+
+  // the COM: x, y from the preview controller, z following the support
+  const QuinticState z = com_z_.at(t);
+  sample.zmp_ref_W = window_.front();
+  sample.p_W_com << controller_.position(), z.pos;
+  sample.v_W_com << controller_.velocity(), z.vel;
+  sample.a_W_com << controller_.acceleration(), z.acc;
+  sample.pelvis_pitch_rad = pelvis_pitch_.at(t).pos;
+
+  // advance the controller and slide the window one tick on
+  controller_.update(window_.xs(), window_.ys());
+  ++tick_;
+  window_.push(zmp_.at(static_cast<double>(tick_ + window_.size() - 1) * params_.dt_s));
+  return sample;
+}
+
+bool GaitPlanner::finished() const {
+  const double t = time();
+  if (schedule_.at(t).kind != PhaseKind::kEnd) return false;
+  return (controller_.position() - zmp_.finalPoint()).norm() < kRestPosition_m &&
+         controller_.velocity().norm() < kRestVelocity_mps &&
+         controller_.acceleration().norm() < kRestAcceleration_mps2 &&
+         std::abs(com_z_.at(t).vel) < kRestVelocity_mps;
+}
+
+std::vector<GaitSample> planWalk(const GaitParams& params, const WalkRequest& walk,
+                                 double max_settle_s) {
+  GaitPlanner planner(params, walk);
+  std::vector<GaitSample> samples;
+  const double give_up_s = planner.schedule().endBegin() + max_settle_s;
+  constexpr double kTypicalSettle_s = 3.0;
+  samples.reserve(
+      static_cast<std::size_t>((give_up_s - max_settle_s + kTypicalSettle_s) / params.dt_s));
+  while (!planner.finished()) {
+    if (planner.time() > give_up_s) {
+      throw std::runtime_error("planWalk: the COM did not settle after the last step");
+    }
+    samples.push_back(planner.step());
+  }
+  samples.push_back(planner.step());
+  return samples;
+}
+
+}  // namespace lag

@@ -1,0 +1,162 @@
+// The LAG planner: footsteps, swing feet, ZMP reference and COG, one control tick at a time.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lag/planning/com_height.hpp"
+#include "lag/gait/foot_pose.hpp"
+#include "lag/gait/footsteps.hpp"
+#include "lag/gait/gait_schedule.hpp"
+#include "lag/planning/preview_control.hpp"
+#include "lag/planning/preview_window.hpp"
+#include "lag/math/quintic.hpp"
+#include "lag/gait/step_queue.hpp"
+#include "lag/gait/swing_trajectory.hpp"
+#include "lag/gait/toe_off.hpp"
+#include "lag/gait/torso_lean.hpp"
+#include "lag/planning/zmp_reference.hpp"
+
+namespace lag {
+
+struct GaitParams {
+  double step_time_s = 0.8;       // [s] whole step: single support + double support
+  double double_support_s = 0.2;  // [s]
+  double com_height_m = 0.72;     // [m] Zc, COM height above the support foot
+  double swing_height_m = 0.04;   // [m] swing apex above the higher of lift-off and landing
+  // of the single support, that a swing between levels moves only vertically: first on a
+  // step up, last on a step down (SwingTrajectory); 0 keeps the paper's all-axes swing
+  double swing_vertical_fraction = 0.0;
+  double preview_s = 1.6;         // [s] preview horizon
+  double dt_s = 0.001;            // [s] planner tick, also the preview controller's sample time
+  double gravity_mps2 = 9.81;     // [m/s²]
+  double zmp_error_weight = 1.0;  // Qe of the preview cost
+  // R of the preview cost; unset: defaultJerkRateWeight(dt_s)
+  std::optional<double> jerk_rate_weight;
+  ToeOff toe_off;  // of the swing foot; the default (0) keeps it flat, as the paper does
+  // [m] where in each foot the ZMP reference sits, along the foot's x axis from the sole
+  // centre (the paper's P^n is the foot frame's origin; 0 keeps it at the sole centre). A
+  // point nearer the ankle keeps the trailing ankle within the legs' reach on long steps.
+  double zmp_offset_x_m = 0.0;
+  // [s] a rise of the COM height starts this much later, a descent this much earlier, than
+  // centred on the double support (ComHeightProfile)
+  double com_height_lag_s = 0.0;
+  TorsoLean torso_lean;  // the pelvis's lean into slopes; the default keeps it upright
+};
+
+// Kajita's R = 1e-6 at T = 5 ms, rescaled to dt. The cost sums Qe·e² + R·Δu² per sample with
+// Δu ≈ T·u̇, so the same continuous-time trade-off (and the same closed loop) needs R ∝ 1/T².
+double defaultJerkRateWeight(double dt_s);
+
+// The walk to plan: the feet and COM where the robot stands, and the steps.
+struct WalkRequest {
+  FootPose left0;                                          // sole centre of the left foot
+  FootPose right0;                                         // sole centre of the right foot
+  Eigen::Vector3d p_W_com0 = Eigen::Vector3d(0, 0, 0.72);  // [m] standing COM, at rest
+  std::vector<StepParams> steps;
+  Side first_swing = Side::kLeft;
+};
+
+enum class SupportPhase { kDouble, kLeft, kRight };
+
+// Everything the controller needs at one tick.
+struct GaitSample {
+  double t_s = 0.0;  // [s]
+  Phase phase;       // start / single / double / end, with the step number
+  SupportPhase support = SupportPhase::kDouble;
+  Eigen::Vector2d zmp_ref_W = Eigen::Vector2d::Zero();  // [m]
+  Eigen::Vector3d p_W_com = Eigen::Vector3d::Zero();    // [m]
+  Eigen::Vector3d v_W_com = Eigen::Vector3d::Zero();    // [m/s]
+  Eigen::Vector3d a_W_com = Eigen::Vector3d::Zero();    // [m/s²]
+  FootState left;                                       // sole centre
+  FootState right;
+  // the share of the weight the plan puts on the right foot: 1 / 0 in right / left single
+  // support; with both feet down, where the ZMP reference lies between the feet's ZMP points
+  // (so it reaches 0 or 1 exactly when a foot lifts)
+  double right_share = 0.5;
+  // [rad] the pelvis's pitch, positive leaning forward (GaitParams::torso_lean)
+  double pelvis_pitch_rad = 0.0;
+};
+
+// "At rest" for finished() (here and in TwoStagePlanner): well inside the bench's 1 mm and
+// 1 mm/s final checks.
+inline constexpr double kRestPosition_m = 1e-4;
+inline constexpr double kRestVelocity_mps = 1e-4;
+inline constexpr double kRestAcceleration_mps2 = 1e-3;
+
+// Plans the walk tick by tick. The COM's x and y come from the preview controller running at
+// the planner tick dt over a window of preview_s / dt ZMP reference samples, refilled whenever
+// the future steps change; its z from ComHeightProfile. The COM starts at rest at p_W_com0; the
+// ZMP reference starts under it (see ZmpReference).
+class GaitPlanner {
+ public:
+  // throws std::invalid_argument on bad parameters
+  GaitPlanner(const GaitParams& params, const WalkRequest& walk);
+
+  // the sample at time(), then moves one tick on
+  GaitSample step();
+
+  // In single support: moves the flying foot's landing horizontally by `shift` (and the
+  // steps after it with it); the swing foot blends onto the new landing from where it is,
+  // with its velocity and acceleration continuous. A step that catches a push. Throws
+  // std::logic_error outside single support.
+  void shiftSwingLanding(const Eigen::Vector2d& shift);
+  // [s] time left until the flying foot lands; 0 outside single support
+  double timeToLanding() const;
+
+  // Real-time change of the steps not yet started (a step starts when its swing foot lifts).
+  // The ZMP reference over the preview window is rebuilt; the COM state is untouched, so its
+  // position, velocity and acceleration stay continuous.
+  void replaceFutureSteps(const StepCommand& command);
+  // As above with a new list for the steps not yet started, which may change their number.
+  // Throws std::logic_error when adding steps once the final double support has begun.
+  void replaceFutureSteps(std::vector<StepParams> steps);
+
+  // the walk is over: every step done and the COM at rest over the final ZMP
+  bool finished() const;
+
+  double time() const { return static_cast<double>(tick_) * params_.dt_s; }  // [s] next sample
+  const GaitParams& params() const { return params_; }
+  const GaitSchedule& schedule() const { return schedule_; }
+  const std::vector<Footstep>& footsteps() const { return queue_.footsteps(); }
+  const std::vector<StepParams>& steps() const { return queue_.steps(); }
+  // steps whose swing foot has lifted: from then on they can no longer change
+  int numStartedSteps() const { return queue_.numStarted(); }
+  const ZmpReference& zmpReference() const { return zmp_; }
+  const PreviewGains& gains() const { return gains_; }
+  const CartTable& cartTable() const { return controller_.model(); }
+
+ private:
+  void rebuild();
+  FootState swingFoot(int step, double t_s);
+
+  GaitParams params_;
+  Eigen::Vector3d p_W_com0_;
+  StepQueue queue_;
+  GaitSchedule schedule_;
+  ZmpReference zmp_;
+  ComHeightProfile com_z_;
+  SupportProfile pelvis_pitch_;
+  PreviewGains gains_;
+  PreviewController controller_;
+  PreviewWindow window_;
+  long tick_ = 0;
+  Phase last_phase_;                      // of the last sample given out (kStart before the first)
+  std::optional<SwingTrajectory> swing_;  // of step swing_step_
+  int swing_step_ = 0;
+  struct LandingBlend {
+    double from_s;          // [s] local swing time the blend starts at
+    Eigen::Vector2d shift;  // [m]
+    Quintic share;          // of the shift, 0 -> 1 from from_s to landing
+  };
+  std::vector<LandingBlend> blends_;  // of swing_step_
+};
+
+// The whole plan (for `rh1bench plan`): step() until finished(), plus the final resting sample.
+// Throws std::runtime_error if the COM has not settled max_settle_s after the last step.
+std::vector<GaitSample> planWalk(const GaitParams& params, const WalkRequest& walk,
+                                 double max_settle_s = 10.0);
+
+}  // namespace lag

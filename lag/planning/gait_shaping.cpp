@@ -1,0 +1,211 @@
+#include "lag/planning/gait_shaping.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "lag/gait/torso_lean.hpp"
+
+namespace lag {
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+std::string format(const char* fmt, double a, double b = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf), fmt, a, b);
+  return buf;
+}
+
+ShapingVariable fixed(const std::string& attribute, double value, std::string why) {
+  return {attribute, value, value, value, std::move(why)};
+}
+
+}  // namespace
+
+WalkGeometry walkGeometry(const std::vector<Footstep>& feet, const std::vector<StepParams>& steps) {
+  WalkGeometry g;
+  for (const StepParams& s : steps) {
+    g.max_forward_m = std::max(g.max_forward_m, s.lx);
+    g.max_backward_m = std::max(g.max_backward_m, -s.lx);
+  }
+  // level changes between each landing and its support foot (feet[n + 1] over feet[n]), both
+  // standing level (a stair, as TorsoLean::stairs has it: on a ramp the feet are apart in
+  // height too, but that is the slope's)
+  for (size_t i = 1; i + 1 < feet.size(); ++i) {
+    if (std::abs(slopeUnder(feet[i].pose)) > kLevelGround_rad ||
+        std::abs(slopeUnder(feet[i + 1].pose)) > kLevelGround_rad)
+      continue;
+    const double dz = feet[i + 1].pose.p_W.z() - feet[i].pose.p_W.z();
+    g.max_rise_m = std::max(g.max_rise_m, dz);
+    g.max_descent_m = std::max(g.max_descent_m, -dz);
+    const size_t step = i - 1;  // steps[step] lands feet[i + 1]
+    if (-dz > kLevelChange_m && step < steps.size() && steps[step].lx < 0.0)
+      g.descends_backwards = true;
+  }
+  for (const Footstep& f : feet) {
+    const double slope = slopeUnder(f.pose);
+    g.max_slope_up_rad = std::max(g.max_slope_up_rad, slope);
+    g.max_slope_down_rad = std::max(g.max_slope_down_rad, -slope);
+  }
+  return g;
+}
+
+std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeometry& leg,
+                                          const ShapingInputs& in) {
+  std::vector<ShapingVariable> v;
+  const double stride = std::max(walk.max_forward_m, walk.max_backward_m);
+  const bool stairs = walk.levelChanges();
+  const double rise = std::max(walk.max_rise_m, walk.max_descent_m);
+  const double slope = std::max(walk.max_slope_up_rad, walk.max_slope_down_rad);
+
+  // Between levels the starts below are the values the committed 6 and 10 cm stair gaits were
+  // found to need (a search outside the planner, before it had one); the search moves them.
+  // The ZMP point under the ankle axis: the support ankle then carries the ZMP with the least
+  // torque, and the trailing ankle (the bound that long steps reach first) is nearest its
+  // foot. Between levels 2.5 cm further back: the trailing ankle reaches down to a tread below.
+  // Searched within 3.5 cm of the sole's heel and toe edges at most: the closed loop's ZMP
+  // runs a few centimetres off its reference, and a point nearer the edge leaves it no room
+  // (shaped stairs with the point 3 cm from the heel met the heel edge in simulation).
+  const double zmp_reach = leg.sole_half_length_m - 0.035;
+  const double zmp_x = leg.ankle_ahead_of_sole_centre_m - (stairs ? 0.025 : 0.0);
+  const double zmp_lo = stairs ? -zmp_reach : -0.07;
+  v.push_back({"zmp_offset_x", std::max(zmp_x, zmp_lo), zmp_lo, std::min(0.03, zmp_reach),
+               stairs ? format("2.5 cm behind the ankle axis (%.3f m from the sole centre)", zmp_x)
+                      : format("under the ankle axis, %.3f m from the sole centre", zmp_x)});
+
+  // Toe-off relieves the trailing ankle by its own angle (toe_off.hpp). Lifting a flat foot
+  // from the home crouch already needs about 10° more than the ankle has; a stride adds the
+  // shank's lean over half of it; a slope tilts the foot against the shank by its angle.
+  // Between levels 25°, turned about the toe on the tread's edge.
+  const double lean_rad = std::atan2(0.5 * stride, leg.home_com_height_m);
+  const double toe =
+      stairs ? 25.0 : std::clamp(10.0 + (lean_rad + slope) / kDeg, 0.0, 30.0);
+  v.push_back({"toe_off_deg", toe, 0.0, 30.0,
+               stairs ? std::string("between levels: 25 deg")
+                      : format("lift-off behind the hip: 10 deg from the crouch + %.1f deg of "
+                               "stride and slope",
+                               toe - 10.0)});
+
+  // When in the swing the toe-off peaks and the foot is level again: (0.4, 0.85) on one
+  // level; between levels (0.3, 0.95), the toe kept down over the nosing until the landing.
+  // (searched between levels only: on one level the angle alone does it, and two fewer
+  // dimensions let a short search converge)
+  if (stairs) {
+    v.push_back({"toe_off_peak", 0.3, 0.2, 0.6, "peaks at 0.3 of the swing"});
+    v.push_back({"toe_off_end", 0.95, 0.7, 0.98, "level again at 0.95 of the swing"});
+  } else {
+    v.push_back(fixed("toe_off_peak", 0.4, "peaks at 0.4 of the swing"));
+    v.push_back(fixed("toe_off_end", 0.85, "level again at 0.85 of the swing"));
+  }
+
+  // The heel rises a little before lift-off: the trailing knee starts bending with the foot
+  // still down instead of reversing at lift-off (the knee's speed bound). Between levels for
+  // half the double support.
+  const double lead = std::min(stairs ? 0.1 : 0.05, 0.5 * in.double_support_s);
+  v.push_back({"toe_off_lead", lead, 0.0, std::min(in.double_support_s, stairs ? 0.12 : 0.1),
+               format("the heel rises %.3f s before lift-off", lead)});
+
+  // Where the user's (or the home) COM height is, within what the legs reach: higher
+  // straightens the knees (less torque) until the trailing leg runs out of reach.
+  v.push_back({"com_height", in.com_height_m,
+               std::min(in.com_height_m, leg.home_com_height_m) - 0.04,
+               std::max(in.com_height_m, leg.home_com_height_m) + 0.01,
+               format("the file's com_height or the home posture's, %.4f m", in.com_height_m)});
+
+  v.push_back({"swing_height", in.swing_height_m, std::max(0.01, in.swing_height_m - 0.015),
+               in.swing_height_m + 0.03,
+               format("the file's swing_height or its default, %.3f m", in.swing_height_m)});
+
+  if (stairs) {
+    // Rise first, then move over the nosing: the share of the swing that climbs the rise
+    // plus the toe's clearance at about the swing's mean vertical speed.
+    // (at 0.7 m per swing: the rate of the committed 6 and 10 cm stairs gaits)
+    const double share = std::clamp(rise / 0.7, 0.05, 0.3);
+    v.push_back({"swing_vertical", share, 0.0, 0.35,
+                 format("a %.2f share of the swing lifts straight over the %.3f m rise", share,
+                        rise)});
+    // The COM rises after the trailing foot has lifted (and falls before the lead lands), the
+    // later the higher the rise: a step time per 0.42 m of rise (0.3 s at 10 cm, 1.24 s steps)
+    const double lag = std::min(0.35, rise / 0.42) * in.step_time_s;
+    v.push_back({"com_height_lag", lag, 0.0, 0.35 * in.step_time_s,
+                 format("the COM changes level %.3f s off the double support's centre", lag)});
+    v.push_back({"torso_lean_stairs_deg", 5.0, 0.0, 10.0,
+                 "a forward lean keeps the hips back over a tread below"});
+  } else {
+    v.push_back(fixed("swing_vertical", 0.0, "no level changes"));
+    v.push_back(fixed("com_height_lag", 0.0, "no level changes"));
+    v.push_back(fixed("torso_lean_stairs_deg", 0.0, "no level changes"));
+  }
+  // On a slope the pelvis leans with it: the stance shank stays nearer upright, which is
+  // what the ankle's 25° bound needs on a toe-up foot.
+  if (walk.max_slope_up_rad > kLevelGround_rad)
+    v.push_back({"torso_lean_up", 0.5, 0.0, 1.2, "half of the uphill slope"});
+  else
+    v.push_back(fixed("torso_lean_up", 0.0, "no uphill slope"));
+  if (walk.max_slope_down_rad > kLevelGround_rad)
+    v.push_back({"torso_lean_down", 0.5, 0.0, 1.2, "half of the downhill slope"});
+  else
+    v.push_back(fixed("torso_lean_down", 0.0, "no downhill slope"));
+  // A toe must stop short of a riser ahead by more than the plan's 2 cm sole sampling.
+  v.push_back(fixed("riser_clearance", stairs ? 0.025 : 0.0,
+                    stairs ? "toes 25 mm short of a riser" : "no risers"));
+  // Backwards down stairs is the climb in reverse time: land on the toe, lower the heel.
+  // Down a level only (no rise anywhere), forwards or backwards, the foot lands toe first and
+  // lowers its heel (the climb's toe-off in reverse time): the lead leg reaches the tread
+  // below with its toe instead of its heel.
+  const bool down_only = walk.max_descent_m > kLevelChange_m && walk.max_rise_m <= kLevelChange_m;
+  v.push_back(fixed("toe_off_reversed", down_only || walk.descends_backwards ? 1.0 : 0.0,
+                    down_only || walk.descends_backwards
+                        ? "down a level: toe-first landing, the heel lowered after"
+                        : "heel-first landing"));
+  return v;
+}
+
+namespace {
+
+struct Term {
+  const char* name;
+  double value;
+};
+
+std::vector<Term> terms(const PlanUsage& u, const ShapingTargets& t) {
+  return {{"range", (u.range_margin_rad - t.range_allowance_rad) / t.range_rad},
+          {"speed", (1.0 - t.ratio_allowance - u.speed_ratio) / t.speed},
+          {"torque", (1.0 - t.ratio_allowance - u.torque_ratio) / t.torque},
+          {"zmp", u.dynamic_zmp_margin_m / t.dynamic_zmp_m},
+          {"terrain", (u.terrain_clearance_m + t.terrain_depth_m) / t.terrain_depth_m},
+          {"feet", u.feet_clear ? 1e9 : -10.0},
+          {"incomplete", u.complete ? 1e9 : -10.0}};
+}
+
+}  // namespace
+
+double shapingScore(const PlanUsage& usage, const ShapingTargets& targets) {
+  double worst = 1e300, broken = 0.0;
+  for (const Term& term : terms(usage, targets)) {
+    // a non-finite figure (a plan whose IK failed) is the worst there is
+    const double v = std::isfinite(term.value) ? std::max(term.value, -10.0) : -10.0;
+    worst = std::min(worst, v);
+    if (v < 0.0) broken += v;
+  }
+  // A plan past a limit scores the sum of how far past each kind it is, so that a search sees
+  // the progress on one limit while another is still broken; within every limit, the worst
+  // margin. Both are continuous at 0.
+  return worst < 0.0 ? broken : worst;
+}
+
+std::string bindingLimit(const PlanUsage& usage, const ShapingTargets& targets) {
+  std::string name;
+  double worst = 1e300;
+  for (const Term& term : terms(usage, targets)) {
+    const double v = std::isfinite(term.value) ? term.value : -10.0;
+    if (v < worst) {
+      worst = v;
+      name = term.name;
+    }
+  }
+  return name;
+}
+
+}  // namespace lag

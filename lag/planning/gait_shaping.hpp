@@ -1,0 +1,102 @@
+// Gait shaping: the planner's choice of every gait quantity beyond the paper's step timing,
+// COM height and swing height (toe-off, the ZMP point in the foot, the COM profile across
+// level changes, the swing's vertical share, the pelvis lean, the clearances), from the walk's
+// geometry and Rh-1's limits.
+//
+// Two parts, both deterministic:
+//  - shapingRules(): closed-form starting values from the footsteps and the leg's geometry,
+//    each with the range a search may move it in and the reason it starts where it does;
+//  - shapingScore(): one number for how well a planned walk keeps to every limit, the worst
+//    of the margins to each kind of limit, each normalised by the margin the planner aims to
+//    keep (ShapingTargets). A search over the free quantities maximises it; >= 1 keeps every
+//    target margin, > 0 keeps every limit.
+// The search itself needs the whole plan check (the app's, over the real terrain), so it
+// runs there; lag gives it the variables, their bounds and the objective.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "lag/gait/footsteps.hpp"
+
+namespace lag {
+
+// What a walk asks of the legs, from its footsteps (feet as planFootsteps gives them).
+struct WalkGeometry {
+  double max_forward_m = 0.0;   // [m] the longest step forward (lx > 0)
+  double max_backward_m = 0.0;  // [m] the longest step backward (|lx| of lx < 0)
+  double max_rise_m = 0.0;      // [m] the highest landing above its support foot
+  double max_descent_m = 0.0;   // [m] the deepest landing below its support foot
+  double max_slope_up_rad = 0.0;    // [rad] steepest ground a foot stands on, rising ahead
+  double max_slope_down_rad = 0.0;  // [rad] steepest ground falling ahead
+  bool descends_backwards = false;  // a step down taken with lx < 0
+  bool levelChanges() const { return max_rise_m > kLevelChange_m || max_descent_m > kLevelChange_m; }
+};
+WalkGeometry walkGeometry(const std::vector<Footstep>& feet, const std::vector<StepParams>& steps);
+
+// The leg's geometry that the rules use, from the robot model.
+struct LegGeometry {
+  // [m] the ankle axis ahead of the sole centre (negative: behind it); Rh-1: -0.045
+  double ankle_ahead_of_sole_centre_m = -0.045;
+  double sole_half_length_m = 0.11;     // [m]
+  double home_com_height_m = 0.75;      // [m] COM above the soles in the home posture
+  double ankle_pitch_limit_rad = 0.436;  // [rad] |ankle pitch| bound (Table I: 25°)
+};
+
+// One shaping quantity, named as the scenario attribute that would set it explicitly
+// (`<gait toe_off_deg=…>`), in that attribute's unit.
+struct ShapingVariable {
+  std::string attribute;
+  double value = 0.0;  // the rule's starting value
+  double lo = 0.0, hi = 0.0;  // what a search may move it within
+  std::string why;     // the rule, as `plan` prints it
+};
+
+// The walk's timing and the user's v1 values the rules start from.
+struct ShapingInputs {
+  double step_time_s = 0.8;
+  double double_support_s = 0.2;
+  double com_height_m = 0.75;   // [m] the user's com_height, or the home COM height
+  double swing_height_m = 0.04;  // [m] the user's swing_height (or its default)
+};
+
+// The starting values of every shaping quantity for this walk, in a fixed order. Quantities a
+// walk does not need (a lean on flat ground, a vertical swing share without level changes) come
+// with lo == hi == value, so a search leaves them as they are.
+std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeometry& leg,
+                                          const ShapingInputs& inputs);
+
+// A planned walk's use of each kind of limit (the plan check's figures).
+struct PlanUsage {
+  double range_margin_rad = 1.0;  // the joint angle nearest its bound (negative: past it)
+  double speed_ratio = 0.0;       // peak |q̇| / limit
+  double torque_ratio = 0.0;      // peak predicted |τ| / nominal
+  double dynamic_zmp_margin_m = 0.1;  // the multibody ZMP inside the planned support
+  double terrain_clearance_m = 0.0;   // the swing soles above the terrain (negative: inside)
+  bool feet_clear = true;             // swing sole kept from the support sole
+  bool complete = true;               // the plan reached the walk's end
+};
+
+// The margin the planner aims to keep to each limit: the score's unit per kind.
+struct ShapingTargets {
+  double range_rad = 2.0 * kPi / 180.0;  // 2° inside every joint range
+  double speed = 0.10;                    // 10 % under every speed limit
+  double torque = 0.10;                   // 10 % under every nominal torque
+  double dynamic_zmp_m = 0.010;           // 10 mm inside the planned support
+  double terrain_depth_m = 0.002;         // the plan check's own tolerance into the terrain
+  // Held back from each limit before the margin counts, for a plan at a coarser tick than the
+  // check's: its joint angles and ratios differ from the fine plan's by up to about this.
+  double range_allowance_rad = 0.0;
+  double ratio_allowance = 0.0;
+};
+
+// The worst normalised margin: min over (range margin / target, (1 − speed ratio) / target,
+// (1 − torque ratio) / target, ZMP margin / target, (clearance + depth) / depth), each term
+// floored at −10; an incomplete plan or swing feet that meet count −10. Past a limit (a term
+// < 0), the sum of the negative terms instead, so each broken limit counts.
+double shapingScore(const PlanUsage& usage, const ShapingTargets& targets = {});
+// The term that sets the score, by name ("range", "speed", "torque", "zmp", "terrain",
+// "feet", "incomplete"), for `plan` and `tune` to say what binds.
+std::string bindingLimit(const PlanUsage& usage, const ShapingTargets& targets = {});
+
+}  // namespace lag

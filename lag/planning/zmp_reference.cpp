@@ -1,0 +1,54 @@
+#include "lag/planning/zmp_reference.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace lag {
+namespace {
+
+Eigen::Vector2d lerp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double s) {
+  return a + std::clamp(s, 0.0, 1.0) * (b - a);
+}
+
+}  // namespace
+
+ZmpReference::ZmpReference(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
+                           const Eigen::Vector2d& p_start_W)
+    : schedule_(schedule), p_start_W_(p_start_W) {
+  if (static_cast<int>(feet.size()) != schedule.numSteps() + 2) {
+    throw std::invalid_argument("ZmpReference: need numSteps + 2 footsteps");
+  }
+  p_W_feet_.reserve(feet.size());
+  for (const Footstep& foot : feet) p_W_feet_.push_back(foot.pose.p_W.head<2>());
+
+  // with no steps the robot stays where it stands
+  const int n = schedule.numSteps();
+  p_final_W_ = n == 0 ? p_start_W : 0.5 * (p_W_feet_[n] + p_W_feet_[n + 1]);
+}
+
+Eigen::Vector2d ZmpReference::medianPoint(int step) const {
+  return 0.5 * (p_W_feet_[step] + p_W_feet_[step + 1]);
+}
+
+Eigen::Vector2d ZmpReference::at(const Phase& phase) const {
+  const int n = phase.step;
+  switch (phase.kind) {
+    case PhaseKind::kStart: {
+      // hold, then shift onto the first support foot feet[1] during the last double support
+      const double hold_s = schedule_.startDuration() - schedule_.doubleSupportTime();
+      const double s = (phase.t_s - hold_s) / schedule_.doubleSupportTime();
+      return lerp(p_start_W_, p_W_feet_[1], s);
+    }
+    case PhaseKind::kSingle:
+      return p_W_feet_[n];
+    case PhaseKind::kDouble: {
+      const Eigen::Vector2d& p_to = n == schedule_.numSteps() ? p_final_W_ : p_W_feet_[n + 1];
+      return lerp(p_W_feet_[n], p_to, phase.t_s / phase.duration_s);
+    }
+    case PhaseKind::kEnd:
+      break;
+  }
+  return p_final_W_;
+}
+
+}  // namespace lag

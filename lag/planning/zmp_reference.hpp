@@ -1,0 +1,47 @@
+// ZMP reference of the walk (paper §III, eq. 15 as fixed in DESIGN.md).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "lag/gait/footsteps.hpp"
+#include "lag/gait/gait_schedule.hpp"
+
+namespace lag {
+
+// The reference, on the ground plane (x, y in W), phase by phase:
+//   kStart:  holds p_start (where the standing COM is, normally the midpoint between the feet:
+//            a standing robot's ZMP is under its COM, so the reference starts without a jump),
+//            then moves linearly to the first support foot in the start's last double_support;
+//   kSingle: at the support foot's sole centre;
+//   kDouble: moves linearly from the old support P^{n-1} to the new one P^n, so it passes the
+//            median point ZMP̄ (eq. 15) at mid double support; the last step's double support
+//            ends halfway between the final feet instead;
+//   kEnd:    stays halfway between the final feet.
+// Linear moves keep the reference continuous with a bounded rate; the preview controller
+// smooths the corners.
+class ZmpReference {
+ public:
+  // feet as planFootsteps() lays them out, for schedule.numSteps() steps
+  ZmpReference(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
+               const Eigen::Vector2d& p_start_W);
+
+  Eigen::Vector2d at(double t_s) const { return at(schedule_.at(t_s)); }
+  Eigen::Vector2d at(const Phase& phase) const;
+
+  // ZMP̄ of step n = P^{n-1} + Rz(θz^n)·(L^n / 2), which eq. 14 makes the midpoint of P^{n-1}, P^n
+  Eigen::Vector2d medianPoint(int step) const;
+  Eigen::Vector2d finalPoint() const { return p_final_W_; }
+
+  // foot i's ZMP point, projected
+  Eigen::Vector2d footPoint(int i) const { return p_W_feet_.at(i); }
+
+ private:
+  GaitSchedule schedule_;
+  std::vector<Eigen::Vector2d> p_W_feet_;  // feet[i] sole centres, projected
+  Eigen::Vector2d p_start_W_;
+  Eigen::Vector2d p_final_W_;
+};
+
+}  // namespace lag

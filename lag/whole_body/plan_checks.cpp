@@ -1,0 +1,241 @@
+#include "lag/whole_body/plan_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace lag {
+namespace {
+
+double pointSegmentDistance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
+                            const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double t = std::clamp((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-300), 0.0, 1.0);
+  return (a + t * ab - p).norm();
+}
+
+// separating axis test on the edge normals of both convex polygons
+bool overlap(const std::array<Eigen::Vector2d, 4>& a, const std::array<Eigen::Vector2d, 4>& b) {
+  for (const auto* poly : {&a, &b}) {
+    for (size_t i = 0; i < 4; ++i) {
+      const Eigen::Vector2d e = (*poly)[(i + 1) % 4] - (*poly)[i];
+      const Eigen::Vector2d n(-e.y(), e.x());
+      double amin = 1e300, amax = -1e300, bmin = 1e300, bmax = -1e300;
+      for (const auto& p : a) amin = std::min(amin, n.dot(p)), amax = std::max(amax, n.dot(p));
+      for (const auto& p : b) bmin = std::min(bmin, n.dot(p)), bmax = std::max(bmax, n.dot(p));
+      if (amax < bmin || bmax < amin) return false;
+    }
+  }
+  return true;
+}
+
+const char* kindName(PlanViolation::Kind k) {
+  switch (k) {
+    case PlanViolation::Kind::kRange:
+      return "joint range";
+    case PlanViolation::Kind::kSpeed:
+      return "joint speed";
+    case PlanViolation::Kind::kTorque:
+      return "joint torque";
+    case PlanViolation::Kind::kFootClearance:
+      return "swing foot clearance";
+    case PlanViolation::Kind::kTerrainClearance:
+      return "swing sole in the terrain";
+  }
+  return "?";
+}
+
+}  // namespace
+
+std::string PlanViolation::message() const {
+  std::ostringstream out;
+  out << kindName(kind) << ": " << what << " at step " << step << ", t = " << t_s << " s: " << value
+      << " beyond the limit " << limit;
+  return out.str();
+}
+
+std::vector<PlanViolation> firstViolationOfEachKind(const std::vector<PlannedJointSample>& plan,
+                                                    const JointLimits& limits) {
+  const Eigen::Index n = static_cast<Eigen::Index>(limits.names.size());
+  if (limits.lo.size() != n || limits.hi.size() != n || limits.max_speed.size() != n ||
+      limits.nominal_torque.size() != n)
+    throw std::invalid_argument("checkJointLimits: every limit needs one entry per joint");
+  // one scan in time order; a kind is recorded the first time it is broken, so the list
+  // comes out earliest first (within a tick: range, then speed, then torque)
+  std::vector<PlanViolation> out;
+  bool range = false, speed = false, torque = false;
+  for (const PlannedJointSample& s : plan) {
+    if (s.q.size() != n || s.qd.size() != n || (s.tau.size() != 0 && s.tau.size() != n))
+      throw std::invalid_argument("checkJointLimits: a sample's size is not the joints'");
+    auto found = [&](PlanViolation::Kind kind, Eigen::Index j, double value, double limit) {
+      out.push_back({kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)], value, limit});
+    };
+    for (Eigen::Index j = 0; j < n && !range; ++j) {
+      if (s.q[j] < limits.lo[j] || s.q[j] > limits.hi[j]) {
+        found(PlanViolation::Kind::kRange, j, s.q[j],
+              s.q[j] < limits.lo[j] ? limits.lo[j] : limits.hi[j]);
+        range = true;
+      }
+    }
+    for (Eigen::Index j = 0; j < n && !speed; ++j) {
+      if (std::abs(s.qd[j]) > limits.max_speed[j]) {
+        found(PlanViolation::Kind::kSpeed, j, s.qd[j], limits.max_speed[j]);
+        speed = true;
+      }
+    }
+    for (Eigen::Index j = 0; j < s.tau.size() && !torque; ++j) {
+      if (std::abs(s.tau[j]) > limits.nominal_torque[j]) {
+        found(PlanViolation::Kind::kTorque, j, s.tau[j], limits.nominal_torque[j]);
+        torque = true;
+      }
+    }
+    if (range && speed && torque) break;
+  }
+  return out;
+}
+
+std::optional<PlanViolation> checkJointLimits(const std::vector<PlannedJointSample>& plan,
+                                              const JointLimits& limits) {
+  std::vector<PlanViolation> all = firstViolationOfEachKind(plan, limits);
+  if (all.empty()) return std::nullopt;
+  return all.front();
+}
+
+PeakUsage peakUsage(const std::vector<PlannedJointSample>& plan, const JointLimits& limits) {
+  PeakUsage u;
+  u.range.kind = PlanViolation::Kind::kRange;
+  u.speed.kind = PlanViolation::Kind::kSpeed;
+  u.torque.kind = PlanViolation::Kind::kTorque;
+  const Eigen::Index n = static_cast<Eigen::Index>(limits.names.size());
+  auto keep = [&](PlanViolation& peak, double& peak_ratio, double ratio,
+                  const PlannedJointSample& s, Eigen::Index j, double value, double limit) {
+    if (ratio <= peak_ratio) return;
+    peak_ratio = ratio;
+    peak =
+        PlanViolation{peak.kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)], value, limit};
+  };
+  for (const PlannedJointSample& s : plan) {
+    for (Eigen::Index j = 0; j < n && j < s.q.size(); ++j) {
+      const double to_hi = limits.hi[j] - s.q[j], to_lo = s.q[j] - limits.lo[j];
+      const double margin = std::min(to_hi, to_lo);
+      if (margin < u.range_margin_rad) {
+        u.range_margin_rad = margin;
+        u.range = PlanViolation{u.range.kind, s.step,
+                                s.t_s,        limits.names[static_cast<size_t>(j)],
+                                s.q[j],       to_hi < to_lo ? limits.hi[j] : limits.lo[j]};
+      }
+      if (j < s.qd.size() && limits.max_speed[j] > 0)
+        keep(u.speed, u.speed_ratio, std::abs(s.qd[j]) / limits.max_speed[j], s, j, s.qd[j],
+             limits.max_speed[j]);
+      if (j < s.tau.size() && limits.nominal_torque[j] > 0) {
+        u.has_torque = true;
+        keep(u.torque, u.torque_ratio, std::abs(s.tau[j]) / limits.nominal_torque[j], s, j,
+             s.tau[j], limits.nominal_torque[j]);
+      }
+    }
+  }
+  return u;
+}
+
+std::array<Eigen::Vector2d, 4> soleCorners(const FootPose& foot, const SoleRectangle& sole) {
+  const Eigen::Isometry3d X = foot.X_W();
+  const double l = sole.half_length_m, w = sole.half_width_m;
+  const Eigen::Vector2d c = sole.offset_m;
+  std::array<Eigen::Vector2d, 4> out;
+  const double corner[4][2] = {{l, w}, {-l, w}, {-l, -w}, {l, -w}};  // counter-clockwise
+  for (int i = 0; i < 4; ++i)
+    out[static_cast<size_t>(i)] =
+        (X * Eigen::Vector3d(c.x() + corner[i][0], c.y() + corner[i][1], 0.0)).head<2>();
+  return out;
+}
+
+double polygonDistance(const std::array<Eigen::Vector2d, 4>& a,
+                       const std::array<Eigen::Vector2d, 4>& b) {
+  if (overlap(a, b)) return 0.0;
+  // apart: the nearest points are a vertex of one and an edge of the other
+  double d = 1e300;
+  for (size_t i = 0; i < 4; ++i)
+    for (size_t k = 0; k < 4; ++k) {
+      d = std::min(d, pointSegmentDistance(a[i], b[k], b[(k + 1) % 4]));
+      d = std::min(d, pointSegmentDistance(b[i], a[k], a[(k + 1) % 4]));
+    }
+  return d;
+}
+
+std::optional<PlanViolation> checkSwingFootClearance(const std::vector<GaitSample>& plan,
+                                                     const SoleRectangle& sole,
+                                                     double min_distance_m) {
+  for (const GaitSample& s : plan) {
+    if (s.support == SupportPhase::kDouble) continue;
+    const bool left_swings = s.support == SupportPhase::kRight;
+    const FootPose& swing = left_swings ? s.left.pose : s.right.pose;
+    const FootPose& stance = left_swings ? s.right.pose : s.left.pose;
+    const double d = polygonDistance(soleCorners(swing, sole), soleCorners(stance, sole));
+    if (d < min_distance_m)
+      return PlanViolation{PlanViolation::Kind::kFootClearance,
+                           s.phase.step,
+                           s.t_s,
+                           left_swings ? "l_sole" : "r_sole",
+                           d,
+                           min_distance_m};
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+// the least clearance of one swing sole's bottom edges above the ground, and where
+struct SoleClearance {
+  double clearance_m;
+  Eigen::Vector3d point_W;
+};
+SoleClearance soleClearance(const FootPose& foot, const SoleRectangle& sole,
+                            const GroundHeight& ground) {
+  constexpr double kSpacing_m = 0.02;
+  const Eigen::Isometry3d X = foot.X_W();
+  const double l = sole.half_length_m, w = sole.half_width_m;
+  const int n = std::max(1, static_cast<int>(std::ceil(2.0 * l / kSpacing_m)));
+  SoleClearance worst{1e300, Eigen::Vector3d::Zero()};
+  for (const double y : {-w, w}) {
+    for (int k = 0; k <= n; ++k) {
+      const double x = -l + 2.0 * l * k / n;
+      const Eigen::Vector3d p =
+          X * Eigen::Vector3d(sole.offset_m.x() + x, sole.offset_m.y() + y, 0.0);
+      const double c = p.z() - ground(p.x(), p.y());
+      if (c < worst.clearance_m) worst = {c, p};
+    }
+  }
+  return worst;
+}
+
+}  // namespace
+
+TerrainClearance swingTerrainClearance(const std::vector<GaitSample>& plan,
+                                       const SoleRectangle& sole, const GroundHeight& ground,
+                                       double depth_m) {
+  TerrainClearance out;
+  for (const GaitSample& s : plan) {
+    if (s.support == SupportPhase::kDouble) continue;
+    const bool left_swings = s.support == SupportPhase::kRight;
+    const SoleClearance c = soleClearance(left_swings ? s.left.pose : s.right.pose, sole, ground);
+    const char* name = left_swings ? "l_sole" : "r_sole";
+    if (c.clearance_m < out.clearance_m) {
+      out.clearance_m = c.clearance_m;
+      out.t_s = s.t_s;
+      out.step = s.phase.step;
+      out.sole = name;
+      out.point_W = c.point_W;
+    }
+    if (!out.first_violation && c.clearance_m < -depth_m)
+      out.first_violation = PlanViolation{PlanViolation::Kind::kTerrainClearance,
+                                          s.phase.step,
+                                          s.t_s,
+                                          name,
+                                          c.clearance_m,
+                                          -depth_m};
+  }
+  return out;
+}
+
+}  // namespace lag

@@ -1,0 +1,161 @@
+#include "lag/whole_body/two_stage_planner.hpp"
+
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+#include <utility>
+
+#include "lag/model/motion_rates.hpp"
+
+namespace lag {
+
+// The first stage one horizon ahead, its whole-body motion, and the second preview stage.
+// The whole-body motion is solved only every kEvery ticks: the multibody ZMP error changes
+// over tens of milliseconds (a swing's acceleration and braking), so it is sampled 10 ms
+// apart, with central differences over those samples, and interpolated linearly between
+// them; that is a tenth of the whole-body solves and inverse dynamics of every tick.
+struct TwoStagePlanner::Lookahead {
+  static constexpr int kEvery = 10;  // [ticks]
+
+  Lookahead(const GaitPlanner& first, const WholeBodyModel& m)
+      : model(m),
+        ahead(first),
+        solver(*m.tree, m.layout, m.params),
+        second(first.cartTable(), first.gains()),
+        errors(static_cast<int>(first.gains().Gp.size()) + 1) {
+    second.reset(Eigen::Vector2d::Zero());
+  }
+
+  Eigen::Vector2d errorOf(const GaitSample& s, const Configuration& c) {
+    feedForwardTorques(*model.tree, model.feet, c, v, vd, s.support, ws, dyn, s.right_share);
+    return s.zmp_ref_W - dyn.cop_W;
+  }
+
+  // the multibody ZMP error at the middle of the three solved samples, kEvery ticks apart
+  Eigen::Vector2d middleError() {
+    const double h = kEvery * ahead.params().dt_s;
+    const int middle = (newest + 2) % 3, oldest = (newest + 1) % 3;
+    centralRates(config[oldest], config[middle], config[newest], h, v, vd);
+    return errorOf(sample[middle], config[middle]);
+  }
+
+  // starts the solved samples at `anchor` (whose error is `anchor_error`); errors then
+  // come out for the ticks after it
+  void anchorAt(const GaitSample& anchor, const Eigen::Vector2d& anchor_error) {
+    pending.clear();
+    newest = 0;
+    solved = 1;
+    since = 0;
+    sample[0] = anchor;
+    config[0] = solver.solve(anchor).config;
+    last_error = anchor_error;
+  }
+
+  // one first-stage tick further ahead; every kEvery ticks one more whole-body solve, and
+  // the errors of the kEvery ticks up to the middle solved sample
+  void tick() {
+    const GaitSample s = ahead.step();
+    if (++since < kEvery) return;
+    since = 0;
+    newest = (newest + 1) % 3;
+    sample[newest] = s;
+    config[newest] = solver.solve(s).config;
+    if (++solved < 3) return;
+    const Eigen::Vector2d e = middleError();
+    for (int j = 1; j <= kEvery; ++j)
+      pending.push_back(last_error + (e - last_error) * (static_cast<double>(j) / kEvery));
+    last_error = e;
+  }
+
+  Eigen::Vector2d next() {
+    while (pending.empty()) tick();
+    const Eigen::Vector2d e = pending.front();
+    pending.pop_front();
+    return e;
+  }
+
+  WholeBodyModel model;
+  GaitPlanner ahead;
+  WholeBodyReferenceSolver solver;
+  PreviewController second;
+  PreviewWindow errors;                 // e(k), ..., e(k + N)
+  std::deque<Eigen::Vector2d> pending;  // errors of the ticks after the window, in order
+  Eigen::Vector2d last_error = Eigen::Vector2d::Zero();
+  GaitSample sample[3];  // the last three solved samples, kEvery ticks apart
+  Configuration config[3];
+  int newest = 0, solved = 0, since = 0;
+  SupportWorkspace ws;
+  SupportDynamics dyn;
+  Eigen::VectorXd v, vd;
+};
+
+TwoStagePlanner::TwoStagePlanner(const GaitParams& params, const WalkRequest& walk,
+                                 std::optional<WholeBodyModel> model)
+    : now_(params, walk) {
+  if (!model) return;
+  if (model->tree == nullptr || !model->tree->floating())
+    throw std::invalid_argument("TwoStagePlanner: the whole-body model needs a floating tree");
+  lookahead_ = std::make_unique<Lookahead>(now_, *model);
+  restartLookahead();
+}
+
+TwoStagePlanner::~TwoStagePlanner() = default;
+
+void TwoStagePlanner::restartLookahead() {
+  Lookahead& la = *lookahead_;
+  la.ahead = now_;
+  const int size = la.errors.size();
+  if (!have_last_) {
+    // the walk's start, at rest: sample 0's error is the static one, e(0)
+    const GaitSample first = la.ahead.step();
+    const Configuration c = la.solver.solve(first).config;
+    la.v = Eigen::VectorXd::Zero(c.q.size() + 6);
+    la.vd = la.v;
+    const Eigen::Vector2d e0 = la.errorOf(first, c);
+    la.anchorAt(first, e0);
+    la.errors.set(0, e0);
+    for (int i = 1; i < size; ++i) la.errors.set(i, la.next());
+    return;
+  }
+  // from the last sample given out (tick k − 1), its error taken as the window's front
+  la.anchorAt(last_, la.errors.front());
+  for (int i = 0; i < size; ++i) la.errors.set(i, la.next());
+}
+
+GaitSample TwoStagePlanner::step() {
+  GaitSample s = now_.step();
+  last_ = s;
+  have_last_ = true;
+  if (!lookahead_) return s;
+  Lookahead& la = *lookahead_;
+  s.p_W_com.head<2>() += la.second.position();
+  s.v_W_com.head<2>() += la.second.velocity();
+  s.a_W_com.head<2>() += la.second.acceleration();
+  la.second.update(la.errors.xs(), la.errors.ys());
+  la.errors.push(la.next());
+  return s;
+}
+
+void TwoStagePlanner::replaceFutureSteps(std::vector<StepParams> steps) {
+  now_.replaceFutureSteps(std::move(steps));
+  if (lookahead_) restartLookahead();
+}
+
+void TwoStagePlanner::shiftSwingLanding(const Eigen::Vector2d& shift) {
+  now_.shiftSwingLanding(shift);
+  if (lookahead_) restartLookahead();
+}
+
+bool TwoStagePlanner::finished() const {
+  if (!now_.finished()) return false;
+  if (!lookahead_) return true;
+  const PreviewController& c = lookahead_->second;
+  return c.position().norm() < kRestPosition_m && c.velocity().norm() < kRestVelocity_mps &&
+         c.acceleration().norm() < kRestAcceleration_mps2;
+}
+
+Eigen::Vector2d TwoStagePlanner::zmpError() const {
+  return lookahead_ ? lookahead_->errors.front() : Eigen::Vector2d::Zero();
+}
+
+}  // namespace lag

@@ -1,0 +1,76 @@
+// The LAG gait planner with Kajita's second preview stage (Kajita et al., ICRA 2003, §IV):
+// the COM the cart-table plans is corrected so that the ZMP of the *whole-body* motion, and
+// not only the cart's, follows the reference.
+//
+// Why: the cart-table ignores the legs' own momentum. At 0.6 s steps the swing leg's
+// acceleration after lift-off and its braking before landing move the ZMP the planned
+// whole-body motion needs 6–8 cm off the reference (lag's inverse dynamics on the plan), which
+// is most of a 0.11 m half-sole.
+//
+// How, online: a second copy of the first stage runs one preview horizon ahead of the
+// output. Each of its samples is turned into the whole-body reference and its inverse
+// dynamics, giving the multibody ZMP p_dyn; the error e = p_ref − p_dyn over the horizon
+// feeds a second preview controller (same cart-table, same gains) whose COM offset Δx makes
+// a cart ZMP ≈ e. The output is the first stage's sample with Δx (and its rates) added to the
+// COM's x, y. A step change re-runs the look-ahead from the current tick (one horizon of
+// whole-body solves, tens of milliseconds); the correction's state is untouched, so the COM
+// stays continuous.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "lag/planning/gait_planner.hpp"
+#include "lag/planning/preview_window.hpp"
+#include "lag/whole_body/support_torques.hpp"
+#include "lag/whole_body/whole_body_reference.hpp"
+
+namespace lag {
+
+// What the second stage needs to compute the multibody ZMP of a planned sample.
+struct WholeBodyModel {
+  const KinematicTree* tree = nullptr;  // floating base; must outlive the planner
+  WholeBodyLayout layout;
+  WholeBodyParams params;
+  FootSites feet;
+};
+
+class TwoStagePlanner {
+ public:
+  // Without a model it is the first stage alone (the paper's planner).
+  // Throws std::invalid_argument on bad parameters, as GaitPlanner does.
+  TwoStagePlanner(const GaitParams& params, const WalkRequest& walk,
+                  std::optional<WholeBodyModel> model);
+  ~TwoStagePlanner();
+
+  // the (corrected) sample at time(), then one tick on
+  GaitSample step();
+  // GaitPlanner::replaceFutureSteps, then the look-ahead again from now
+  void replaceFutureSteps(std::vector<StepParams> steps);
+  // GaitPlanner::shiftSwingLanding, then the look-ahead again from now
+  void shiftSwingLanding(const Eigen::Vector2d& shift);
+  double timeToLanding() const { return now_.timeToLanding(); }
+  // the first stage at rest and the correction settled
+  bool finished() const;
+
+  bool corrected() const { return lookahead_ != nullptr; }
+  double time() const { return now_.time(); }
+  const GaitParams& params() const { return now_.params(); }
+  const GaitSchedule& schedule() const { return now_.schedule(); }
+  const std::vector<Footstep>& footsteps() const { return now_.footsteps(); }
+  int numStartedSteps() const { return now_.numStartedSteps(); }
+  // the multibody ZMP error p_ref − p_dyn of the first stage at time() [m]
+  Eigen::Vector2d zmpError() const;
+
+ private:
+  struct Lookahead;
+  void restartLookahead();
+
+  GaitPlanner now_;                       // the first stage at time()
+  std::unique_ptr<Lookahead> lookahead_;  // null: no second stage
+  GaitSample last_;                       // the first stage's last sample given out
+  bool have_last_ = false;
+};
+
+}  // namespace lag
