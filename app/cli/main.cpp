@@ -286,14 +286,13 @@ int planCommand(const std::string& file, const std::string& csv) {
     std::optional<AtomicFile> probe;  // an unwritable path fails before planning
     if (!csv.empty()) probe.emplace(csv);
     probe.reset();
-    ModelPtr model = buildWorld(s);
-    const mjModel* m = model.get();
-    const RobotModel robot = readRobotModel(m, s.robot_model);
-    DataPtr d = makeData(m);
-    placeRobot(m, d.get(), robot);
-    const LagModel lag_model = buildLagModel(m, s.robot_model);
-    const ShapingReport shaping = shapeScenario(s, m, robot, d.get(), lag_model);
-    const WalkPlan plan = planWalk(m, robot, s, d.get(), lag_model);
+    const PlacedScenario world = placeScenario(s);
+    const mjModel* m = world.m();
+    const RobotModel& robot = world.robot;
+    const mjData* d = world.data.get();
+    const LagModel& lag_model = world.lag_model;
+    const ShapingReport shaping = shapeScenario(s, m, robot, d, lag_model);
+    const WalkPlan plan = planWalk(m, robot, s, d, lag_model);
     if (!csv.empty()) {
       std::vector<GaitValue> gait;
       for (const ShapedValue& v : shaping.values) gait.push_back({v.attribute, v.value});
@@ -312,7 +311,7 @@ int planCommand(const std::string& file, const std::string& csv) {
       printError(plan.violations_where[i], plan.violations[i].message());
     printError(plan.violations_where.front(),
                "nearest change that fits: " +
-                   findNearestFit(as_written, m, robot, d.get(), lag_model).text);
+                   findNearestFit(as_written, m, robot, d, lag_model).text);
     return kFailed;
   });
 }

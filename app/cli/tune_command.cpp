@@ -1,12 +1,8 @@
 #include "app/cli/tune_command.hpp"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
-#include <optional>
 
 #include "app/core/atomic_file.hpp"
 #include "app/core/errors.hpp"
@@ -45,7 +41,7 @@ void printFigures(const char* label, const lag::PlanUsage& u) {
   std::printf("  %s: score %.3f (binding %s); range margin %.2f deg, speed %.3f x, torque %.3f "
               "x, dynamic ZMP %.1f mm\n",
               label, lag::shapingScore(u), lag::bindingLimit(u).c_str(),
-              u.range_margin_rad * 180.0 / M_PI, u.speed_ratio, u.torque_ratio,
+              u.range_margin_rad * 180.0 / lag::kPi, u.speed_ratio, u.torque_ratio,
               u.dynamic_zmp_margin_m * 1000.0);
 }
 
@@ -58,16 +54,15 @@ int tuneCommand(const TuneArgs& args) {
     {
       AtomicFile probe(args.out);  // an unwritable path fails before the search
     }
-    ModelPtr model = buildWorld(s);
-    const mjModel* m = model.get();
-    const RobotModel robot = readRobotModel(m, s.robot_model);
-    DataPtr d = makeData(m);
-    placeRobot(m, d.get(), robot);
-    const LagModel lag_model = buildLagModel(m, s.robot_model);
+    const PlacedScenario world = placeScenario(s);
+    const mjModel* m = world.m();
+    const RobotModel& robot = world.robot;
+    const mjData* d = world.data.get();
+    const LagModel& lag_model = world.lag_model;
 
     // before: the walk as the file writes it, without shaping (shaping="off")
     const lag::PlanUsage before =
-        planUsage(planWalk(m, robot, s, d.get(), lag_model), robot, lag_model);
+        planUsage(planWalk(m, robot, s, d, lag_model), robot, lag_model);
     s.gait.shaping_auto = true;
 
     ShapingOptions options;
@@ -85,11 +80,11 @@ int tuneCommand(const TuneArgs& args) {
       std::snprintf(item, sizeof(item), "best score %.3f", best);
       bar.advance(item);
     };
-    const ShapingReport after = shapeScenario(s, m, robot, d.get(), lag_model, options);
+    const ShapingReport after = shapeScenario(s, m, robot, d, lag_model, options);
     bar.finish();
 
     // the tuned values, checked at the model's own tick as `run` will plan them
-    const WalkPlan plan = planWalk(m, robot, s, d.get(), lag_model);
+    const WalkPlan plan = planWalk(m, robot, s, d, lag_model);
     AtomicFile out(args.out);
     out.stream() << writeShapedScenario(s, after);
     out.commit();

@@ -85,16 +85,6 @@ lag::LegGeometry legGeometry(const mjModel* m, const RobotModel& robot, const mj
   return leg;
 }
 
-// The coarse plans' score holds 0.5° and 2 % back from each limit: at 4 ms a walk's joint
-// angles come out up to 0.3° and its ratios about 1 % off the 1 ms plan `run` checks
-// (nc_curve_left_r1: 0.005° inside coarse, 0.005° past fine).
-lag::ShapingTargets coarseTargets(double plan_dt_s) {
-  lag::ShapingTargets t;
-  (void)plan_dt_s;  // measured: holding margins back moved the search off the rules' values
-  return t;         // and cost closed-loop ZMP margin on flat walks; kept at 0
-
-}
-
 }  // namespace
 
 lag::PlanUsage planUsage(const WalkPlan& plan, const RobotModel& robot, const LagModel& lag_model) {
@@ -137,7 +127,8 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
 
   // the rules' values for everything the file leaves open; the file's own are kept
   std::vector<size_t> free;  // indices into report.values
-  for (const lag::ShapingVariable& v : lag::shapingRules(geometry, leg, inputs)) {
+  const std::vector<lag::ShapingVariable> rules = lag::shapingRules(geometry, leg, inputs);
+  for (const lag::ShapingVariable& v : rules) {
     ShapedValue sv;
     sv.attribute = v.attribute;
     sv.given = givenInFile(s, v.attribute);
@@ -154,12 +145,9 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     if (sv.free) free.push_back(report.values.size() - 1);
   }
   std::vector<double> lo, hi;
-  {
-    const std::vector<lag::ShapingVariable> rules = lag::shapingRules(geometry, leg, inputs);
-    for (size_t i : free) {
-      lo.push_back(rules[i].lo);
-      hi.push_back(rules[i].hi);
-    }
+  for (size_t i : free) {
+    lo.push_back(rules[i].lo);
+    hi.push_back(rules[i].hi);
   }
 
   // one coarse plan of the walk with the free quantities at x (each in [0, 1] of its range)
@@ -182,7 +170,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     } catch (const std::exception&) {
       usage.complete = false;  // the COM never settles, or an IK that cannot be solved
     }
-    double score = lag::shapingScore(usage, coarseTargets(dt));
+    double score = lag::shapingScore(usage);
     if (options.closed_loop && score > 0.0) score = std::min(score, options.closed_loop(trial));
     ++report.evaluations;
     if (score > best) {
@@ -198,47 +186,41 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   for (size_t k = 0; k < free.size(); ++k)
     x0[k] = hi[k] > lo[k] ? (report.values[free[k]].start - lo[k]) / (hi[k] - lo[k]) : 0.0;
   report.score_start = evaluate(x0);
-  report.binding_start = lag::bindingLimit(best_usage, coarseTargets(dt));
+  report.binding_start = lag::bindingLimit(best_usage);
+
+  // every search below keeps its own best in `evaluate` (best, best_x), whatever NLopt returns
+  auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) {
+    return (*static_cast<decltype(evaluate)*>(data))(x);
+  };
+  auto search = [&](nlopt::algorithm algorithm, const std::vector<double>& from, int maxeval,
+                    double stopval, double initial_step, double xtol) {
+    const unsigned n = static_cast<unsigned>(free.size());
+    nlopt::opt opt(algorithm, n);
+    opt.set_lower_bounds(std::vector<double>(n, 0.0));
+    opt.set_upper_bounds(std::vector<double>(n, 1.0));
+    opt.set_max_objective(objective, &evaluate);
+    opt.set_maxeval(maxeval);
+    opt.set_stopval(stopval);
+    if (initial_step > 0.0) opt.set_initial_step(initial_step);
+    if (xtol > 0.0) opt.set_xtol_abs(xtol);
+    std::vector<double> x = from;
+    double f = 0.0;
+    try {
+      opt.optimize(x, f);
+    } catch (const std::exception&) {
+      // NLopt's roundoff or forced stops: the best point seen is kept all the same
+    }
+  };
 
   if (!free.empty() && report.score_start < options.stop_score && options.budget > 1) {
-    auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) {
-      return (*static_cast<decltype(evaluate)*>(data))(x);
-    };
-    const unsigned n = static_cast<unsigned>(free.size());
     int left = options.budget - 1;
     if (options.global && left > 2) {
       nlopt::srand(options.seed);
-      nlopt::opt global(nlopt::GN_CRS2_LM, n);
-      global.set_lower_bounds(std::vector<double>(n, 0.0));
-      global.set_upper_bounds(std::vector<double>(n, 1.0));
-      global.set_max_objective(objective, &evaluate);
-      global.set_maxeval(left * 2 / 3);
-      global.set_stopval(options.stop_score);
-      std::vector<double> x = x0;
-      double f = 0.0;
-      try {
-        global.optimize(x, f);
-      } catch (const std::exception&) {
-        // NLopt's roundoff or forced stops: the best point seen is kept below
-      }
+      search(nlopt::GN_CRS2_LM, x0, left * 2 / 3, options.stop_score, 0.0, 0.0);
       left = options.budget - report.evaluations;
     }
-    if (best < options.stop_score && left > 1) {
-      nlopt::opt local(nlopt::LN_SBPLX, n);
-      local.set_lower_bounds(std::vector<double>(n, 0.0));
-      local.set_upper_bounds(std::vector<double>(n, 1.0));
-      local.set_max_objective(objective, &evaluate);
-      local.set_maxeval(left);
-      local.set_stopval(options.stop_score);
-      local.set_initial_step(0.15);
-      local.set_xtol_abs(0.005);
-      std::vector<double> x = best_x;
-      double f = 0.0;
-      try {
-        local.optimize(x, f);
-      } catch (const std::exception&) {
-      }
-    }
+    if (best < options.stop_score && left > 1)
+      search(nlopt::LN_SBPLX, best_x, left, options.stop_score, 0.15, 0.005);
   }
 
   // The fine stage: the plan check `run` makes works at the model's tick, where a level
@@ -251,35 +233,14 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     const std::vector<double> coarse_x = best_x;
     dt = 0.0;
     best = -1e300;
-    const double fine = evaluate(coarse_x);
-    if (fine < 0.0) {
-      auto objective = [](const std::vector<double>& x, std::vector<double>&, void* data) {
-        return (*static_cast<decltype(evaluate)*>(data))(x);
-      };
-      const unsigned n = static_cast<unsigned>(free.size());
-      nlopt::opt local(nlopt::LN_SBPLX, n);
-      local.set_lower_bounds(std::vector<double>(n, 0.0));
-      local.set_upper_bounds(std::vector<double>(n, 1.0));
-      local.set_max_objective(objective, &evaluate);
-      local.set_maxeval(options.fine_budget);
-      local.set_stopval(0.2);
-      local.set_initial_step(0.05);
-      std::vector<double> x = coarse_x;
-      double f = 0.0;
-      try {
-        local.optimize(x, f);
-      } catch (const std::exception&) {
-      }
-    }
-    report.fine_score = best;
+    if (evaluate(coarse_x) < 0.0) search(nlopt::LN_SBPLX, coarse_x, options.fine_budget, 0.2, 0.05, 0.0);
   }
-
   apply(best_x, s);
   for (size_t k = 0; k < free.size(); ++k)
     report.values[free[k]].value = getAttribute(s, report.values[free[k]].attribute);
   report.score = best;
   report.usage = best_usage;
-  report.binding = lag::bindingLimit(best_usage, coarseTargets(dt));
+  report.binding = lag::bindingLimit(best_usage);
   report.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return report;

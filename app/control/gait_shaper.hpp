@@ -36,8 +36,6 @@ struct ShapingReport {
   double score_start = 0.0, score = 0.0;  // lag::shapingScore, before and after the search
   std::string binding_start, binding;     // the limit that sets each
   lag::PlanUsage usage;                   // of the chosen shaping (coarse plan)
-  // the chosen values' score in the plan at the model's tick (NaN: not checked there)
-  double fine_score = std::nan("");
   int evaluations = 0;                    // plans the search ran, coarse and fine
   double wall_s = 0.0;
 };

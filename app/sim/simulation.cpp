@@ -53,6 +53,15 @@ void applyPushes(mjData* d, const std::vector<ResolvedPush>& pushes) {
 
 }  // namespace
 
+PlacedScenario placeScenario(const Scenario& s) {
+  ModelPtr model = buildWorld(s);
+  RobotModel robot = readRobotModel(model.get(), s.robot_model);
+  DataPtr data = makeData(model.get());
+  placeRobot(model.get(), data.get(), robot);
+  LagModel lag_model = buildLagModel(model.get(), s.robot_model);
+  return {std::move(model), std::move(robot), std::move(data), std::move(lag_model)};
+}
+
 void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot) {
   mj_resetDataKeyframe(m, d, robot.home_key);
   mj_forward(m, d);

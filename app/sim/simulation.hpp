@@ -13,6 +13,8 @@
 #include "app/judge/judges.hpp"
 #include "app/judge/metrics.hpp"
 #include "app/scenario/robot_model.hpp"
+#include "app/sim/lag_model_adapter.hpp"
+#include "app/sim/mujoco_handles.hpp"
 #include "app/scenario/scenario.hpp"
 
 #include <mujoco/mujoco.h>
@@ -74,6 +76,18 @@ RunResult runScenario(const Scenario& scenario, const RunOptions& options);
 
 // Puts the robot in its `home` keyframe standing on whatever terrain is under its soles.
 void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot);
+
+// A scenario's world built, the robot placed at its start, and the lag model of it: where
+// `plan`, `tune` and the planning benchmark start from.
+struct PlacedScenario {
+  ModelPtr model;
+  RobotModel robot;
+  DataPtr data;  // the placed start state
+  LagModel lag_model;
+  const mjModel* m() const { return model.get(); }
+};
+// Throws InputError as buildWorld and readRobotModel do.
+PlacedScenario placeScenario(const Scenario& scenario);
 
 // True when the verdict matches the scenario's expectation (DESIGN.md).
 bool verdictMatches(const Scenario& scenario, bool passed, const std::vector<Failure>& failures);

@@ -170,9 +170,9 @@ struct Term {
 };
 
 std::vector<Term> terms(const PlanUsage& u, const ShapingTargets& t) {
-  return {{"range", (u.range_margin_rad - t.range_allowance_rad) / t.range_rad},
-          {"speed", (1.0 - t.ratio_allowance - u.speed_ratio) / t.speed},
-          {"torque", (1.0 - t.ratio_allowance - u.torque_ratio) / t.torque},
+  return {{"range", u.range_margin_rad / t.range_rad},
+          {"speed", (1.0 - u.speed_ratio) / t.speed},
+          {"torque", (1.0 - u.torque_ratio) / t.torque},
           {"zmp", u.dynamic_zmp_margin_m / t.dynamic_zmp_m},
           {"terrain", (u.terrain_clearance_m + t.terrain_depth_m) / t.terrain_depth_m},
           {"feet", u.feet_clear ? 1e9 : -10.0},

@@ -84,10 +84,6 @@ struct ShapingTargets {
   double torque = 0.10;                   // 10 % under every nominal torque
   double dynamic_zmp_m = 0.010;           // 10 mm inside the planned support
   double terrain_depth_m = 0.002;         // the plan check's own tolerance into the terrain
-  // Held back from each limit before the margin counts, for a plan at a coarser tick than the
-  // check's: its joint angles and ratios differ from the fine plan's by up to about this.
-  double range_allowance_rad = 0.0;
-  double ratio_allowance = 0.0;
 };
 
 // The worst normalised margin: min over (range margin / target, (1 − speed ratio) / target,

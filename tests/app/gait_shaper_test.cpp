@@ -48,13 +48,9 @@ struct Planned {
 Planned planScenario(const std::string& path) {
   Planned out;
   out.shaped = parseScenarioFile(path);
-  ModelPtr m = buildWorld(out.shaped);
-  const RobotModel robot = readRobotModel(m.get(), out.shaped.robot_model);
-  DataPtr d = makeData(m.get());
-  placeRobot(m.get(), d.get(), robot);
-  const LagModel lag_model = buildLagModel(m.get(), out.shaped.robot_model);
-  out.report = shapeScenario(out.shaped, m.get(), robot, d.get(), lag_model);
-  out.plan = planWalk(m.get(), robot, out.shaped, d.get(), lag_model);
+  const PlacedScenario w = placeScenario(out.shaped);
+  out.report = shapeScenario(out.shaped, w.m(), w.robot, w.data.get(), w.lag_model);
+  out.plan = planWalk(w.m(), w.robot, out.shaped, w.data.get(), w.lag_model);
   return out;
 }
 

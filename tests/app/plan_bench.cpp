@@ -24,20 +24,19 @@ int main(int argc, char** argv) {
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
   try {
     const Scenario as_written = parseScenarioFile(argv[1]);
-    ModelPtr model = buildWorld(as_written);
-    const mjModel* m = model.get();
-    const RobotModel robot = readRobotModel(m, as_written.robot_model);
-    DataPtr d = makeData(m);
-    placeRobot(m, d.get(), robot);
-    const LagModel lag_model = buildLagModel(m, as_written.robot_model);
+    const PlacedScenario world = placeScenario(as_written);
+    const mjModel* m = world.m();
+    const RobotModel& robot = world.robot;
+    const mjData* d = world.data.get();
+    const LagModel& lag_model = world.lag_model;
     double best_shape = 1e300, best_plan = 1e300, walk_s = 0;
     int plans = 0;
     for (int r = 0; r < repeats; ++r) {
       Scenario s = as_written;
       const auto t0 = std::chrono::steady_clock::now();
-      const ShapingReport report = shapeScenario(s, m, robot, d.get(), lag_model);
+      const ShapingReport report = shapeScenario(s, m, robot, d, lag_model);
       const auto t1 = std::chrono::steady_clock::now();
-      const WalkPlan plan = planWalk(m, robot, s, d.get(), lag_model);
+      const WalkPlan plan = planWalk(m, robot, s, d, lag_model);
       const auto t2 = std::chrono::steady_clock::now();
       best_shape = std::min(best_shape, std::chrono::duration<double>(t1 - t0).count());
       best_plan = std::min(best_plan, std::chrono::duration<double>(t2 - t1).count());
