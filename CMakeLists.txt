@@ -18,16 +18,20 @@ find_package(tinyxml2 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)  # the shaping search and rh1bench tune
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 
-enable_testing()
-
-# where the model and scenarios live, for tests that read them at run time
-set(RH1_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(rh1_folder_library)
 
 add_subdirectory(lag)
 add_subdirectory(render)
 add_subdirectory(app)
-add_subdirectory(tests)
+
+# the tests and benchmarks (-DBUILD_TESTING=OFF builds the bench alone, without GTest)
+option(BUILD_TESTING "build the tests and benchmarks" ON)
+if(BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,57 +1,48 @@
-# app: the bench (scenarios, world, simulation, controllers, judges, reports, CLI).
-add_library(rh1_app STATIC
-  core/atomic_file.cpp
-  control/gait_shaper.cpp
-  control/joint_gains.cpp
-  judge/judges.cpp
-  sim/lag_model_adapter.cpp
-  scenario/model_info.cpp
-  control/nearest_fit.cpp
-  sim/mujoco_handles.cpp
-  output/progress_bar.cpp
-  output/report.cpp
-  scenario/robot_model.cpp
-  scenario/scenario_parser.cpp
-  sim/sensor_reader.cpp
-  sim/simulation.cpp
-  control/stand_controller.cpp
-  judge/support_polygon.cpp
-  output/telemetry_writer.cpp
-  cli/tune_command.cpp
-  scenario/terrain_probe.cpp
-  output/video_recorder.cpp
-  control/walk_controller.cpp
-  control/walk_plan.cpp
-  control/walk_request.cpp
-  scenario/world_builder.cpp
-)
-target_include_directories(rh1_app PUBLIC ${CMAKE_SOURCE_DIR})
-target_compile_definitions(rh1_app PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
-target_link_libraries(rh1_app PUBLIC lag rh1_render Threads::Threads mujoco::mujoco tinyxml2::tinyxml2
-  nlohmann_json::nlohmann_json Eigen3::Eigen NLopt::nlopt)
-
-# the suite/merge/sweep subcommands (their own sources, kept apart from the single run)
-add_library(rh1_suite STATIC
-  suite/baseline.cpp
-  sweep/envelope.cpp
-  sweep/envelope_command.cpp
-  output/failure_artefacts.cpp
-  output/html_report.cpp
-  suite/junit.cpp
-  suite/shard.cpp
-  cli/suite_command.cpp
-  cli/suite_commands.cpp
-  suite/suite_discovery.cpp
-  suite/suite_merge.cpp
-  suite/suite_process.cpp
-  suite/suite_runner.cpp
-  suite/suite_table.cpp
-  sweep/sweep.cpp
-  sweep/sweep_command.cpp
-)
-target_link_libraries(rh1_suite PUBLIC rh1_app CLI11::CLI11)
-# where scripts/plot_run.py is found for the failure plots
-target_compile_definitions(rh1_suite PRIVATE RH1_SOURCE_DIR="${RH1_SOURCE_DIR}")
+# app: the bench that binds lag/ to MuJoCo, one library per folder. A folder may include what
+# it links here and nothing else (cmake/rh1_folder_library.cmake). Bottom to top:
+#
+#   core        errors, exit codes, atomic files, progress, the controller interface
+#   scenario    the scenario format: types and parser (tinyxml2, no MuJoCo)
+#   world       the MuJoCo world: MJCF composition, the robot's ids, terrain, lag's model
+#   judge       the pass/fail criteria sampled each tick
+#   control     the controllers, the plan check, gait shaping and its nearest-fit search
+#   sim         one run: the loop of sensors, control, physics and judges
+#   output      what a run leaves: report, telemetry, video (observers of the run)
+#   suite       many runs, each in its own process; baselines, failure artefacts (no MuJoCo)
+#   suite_report  the suite's table, JUnit and HTML
+#   sweep       parameter sweeps and the walking envelope (no MuJoCo)
+#   cli         the rh1bench subcommands
+rh1_folder_library(rh1_core app/core LINKS Eigen3::Eigen)
+rh1_folder_library(rh1_scenario app/scenario LINKS rh1_core tinyxml2::tinyxml2)
+rh1_folder_library(rh1_world app/world
+  LINKS rh1_scenario lag_model lag_whole_body mujoco::mujoco tinyxml2::tinyxml2
+        nlohmann_json::nlohmann_json)
+rh1_folder_library(rh1_judge app/judge LINKS rh1_world)
+rh1_folder_library(rh1_control app/control LINKS rh1_judge lag NLopt::nlopt)
+rh1_folder_library(rh1_sim app/sim LINKS rh1_control)
+rh1_folder_library(rh1_output app/output LINKS rh1_sim rh1_render nlohmann_json::nlohmann_json)
+rh1_folder_library(rh1_suite app/suite LINKS rh1_core nlohmann_json::nlohmann_json
+  Threads::Threads)
+rh1_folder_library(rh1_suite_report app/suite_report LINKS rh1_suite)
+rh1_folder_library(rh1_sweep app/sweep LINKS rh1_suite rh1_scenario lag_math)
+rh1_folder_library(rh1_cli app/cli EXCLUDE main.cpp
+  LINKS rh1_output rh1_suite_report rh1_sweep CLI11::CLI11)
 
 add_executable(rh1bench cli/main.cpp)
-target_link_libraries(rh1bench PRIVATE rh1_suite rh1_app CLI11::CLI11)
+target_link_libraries(rh1bench PRIVATE rh1_cli)
+# the model and the plot scripts, where the executable looks for them: share/rh1bench beside
+# bin/ once installed, and the same place in the build tree (links, so edits show at once)
+set(RH1_SHARE_DIR "${PROJECT_BINARY_DIR}/share/rh1bench")
+file(MAKE_DIRECTORY "${RH1_SHARE_DIR}/scripts")
+foreach(item mjcf scripts/plot_run.py scripts/plot_envelope.py scripts/plot_sweep.py)
+  if(NOT IS_SYMLINK "${RH1_SHARE_DIR}/${item}")
+    file(CREATE_LINK "${PROJECT_SOURCE_DIR}/${item}" "${RH1_SHARE_DIR}/${item}" SYMBOLIC)
+  endif()
+endforeach()
+
+include(GNUInstallDirs)
+install(TARGETS rh1bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/mjcf" DESTINATION ${CMAKE_INSTALL_DATADIR}/rh1bench)
+install(PROGRAMS "${PROJECT_SOURCE_DIR}/scripts/plot_run.py"
+  "${PROJECT_SOURCE_DIR}/scripts/plot_envelope.py" "${PROJECT_SOURCE_DIR}/scripts/plot_sweep.py"
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/rh1bench/scripts)

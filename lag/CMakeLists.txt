@@ -1,41 +1,16 @@
-# lag: the Local Axis Gait algorithm. Eigen only: no MuJoCo, no file I/O.
-add_library(lag STATIC
-  control/base_estimator.cpp
-  control/dcm_stabilizer.cpp
-  control/foot_force_control.cpp
-  planning/com_height.cpp
-  gait/foot_pose.cpp
-  gait/footsteps.cpp
-  planning/gait_planner.cpp
-  planning/gait_shaping.cpp
-  gait/gait_schedule.cpp
-  planning/preview_control.cpp
-  planning/preview_window.cpp
-  math/quintic.cpp
-  math/riccati.cpp
-  gait/step_queue.cpp
-  gait/support_profile.cpp
-  gait/swing_trajectory.cpp
-  gait/toe_off.cpp
-  gait/torso_lean.cpp
-  planning/zmp_reference.cpp
-)
-target_include_directories(lag PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(lag PUBLIC Eigen3::Eigen)
+# lag: the Local Axis Gait algorithm, one library per folder. Eigen only: no MuJoCo, no file
+# I/O. Each folder may include what it links here, and nothing else (see
+# cmake/rh1_folder_library.cmake); the arrows run one way:
+#
+#   math <- gait, model;  gait <- planning;  gait, model, planning <- whole_body, control
+rh1_folder_library(lag_math lag/math LINKS Eigen3::Eigen)
+rh1_folder_library(lag_gait lag/gait LINKS lag_math)
+rh1_folder_library(lag_model lag/model LINKS lag_math)
+rh1_folder_library(lag_planning lag/planning LINKS lag_gait lag_math)
+rh1_folder_library(lag_whole_body lag/whole_body LINKS lag_gait lag_model lag_planning)
+rh1_folder_library(lag_control lag/control LINKS lag_gait lag_model lag_planning)
 
-# kinematics and dynamics on SE(3): screws, kinematic tree, Lagrangian dynamics, leg IK,
-# moving-part COM, whole-body reference, support torques, plan checks
-target_sources(lag PRIVATE
-  model/dynamics.cpp
-  model/kinematic_tree.cpp
-  model/leg_ik.cpp
-  model/motion_rates.cpp
-  model/moving_part_com.cpp
-  whole_body/plan_checks.cpp
-  math/se3.cpp
-  math/spatial_inertia.cpp
-  whole_body/support_torques.cpp
-  control/step_adjustment.cpp
-  whole_body/two_stage_planner.cpp
-  whole_body/whole_body_reference.cpp
-)
+# the whole algorithm, for a user that wants all of it
+add_library(lag INTERFACE)
+target_link_libraries(lag INTERFACE lag_math lag_gait lag_model lag_planning lag_whole_body
+  lag_control)

@@ -26,7 +26,7 @@ add_library(rh1_render STATIC
   scene_markers.cpp
   video_encoder.cpp
 )
-target_include_directories(rh1_render PUBLIC ${PROJECT_SOURCE_DIR})
+rh1_include_root(rh1_render render)
 # OSMesa must end up in every executable (not just behind a dlopen): MuJoCo 2.2 finds GL
 # entry points through the OSMesaGetProcAddress it sees in the process's global symbols
 target_link_libraries(rh1_render PUBLIC mujoco::mujoco PRIVATE ${RH1_OSMESA_TARGET} ${CMAKE_DL_LIBS})

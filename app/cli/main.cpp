@@ -8,21 +8,25 @@
 #include <iostream>
 
 #include "app/core/atomic_file.hpp"
+#include "lag/math/angles.hpp"
+#include "app/core/exit_codes.hpp"
 #include "app/core/errors.hpp"
-#include "app/output/failure_artefacts.hpp"
+#include "app/suite/failure_artefacts.hpp"
 #include "app/control/gait_shaper.hpp"
-#include "app/output/html_report.hpp"
-#include "app/scenario/model_info.hpp"
+#include "app/suite_report/html_report.hpp"
+#include "app/world/model_info.hpp"
 #include "app/control/nearest_fit.hpp"
-#include "app/sim/mujoco_handles.hpp"
-#include "app/output/progress_bar.hpp"
+#include "app/world/mujoco_handles.hpp"
+#include "app/core/progress_bar.hpp"
 #include "app/output/report.hpp"
+#include "app/output/telemetry_writer.hpp"
+#include "app/output/video_recorder.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
 #include "app/cli/suite_commands.hpp"
 #include "app/cli/tune_command.hpp"
 #include "app/control/walk_plan.hpp"
-#include "app/scenario/world_builder.hpp"
+#include "app/world/world_builder.hpp"
 #include "render/video_encoder.hpp"
 
 namespace {
@@ -30,7 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 using namespace rh1;
 
-constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kInternal = 3;
+using namespace exit_code;  // NOLINT: the codes read as words here
 
 void printError(const std::string& where, const std::string& message) {
   std::cerr << "rh1bench: " << (where.empty() ? "" : where + ": ") << message << std::endl;
@@ -101,7 +105,9 @@ int simulateOne(const std::string& file, const RunArgs& args, ScenarioResult& re
     if (!report.empty()) report_file.emplace(report);
 
     RunOptions options;
-    options.telemetry_path = telemetry;
+    std::optional<TelemetryWriter> telemetry_writer;
+    if (!telemetry.empty()) options.observers.push_back(&telemetry_writer.emplace(telemetry));
+    std::optional<VideoOutput> video_output;
     options.progress = !args.quiet && ProgressBar::wanted();
     options.force = args.force;
     if (!video.empty()) {
@@ -118,7 +124,7 @@ int simulateOne(const std::string& file, const RunArgs& args, ScenarioResult& re
       v.camera = args.camera.value_or(scenario.video.camera);
       v.shadows = !args.no_shadows;
       if (v.width % 2 || v.height % 2) throw InputError("", "--width and --height must be even");
-      options.video = v;
+      options.observers.push_back(&video_output.emplace(v));
     }
     record.job.report_path = report;
     record.job.telemetry_path = telemetry;
@@ -254,7 +260,7 @@ int runCommand(const RunArgs& args) {
 void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagModel& lag_model) {
   if (plan.joints.empty()) return;
   const lag::PeakUsage u = lag::peakUsage(plan.joints, lagJointLimits(lag_model, robot));
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  constexpr double kDeg = lag::kDegPerRad;
   std::printf("  nearest a bound: %s %.2f deg (bound %.1f, margin %.2f deg) at t = %.3f s\n",
               u.range.what.c_str(), u.range.value * kDeg, u.range.limit * kDeg,
               u.range_margin_rad * kDeg, u.range.t_s);

@@ -12,23 +12,24 @@
 #include <sstream>
 #include <vector>
 
+#include "app/core/exit_codes.hpp"
 #include "app/core/atomic_file.hpp"
 #include "app/suite/baseline.hpp"
 #include "app/core/errors.hpp"
-#include "app/output/failure_artefacts.hpp"
-#include "app/output/html_report.hpp"
-#include "app/suite/junit.hpp"
+#include "app/suite/failure_artefacts.hpp"
+#include "app/suite_report/html_report.hpp"
+#include "app/suite_report/junit.hpp"
 #include "app/suite/shard.hpp"
 #include "app/suite/suite_discovery.hpp"
 #include "app/suite/suite_runner.hpp"
-#include "app/suite/suite_table.hpp"
+#include "app/suite_report/suite_table.hpp"
 
 namespace rh1 {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kInternal = 3;
+using namespace exit_code;  // NOLINT: the codes read as words here
 
 int outcomeCode(Outcome o) {
   switch (o) {

@@ -6,7 +6,7 @@
 
 #include "app/sweep/envelope_command.hpp"
 #include "app/cli/suite_command.hpp"
-#include "app/suite/suite_merge.hpp"
+#include "app/cli/suite_merge.hpp"
 #include "app/sweep/sweep_command.hpp"
 
 namespace rh1 {

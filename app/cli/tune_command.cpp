@@ -4,19 +4,21 @@
 #include <cstdio>
 #include <iostream>
 
+#include "lag/math/angles.hpp"
+#include "app/core/exit_codes.hpp"
 #include "app/core/atomic_file.hpp"
 #include "app/core/errors.hpp"
 #include "app/control/gait_shaper.hpp"
-#include "app/sim/mujoco_handles.hpp"
-#include "app/output/progress_bar.hpp"
+#include "app/world/mujoco_handles.hpp"
+#include "app/core/progress_bar.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
-#include "app/scenario/world_builder.hpp"
+#include "app/world/world_builder.hpp"
 
 namespace rh1 {
 namespace {
 
-constexpr int kOk = 0, kFailed = 1, kBadInput = 2, kInternal = 3;
+using namespace exit_code;  // NOLINT: the codes read as words here
 
 // The simulated walk in the shaping score's units: the judged ZMP margin over the score's
 // 10 mm and the torque ratio's distance to the criterion over 10 %; a fall or any failed
@@ -41,7 +43,7 @@ void printFigures(const char* label, const lag::PlanUsage& u) {
   std::printf("  %s: score %.3f (binding %s); range margin %.2f deg, speed %.3f x, torque %.3f "
               "x, dynamic ZMP %.1f mm\n",
               label, lag::shapingScore(u), lag::bindingLimit(u).c_str(),
-              u.range_margin_rad * 180.0 / lag::kPi, u.speed_ratio, u.torque_ratio,
+              lag::radToDeg(u.range_margin_rad), u.speed_ratio, u.torque_ratio,
               u.dynamic_zmp_margin_m * 1000.0);
 }
 

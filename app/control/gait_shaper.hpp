@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "app/sim/lag_model_adapter.hpp"
-#include "app/scenario/robot_model.hpp"
+#include "app/world/lag_model_adapter.hpp"
+#include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/control/walk_plan.hpp"
 #include "lag/planning/gait_shaping.hpp"

@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include "app/scenario/robot_model.hpp"
+#include "app/world/robot_model.hpp"
 
 namespace rh1 {
 

@@ -9,8 +9,8 @@
 
 #include <string>
 
-#include "app/sim/lag_model_adapter.hpp"
-#include "app/scenario/robot_model.hpp"
+#include "app/world/lag_model_adapter.hpp"
+#include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 
 namespace rh1 {

@@ -3,7 +3,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "app/sim/mujoco_handles.hpp"
+#include "app/world/mujoco_handles.hpp"
 
 namespace rh1 {
 

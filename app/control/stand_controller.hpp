@@ -3,9 +3,9 @@
 
 #include <mujoco/mujoco.h>
 
-#include "app/control/controller.hpp"
+#include "app/core/controller.hpp"
 #include "app/control/joint_gains.hpp"
-#include "app/scenario/robot_model.hpp"
+#include "app/world/robot_model.hpp"
 
 namespace rh1 {
 

@@ -29,14 +29,13 @@ std::pair<double, double> desiredLoads(const lag::GaitSample& plan, const Eigen:
 }  // namespace
 
 WalkController::WalkController(const mjModel* m, const RobotModel& robot, const Scenario& s,
-                               const mjData* initial)
+                               WalkSetup setup, LagModel lag_model)
     : robot_(robot),
-      lag_(buildLagModel(m, s.robot_model)),
+      lag_(std::move(lag_model)),
       sites_(lag::FootSites::fromTree(lag_.tree)),
       dt_(m->opt.timestep),
+      setup_(std::move(setup)),
       gains_(defaultGains(robot)) {
-  setup_ = makeWalkSetup(m, robot, s, initial);
-  setup_.whole_body.q_nominal = lagConfiguration(lag_, m->key_qpos + robot.home_key * m->nq).q;
   planner_ = makePlanner(setup_, s, lag_);
   changes_ = std::make_unique<StepChanges>(setup_, s);
 

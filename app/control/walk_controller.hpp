@@ -10,10 +10,10 @@
 
 #include <memory>
 
-#include "app/control/controller.hpp"
+#include "app/core/controller.hpp"
 #include "app/control/joint_gains.hpp"
-#include "app/sim/lag_model_adapter.hpp"
-#include "app/scenario/robot_model.hpp"
+#include "app/world/lag_model_adapter.hpp"
+#include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/control/walk_plan.hpp"
 #include "app/control/walk_request.hpp"
@@ -29,10 +29,11 @@ namespace rh1 {
 
 class WalkController : public Controller {
  public:
-  // `initial`: the placed start state (read here only). Throws InputError for a walk the
-  // planner refuses, naming the scenario file.
+  // Walks the prepared setup (prepareWalk: the one the plan check planned from) on the lag
+  // model it was prepared with. Throws InputError for a walk the planner refuses, naming the
+  // scenario file.
   WalkController(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
-                 const mjData* initial);
+                 WalkSetup setup, LagModel lag_model);
   std::string name() const override { return "lag_walk"; }
   std::string estimator() const override { return "imu+encoders"; }
   void compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) override;

@@ -4,11 +4,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lag/math/angles.hpp"
 #include "app/core/atomic_file.hpp"
 #include "app/core/errors.hpp"
-#include "app/sim/mujoco_handles.hpp"
+#include "app/world/mujoco_handles.hpp"
 #include "app/judge/support_polygon.hpp"
-#include "app/scenario/terrain_probe.hpp"
+#include "app/world/terrain_probe.hpp"
 #include "lag/model/motion_rates.hpp"
 #include "lag/whole_body/support_torques.hpp"
 
@@ -156,7 +157,7 @@ namespace {
 // the heel. rest_pitch: each foot's pitch when it last stood still (the ground's).
 double plannedSupportMargin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp,
                             const lag::SoleRectangle& sole, double rest_pitch[2]) {
-  constexpr double kHeelUp_rad = 1.0 * 3.14159265358979323846 / 180.0;
+  constexpr double kHeelUp_rad = lag::degToRad(1.0);
   std::vector<Eigen::Vector2d> points;
   auto add = [&](const lag::FootState& foot, double& rest) {
     const bool still = foot.v_W.norm() < 1e-9 && foot.rpy_rate.norm() < 1e-9;
@@ -178,10 +179,20 @@ double plannedSupportMargin(const lag::GaitSample& sample, const Eigen::Vector2d
 
 }  // namespace
 
-WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
-                  const mjData* initial, const LagModel& lag_model, double plan_dt_s) {
+WalkSetup prepareWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
+                      const mjData* initial, const LagModel& lag_model, double plan_dt_s) {
   WalkSetup setup = makeWalkSetup(m, robot, s, initial, plan_dt_s);
   setup.whole_body.q_nominal = lagConfiguration(lag_model, m->key_qpos + robot.home_key * m->nq).q;
+  return setup;
+}
+
+WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
+                  const mjData* initial, const LagModel& lag_model, double plan_dt_s) {
+  return planWalk(m, robot, s, prepareWalk(m, robot, s, initial, lag_model, plan_dt_s), lag_model);
+}
+
+WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
+                  const WalkSetup& setup, const LagModel& lag_model) {
   std::unique_ptr<lag::TwoStagePlanner> planner = makePlanner(setup, s, lag_model);
   StepChanges changes(setup, s);
   lag::WholeBodyReferenceSolver solver(
@@ -251,16 +262,16 @@ std::vector<Failure> planFailures(const WalkPlan& plan) {
     switch (v.kind) {
       case lag::PlanViolation::Kind::kRange:
       case lag::PlanViolation::Kind::kSpeed:
-        f.criterion = "joint_limits";
+        f.criterion = Criterion::kJointLimits;
         break;
       case lag::PlanViolation::Kind::kTorque:
-        f.criterion = "torque";
+        f.criterion = Criterion::kTorque;
         break;
       case lag::PlanViolation::Kind::kFootClearance:
-        f.criterion = "self_collision";
+        f.criterion = Criterion::kSelfCollision;
         break;
       case lag::PlanViolation::Kind::kTerrainClearance:
-        f.criterion = "fall";  // the judges count a sole striking the terrain as a fall
+        f.criterion = Criterion::kFall;  // the judges count a sole striking the terrain as a fall
         break;
     }
     f.value = v.value;

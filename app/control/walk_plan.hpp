@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "app/sim/lag_model_adapter.hpp"
+#include "app/world/lag_model_adapter.hpp"
 #include "app/judge/metrics.hpp"
-#include "app/scenario/robot_model.hpp"
+#include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/control/walk_request.hpp"
 #include "lag/planning/gait_planner.hpp"
@@ -92,8 +92,16 @@ struct WalkPlan {
   std::vector<std::string> violations_where;
 };
 
+// The walk's setup with the whole-body posture nominal at the model's home keyframe: what
+// the plan check and the controller both plan from. A run prepares it once and hands the same
+// setup to both, so that the walk checked is the walk simulated.
+WalkSetup prepareWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+                      const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0);
+
 // Plans until the walk is finished or the scenario's duration, whichever comes first.
-// plan_dt_s > 0: at that tick instead of the model's timestep.
+WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+                  const WalkSetup& setup, const LagModel& lag_model);
+// The same from the placed state; plan_dt_s > 0: at that tick instead of the model's timestep.
 WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
                   const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0);
 

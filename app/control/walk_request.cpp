@@ -4,11 +4,12 @@
 #include <cmath>
 #include <vector>
 
+#include "lag/math/angles.hpp"
 #include "app/core/errors.hpp"
 
 namespace rh1 {
 namespace {
-constexpr double kDeg = lag::kPi / 180.0;
+constexpr double kDeg = lag::kRadPerDeg;
 // [m] terrain under a sole farther than this from one plane: the sole would straddle an edge
 constexpr double kMaxUnevenness = 0.01;
 constexpr double kContactTolerance = 0.002;  // [m] a grid point this near the plane touches it

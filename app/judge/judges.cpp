@@ -5,13 +5,14 @@
 #include <limits>
 #include <sstream>
 
-#include "app/sim/mujoco_handles.hpp"
-#include "app/scenario/terrain_probe.hpp"
+#include "lag/math/angles.hpp"
+#include "app/world/mujoco_handles.hpp"
+#include "app/world/terrain_probe.hpp"
 
 namespace rh1 {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = lag::kDegPerRad;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // [deg] a sole contact whose normal is further than this from the sole's own bottom normal
 // touches with a side face: a stubbed toe or a caught heel (stairs_up_6cm's toe against the
@@ -71,14 +72,14 @@ Judges::Judges(const mjModel* m, const RobotModel& robot, const Criteria& criter
   metrics_.zmp_margin_p01 = kNaN;
 }
 
-bool Judges::hasFailed(const std::string& criterion) const {
+bool Judges::hasFailed(Criterion criterion) const {
   return std::any_of(failures_.begin(), failures_.end(),
                      [&](const Failure& f) { return f.criterion == criterion; });
 }
 
-void Judges::fail(const std::string& criterion, double value, double limit, double t,
+void Judges::fail(Criterion criterion, double value, double limit, double t,
                   const std::string& detail, const std::string& key) {
-  const std::string& k = key.empty() ? criterion : key;
+  const std::string k = key.empty() ? criterionName(criterion) : key;
   for (size_t i = 0; i < failures_.size(); ++i) {
     if (failure_keys_[i] == k) {  // keep the first time, track the worst value
       failures_[i].value = value;
@@ -101,14 +102,14 @@ void Judges::checkHealth(const mjModel* m, const mjData* d) {
       metrics_.mujoco_warnings += count - warnings_seen_[i];
       warnings_seen_[i] = count;
       unhealthy_ = true;
-      fail("mujoco", metrics_.mujoco_warnings, 0, d->time,
+      fail(Criterion::kMujoco, metrics_.mujoco_warnings, 0, d->time,
            std::string("MuJoCo warning ") + warningName(i) + ": " + lastMujocoWarning());
     }
   }
   for (int i = 0; i < m->nq; ++i) {
     if (!std::isfinite(d->qpos[i])) {
       unhealthy_ = true;
-      fail("mujoco", 1, 0, d->time, "non-finite qpos: the simulation diverged");
+      fail(Criterion::kMujoco, 1, 0, d->time, "non-finite qpos: the simulation diverged");
       return;
     }
   }
@@ -128,7 +129,7 @@ void Judges::checkContacts(const mjModel* m, const mjData* d, std::vector<PointC
         self_collision_pair_ = geomName(m, c.geom1) + " / " + geomName(m, c.geom2);
         // recorded once; finish() writes the final tick count into its value
         if (criteria_.self_collision == Rule::kForbid) {
-          fail("self_collision", metrics_.self_collisions, 0, first_self_collision_time_,
+          fail(Criterion::kSelfCollision, metrics_.self_collisions, 0, first_self_collision_time_,
                "robot geoms in contact: " + self_collision_pair_ + " (first at t=" +
                    fmt(first_self_collision_time_) + " s; value = ticks in contact)");
         }
@@ -231,19 +232,19 @@ void Judges::checkJoints(const mjModel* /*m*/, const mjData* d) {
   }
   if (criteria_.joint_limits_strict) {
     if (excess_grew && metrics_.max_joint_limit_excess_deg > kJointRangeTolerance) {
-      fail("joint_limits", metrics_.max_joint_limit_excess_deg, kJointRangeTolerance, t,
+      fail(Criterion::kJointLimits, metrics_.max_joint_limit_excess_deg, kJointRangeTolerance, t,
            "joint '" + worst_excess_joint_ + "' " + fmt(metrics_.max_joint_limit_excess_deg) +
                " deg outside its range at t=" + fmt(worst_excess_time_) + " s (value in deg)");
     }
     if (speed_grew && metrics_.max_speed_ratio > 1.0) {
-      fail("joint_limits", metrics_.max_speed_ratio, 1.0, t,
+      fail(Criterion::kJointLimits, metrics_.max_speed_ratio, 1.0, t,
            "joint '" + worst_speed_joint_ + "' at " + fmt(metrics_.max_speed_ratio) +
                " x its speed limit at t=" + fmt(worst_speed_time_) + " s (value: speed ratio)",
            "joint_speed");
     }
   }
   if (torque_grew && metrics_.max_torque_ratio > criteria_.max_torque_ratio) {
-    fail("torque", metrics_.max_torque_ratio, criteria_.max_torque_ratio, t,
+    fail(Criterion::kTorque, metrics_.max_torque_ratio, criteria_.max_torque_ratio, t,
          "joint '" + metrics_.worst_torque_joint + "' peak |tau| = " +
              fmt(metrics_.max_torque_ratio) + " x nominal at t=" + fmt(worst_torque_time_) + " s");
   }
@@ -270,7 +271,7 @@ void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& r
   checkContacts(m, d, contacts_);
   checkFall(m, d);
   if (metrics_.fell && !fell_before && criteria_.fall == Rule::kForbid)
-    fail("fall", metrics_.fall_time, 0, metrics_.fall_time, fall_detail_);
+    fail(Criterion::kFall, metrics_.fall_time, 0, metrics_.fall_time, fall_detail_);
   checkJoints(m, d);
 
   last_.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * robot_.root_body);
@@ -289,7 +290,7 @@ void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& r
       new_min = true;
     }
     if (new_min && last_.zmp_margin < criteria_.min_zmp_margin) {
-      fail("zmp_margin", metrics_.min_zmp_margin, criteria_.min_zmp_margin, d->time,
+      fail(Criterion::kZmpMargin, metrics_.min_zmp_margin, criteria_.min_zmp_margin, d->time,
            "ZMP " + fmt(metrics_.min_zmp_margin * 1000, 3) +
                " mm from the support polygon's "
                "edge (negative: outside) at t=" +
@@ -301,7 +302,7 @@ void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& r
 Metrics Judges::finish(const mjData* d, const Eigen::Vector2d& planned_base_xy, double wall_time) {
   Metrics out = metrics_;
   for (auto& f : failures_)
-    if (f.criterion == "self_collision") f.value = metrics_.self_collisions;
+    if (f.criterion == Criterion::kSelfCollision) f.value = metrics_.self_collisions;
   out.sim_time = d->time;
   out.wall_time = wall_time;
   out.realtime_factor = wall_time > 0 ? d->time / wall_time : 0;
@@ -329,18 +330,18 @@ Metrics Judges::finish(const mjData* d, const Eigen::Vector2d& planned_base_xy, 
     const size_t k = static_cast<size_t>(0.01 * static_cast<double>(sorted.size() - 1));
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(k), sorted.end());
     out.zmp_margin_p01 = sorted[k];
-  } else if (!unhealthy_ && !hasFailed("zmp_margin")) {
-    fail("zmp_margin", kNaN, criteria_.min_zmp_margin, d->time,
+  } else if (!unhealthy_ && !hasFailed(Criterion::kZmpMargin)) {
+    fail(Criterion::kZmpMargin, kNaN, criteria_.min_zmp_margin, d->time,
          "the ZMP was never evaluated: the soles never carried 10 % of the weight after the "
          "settle time");
   }
   if (!unhealthy_ && out.final_error > criteria_.max_final_error) {
-    fail("final_error", out.final_error, criteria_.max_final_error, d->time,
+    fail(Criterion::kFinalError, out.final_error, criteria_.max_final_error, d->time,
          "base ends " + fmt(out.final_error, 3) + " m from the plan's final position");
   }
-  if (unhealthy_ && !hasFailed("final_error")) {
+  if (unhealthy_ && !hasFailed(Criterion::kFinalError)) {
     // a diverged (possibly auto-reset) run must never look like it ended where planned
-    fail("final_error", kNaN, criteria_.max_final_error, d->time,
+    fail(Criterion::kFinalError, kNaN, criteria_.max_final_error, d->time,
          "not judged: the simulation diverged");
   }
   return out;

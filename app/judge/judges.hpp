@@ -11,9 +11,9 @@
 #include <optional>
 #include <vector>
 
-#include "app/control/controller.hpp"
+#include "app/core/controller.hpp"
 #include "app/judge/metrics.hpp"
-#include "app/scenario/robot_model.hpp"
+#include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/judge/support_polygon.hpp"
 
@@ -55,9 +55,9 @@ class Judges {
  private:
   // Records a failed criterion once (first time kept, value and detail updated to the worst);
   // `key` separates two checks reported under one criterion (joint range and joint speed).
-  void fail(const std::string& criterion, double value, double limit, double t,
+  void fail(Criterion criterion, double value, double limit, double t,
             const std::string& detail, const std::string& key = "");
-  bool hasFailed(const std::string& criterion) const;
+  bool hasFailed(Criterion criterion) const;
   void checkHealth(const mjModel* m, const mjData* d);
   void checkContacts(const mjModel* m, const mjData* d, std::vector<PointContact>& world);
   void checkFall(const mjModel* m, const mjData* d);

@@ -5,11 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "app/scenario/criterion.hpp"
+
 namespace rh1 {
 
 struct Failure {
-  std::string criterion;  // fall, zmp_margin, joint_limits, torque, self_collision,
-                          // final_error, mujoco
+  Criterion criterion = Criterion::kFall;
   double value = 0;
   double limit = 0;
   double time = 0;  // [s] when it first failed (or the worst moment, as `detail` says)

@@ -18,7 +18,7 @@ nlohmann::json reportJson(const Scenario& s, const RunResult& r) {
   const Metrics& m = r.metrics;
   nlohmann::json failures = nlohmann::json::array();
   for (const auto& f : r.failures) {
-    failures.push_back({{"criterion", f.criterion},
+    failures.push_back({{"criterion", criterionName(f.criterion)},
                         {"value", number(f.value)},
                         {"limit", number(f.limit)},
                         {"time", number(f.time)},
@@ -31,9 +31,9 @@ nlohmann::json reportJson(const Scenario& s, const RunResult& r) {
       {"scenario", s.name},
       {"file", s.file},
       {"passed", r.passed},
-      {"expected", s.expect},
+      {"expected", expectName(s.expect)},
       {"expect_reason",
-       s.expect_reason.empty() ? nlohmann::json() : nlohmann::json(s.expect_reason)},
+       s.expect_reason ? nlohmann::json(criterionName(*s.expect_reason)) : nlohmann::json()},
       {"verdict_ok", r.verdict_ok},
       {"failures", failures},
       {"controller", r.controller},
@@ -67,7 +67,8 @@ std::string summaryText(const Scenario& s, const RunResult& r) {
   std::ostringstream out;
   const char* verdict = r.passed ? "PASS" : "FAIL";
   std::snprintf(line, sizeof(line), "%s: %s (expected %s%s%s) -> %s\n", s.name.c_str(), verdict,
-                s.expect.c_str(), s.expect_reason.empty() ? "" : ": ", s.expect_reason.c_str(),
+                expectName(s.expect), s.expect_reason ? ": " : "",
+                s.expect_reason ? criterionName(*s.expect_reason) : "",
                 r.verdict_ok ? "ok" : "NOT AS EXPECTED");
   out << line;
   std::snprintf(line, sizeof(line),
@@ -81,7 +82,7 @@ std::string summaryText(const Scenario& s, const RunResult& r) {
   out << line;
   for (const auto& f : r.failures) {
     std::snprintf(line, sizeof(line),
-                  "  failed %s: value %.4g, limit %.4g, t=%.3f s: ", f.criterion.c_str(), f.value,
+                  "  failed %s: value %.4g, limit %.4g, t=%.3f s: ", criterionName(f.criterion), f.value,
                   f.limit, f.time);
     out << line << f.detail << '\n';
   }

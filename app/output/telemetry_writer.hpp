@@ -1,26 +1,32 @@
 // Telemetry CSV (DESIGN.md): one row per control tick, header first.
 #pragma once
 
-#include <memory>
+#include <optional>
 #include <string>
 
 #include "app/core/atomic_file.hpp"
-#include "app/control/controller.hpp"
+#include "app/core/controller.hpp"
 #include "app/judge/judges.hpp"
-#include "app/scenario/robot_model.hpp"
+#include "app/sim/simulation.hpp"
+#include "app/world/robot_model.hpp"
 
 namespace rh1 {
 
-class TelemetryWriter {
+// Watches a run and writes a row per tick; the file appears only when the run ends.
+class TelemetryWriter : public RunObserver {
  public:
-  TelemetryWriter(const std::string& path, const RobotModel& robot);
-  void row(const mjModel* m, const mjData* d, const TickSample& sample,
-           const ControlReference& reference);
-  void commit() { file_.commit(); }
+  explicit TelemetryWriter(std::string path) : path_(std::move(path)) {}
+  // Creates the file and writes the header. Throws InputError when it cannot be created.
+  void open(const mjModel* m, const RobotModel& robot, const Scenario& scenario) override;
+  void step(const StepView& view) override;
+  void close(RunResult& result) override;
 
  private:
-  const RobotModel& robot_;
-  AtomicFile file_;
+  void row(const mjData* d, const TickSample& sample, const ControlReference& reference);
+
+  std::string path_;
+  const RobotModel* robot_ = nullptr;  // the run's, valid from open() to close()
+  std::optional<AtomicFile> file_;
 };
 
 }  // namespace rh1

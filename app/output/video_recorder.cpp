@@ -10,7 +10,7 @@
 #include <mutex>
 #include <thread>
 
-#include "app/sim/mujoco_handles.hpp"
+#include "app/world/mujoco_handles.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_renderer.hpp"
 #include "render/scene_markers.hpp"
@@ -318,10 +318,10 @@ void VideoRecorder::onStep(const StepView& step) {
   f->failing = !step.failures.empty();
   f->verdict = f->failing ? "FAIL" : "OK";
   for (size_t i = 0; i < step.failures.size(); ++i)
-    f->verdict += (i ? ", " : " ") + step.failures[i].criterion;
+    f->verdict += std::string(i ? ", " : " ") + criterionName(step.failures[i].criterion);
   if (f->failing && !std::isfinite(s.first_failure_t)) {
     s.first_failure_t = step.failures.front().time;  // the judge's tick, not this frame's
-    s.first_failure = step.failures.front().criterion;
+    s.first_failure = criterionName(step.failures.front().criterion);
   }
   f->first_failure_t = s.first_failure_t;
   f->first_failure = s.first_failure;
@@ -345,6 +345,36 @@ void VideoRecorder::finish() {
 long VideoRecorder::framesWritten() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->written;
+}
+
+void VideoOutput::open(const mjModel* m, const RobotModel& robot, const Scenario& scenario) {
+  m_ = m;
+  robot_ = &robot;
+  scenario_ = &scenario;
+}
+
+void VideoOutput::beginPhysics() {
+  try {
+    recorder_ = std::make_unique<VideoRecorder>(m_, *robot_, *scenario_, settings_);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+  }
+}
+
+void VideoOutput::step(const StepView& view) {
+  if (recorder_) recorder_->onStep(view);
+}
+
+void VideoOutput::close(RunResult& result) {
+  if (recorder_) {
+    try {
+      recorder_->finish();
+    } catch (const std::exception& e) {
+      error_ = e.what();
+    }
+  }
+  result.video_error = error_;
+  result.video_frames = recorder_ ? recorder_->framesWritten() : 0;
 }
 
 }  // namespace rh1

@@ -6,13 +6,21 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
-#include "app/scenario/robot_model.hpp"
+#include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/sim/simulation.hpp"
 
 namespace rh1 {
+
+struct VideoSettings {
+  std::string path;
+  int width = 640, height = 480, fps = 30;
+  std::string camera = "follow";
+  bool shadows = true;
+};
 
 class VideoRecorder {
  public:
@@ -34,6 +42,25 @@ class VideoRecorder {
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+};
+
+// A run's video as an observer. A failing video never stops the run: its error reaches
+// RunResult::video_error with the verdict intact. Nothing is filmed when the plan refuses it.
+class VideoOutput : public RunObserver {
+ public:
+  explicit VideoOutput(VideoSettings settings) : settings_(std::move(settings)) {}
+  void open(const mjModel* m, const RobotModel& robot, const Scenario& scenario) override;
+  void beginPhysics() override;
+  void step(const StepView& view) override;
+  void close(RunResult& result) override;
+
+ private:
+  VideoSettings settings_;
+  const mjModel* m_ = nullptr;  // the run's, valid from open() to close()
+  const RobotModel* robot_ = nullptr;
+  const Scenario* scenario_ = nullptr;
+  std::unique_ptr<VideoRecorder> recorder_;
+  std::string error_;
 };
 
 }  // namespace rh1

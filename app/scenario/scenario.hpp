@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "app/scenario/criterion.hpp"
+
 namespace rh1 {
 
 using Vec3 = std::array<double, 3>;
@@ -134,8 +136,8 @@ struct Scenario {
   std::string file;  // as given on the command line
   std::string name;
   double duration = 0;  // [s] simulated
-  std::string expect = "pass";
-  std::string expect_reason;  // empty: any failure
+  Expect expect = Expect::kPass;
+  std::optional<Criterion> expect_reason;  // none: any failure
   std::string description;
   std::string robot_model;  // absolute or relative-to-cwd path of the MJCF
   TerrainSpec terrain;

@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/core/shared_files.hpp"
 #include "app/core/errors.hpp"
 
 namespace rh1 {
@@ -18,9 +19,6 @@ namespace {
 
 namespace fs = std::filesystem;
 using tinyxml2::XMLElement;
-
-const std::set<std::string> kReasons = {"joint_limits", "fall",           "zmp_margin",
-                                        "torque",       "self_collision", "final_error"};
 
 // Reads the attributes of one element, remembering which were used so that unknown
 // ones can be reported, and checking types and ranges with the element's line.
@@ -355,7 +353,7 @@ VideoSpec parseVideo(const XMLElement* e, const std::string& file) {
 
 std::string defaultRobotModelPath() {
   if (const char* env = std::getenv("RH1_MODEL")) return env;
-  return std::string(RH1_SOURCE_DIR) + "/mjcf/rh1.xml";
+  return sharedFile("mjcf/rh1.xml");
 }
 
 Scenario parseScenarioText(const std::string& text, const std::string& file) {
@@ -384,14 +382,15 @@ Scenario parseScenarioText(const std::string& text, const std::string& file) {
   const std::string version = r.requiredText("version");
   if (version != "1")
     r.fail("attribute 'version': only version 1 is supported, got '" + version + "'");
-  s.expect = r.choice("expect", {"pass", "fail"}, "pass");
+  s.expect = r.choice("expect", {"pass", "fail"}, "pass") == "pass" ? Expect::kPass : Expect::kFail;
   if (auto reason = r.text("expect_reason")) {
-    if (!kReasons.count(*reason)) {
+    // every criterion but the simulation's own health, which no walk is written to fail
+    s.expect_reason = criterionNamed(*reason);
+    if (!s.expect_reason || *s.expect_reason == Criterion::kMujoco) {
       r.fail("attribute 'expect_reason': '" + *reason +
              "' is not one of joint_limits|fall|zmp_margin|torque|self_collision|final_error");
     }
-    if (s.expect != "fail") r.fail("attribute 'expect_reason' needs expect=\"fail\"");
-    s.expect_reason = *reason;
+    if (s.expect != Expect::kFail) r.fail("attribute 'expect_reason' needs expect=\"fail\"");
   }
   r.rejectUnknown();
 

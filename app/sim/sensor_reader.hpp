@@ -3,8 +3,8 @@
 
 #include <mujoco/mujoco.h>
 
-#include "app/control/controller.hpp"
-#include "app/scenario/robot_model.hpp"
+#include "app/core/controller.hpp"
+#include "app/world/robot_model.hpp"
 
 namespace rh1 {
 

@@ -12,15 +12,13 @@
 #include "app/control/gait_shaper.hpp"
 #include "app/control/nearest_fit.hpp"
 #include "app/judge/judges.hpp"
-#include "app/sim/mujoco_handles.hpp"
+#include "app/world/mujoco_handles.hpp"
 #include "app/sim/sensor_reader.hpp"
 #include "app/control/stand_controller.hpp"
-#include "app/output/telemetry_writer.hpp"
-#include "app/scenario/terrain_probe.hpp"
-#include "app/output/video_recorder.hpp"
+#include "app/world/terrain_probe.hpp"
 #include "app/control/walk_controller.hpp"
 #include "app/control/walk_plan.hpp"
-#include "app/scenario/world_builder.hpp"
+#include "app/world/world_builder.hpp"
 
 namespace rh1 {
 namespace {
@@ -97,20 +95,25 @@ class Progress {
   double duration_, next_ = 0;
 };
 
+// The scenario's own controller: a walk walks the setup its plan was checked on.
 std::unique_ptr<Controller> makeController(const Scenario& s, const mjModel* m,
-                                           const RobotModel& robot, const mjData* initial) {
-  if (s.walk) return std::make_unique<WalkController>(m, robot, s, initial);
+                                           const RobotModel& robot,
+                                           std::optional<WalkSetup>& walk_setup,
+                                           std::optional<LagModel>& lag_model) {
+  if (s.walk)
+    return std::make_unique<WalkController>(m, robot, s, std::move(*walk_setup),
+                                            std::move(*lag_model));
   return std::make_unique<StandController>(m, robot);
 }
 
 }  // namespace
 
 bool verdictMatches(const Scenario& s, bool passed, const std::vector<Failure>& failures) {
-  if (s.expect == "pass") return passed;
+  if (s.expect == Expect::kPass) return passed;
   if (passed) return false;
-  if (s.expect_reason.empty()) return true;
+  if (!s.expect_reason) return true;
   return std::any_of(failures.begin(), failures.end(),
-                     [&](const Failure& f) { return f.criterion == s.expect_reason; });
+                     [&](const Failure& f) { return f.criterion == *s.expect_reason; });
 }
 
 RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
@@ -119,13 +122,11 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
   const mjModel* m = model.get();
   const RobotModel robot = readRobotModel(m, scenario.robot_model);
   const std::vector<ResolvedPush> pushes = resolvePushes(m, scenario);
-  // open the telemetry before simulating: an unwritable path is bad input, not a late crash
-  std::optional<TelemetryWriter> telemetry;
-  if (!options.telemetry_path.empty()) telemetry.emplace(options.telemetry_path, robot);
-
   DataPtr data = makeData(m);
   mjData* d = data.get();
   placeRobot(m, d, robot);
+  // the outputs open before the plan check: an unwritable path is bad input, not a late crash
+  for (RunObserver* o : options.observers) o->open(m, robot, scenario);
   const double* base = d->xpos + 3 * robot.root_body;
   const Eigen::Vector2d start_xy(base[0], base[1]);
   const double standing_height = base[2] - terrainHeight(m, d, base[0], base[1]);
@@ -133,16 +134,19 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
   // a walk is planned and checked whole before any physics: a plan that breaks a joint range,
   // speed or nominal torque, or brings the swing foot onto the support foot, fails here
   std::vector<Failure> plan_failures;
+  std::optional<LagModel> lag_model;
+  std::optional<WalkSetup> walk_setup;  // built once: planned here, then walked
   if (scenario.walk) {
-    const LagModel lag_model = buildLagModel(m, scenario.robot_model);
-    shapeScenario(scenario, m, robot, d, lag_model);
-    const WalkPlan plan = planWalk(m, robot, scenario, d, lag_model);
+    lag_model = buildLagModel(m, scenario.robot_model);
+    shapeScenario(scenario, m, robot, d, *lag_model);
+    walk_setup = prepareWalk(m, robot, scenario, d, *lag_model);
+    const WalkPlan plan = planWalk(m, robot, scenario, *walk_setup, *lag_model);
     plan_failures = planFailures(plan);
     // refused before physics: say what would fit (the planner's own search, not a hint)
     if (!plan_failures.empty() && !options.force)
       plan_failures.front().detail +=
           "; nearest change that fits: " +
-          findNearestFit(as_written, m, robot, d, lag_model).text;
+          findNearestFit(as_written, m, robot, d, *lag_model).text;
   }
   if (!plan_failures.empty() && !options.force) {
     RunResult result;
@@ -154,26 +158,18 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
     result.passed = false;
     result.simulated = false;
     result.verdict_ok = verdictMatches(scenario, false, result.failures);
-    if (telemetry) telemetry->commit();
+    for (RunObserver* o : options.observers) o->close(result);
     return result;
   }
 
   std::unique_ptr<Controller> controller = options.controller_factory
                                                ? options.controller_factory(m, robot, scenario, d)
-                                               : makeController(scenario, m, robot, d);
+                                               : makeController(scenario, m, robot, walk_setup, lag_model);
   Judges judges(m, robot, scenario.criteria, standing_height, start_xy);
   SensorState sensors;
   Eigen::VectorXd tau(robot.joints.size());
   Progress progress(options.progress, scenario.name, scenario.duration);
-  std::unique_ptr<VideoRecorder> video;
-  std::string video_error;
-  if (options.video) {
-    try {
-      video = std::make_unique<VideoRecorder>(m, robot, scenario, *options.video);
-    } catch (const std::exception& e) {
-      video_error = e.what();
-    }
-  }
+  for (RunObserver* o : options.observers) o->beginPhysics();
 
   const auto wall_start = std::chrono::steady_clock::now();
   const long steps = std::lround(scenario.duration / m->opt.timestep);
@@ -193,27 +189,21 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
     mj_step2(m, d);
 
     judges.sample(m, d, controller->reference());
-    if (telemetry) telemetry->row(m, d, judges.last(), controller->reference());
-    if (options.on_step || video) {
+    if (options.on_step || !options.observers.empty()) {
       const StepView view{m,       d, judges.last(), controller->reference(), judges.failures(),
                           start_xy};
+      for (RunObserver* o : options.observers) o->step(view);
       if (options.on_step) options.on_step(view);
-      if (video) video->onStep(view);
     }
     progress.update(d->time);
     if (judges.shouldStop(d->time)) break;
   }
-  if (video) {
-    try {
-      video->finish();
-    } catch (const std::exception& e) {
-      video_error = e.what();
-    }
-  }
+  // the outputs finish inside the timed span, as they ran inside it
+  RunResult result;
+  for (RunObserver* o : options.observers) o->close(result);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 
-  RunResult result;
   result.controller = controller->name();
   result.estimator = controller->estimator();
   result.metrics = judges.finish(d, controller->reference().planned_base_xy, wall);
@@ -221,9 +211,6 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
   result.failures.insert(result.failures.begin(), plan_failures.begin(), plan_failures.end());
   result.passed = result.failures.empty();
   result.verdict_ok = verdictMatches(scenario, result.passed, result.failures);
-  result.video_error = video_error;
-  result.video_frames = video ? video->framesWritten() : 0;
-  if (telemetry) telemetry->commit();
   return result;
 }
 

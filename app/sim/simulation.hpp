@@ -1,6 +1,6 @@
 // Runs one scenario: builds the world, steps MuJoCo at a fixed 1 ms timestep with the
-// controller closing the loop every step (1 kHz), applies the scenario's events, samples the
-// judges and writes telemetry.
+// controller closing the loop every step (1 kHz), applies the scenario's events and samples
+// the judges. Outputs (telemetry, video) watch the run as observers and never change it.
 #pragma once
 
 #include <functional>
@@ -9,24 +9,17 @@
 #include <string>
 #include <vector>
 
-#include "app/control/controller.hpp"
+#include "app/core/controller.hpp"
 #include "app/judge/judges.hpp"
 #include "app/judge/metrics.hpp"
-#include "app/scenario/robot_model.hpp"
-#include "app/sim/lag_model_adapter.hpp"
-#include "app/sim/mujoco_handles.hpp"
+#include "app/world/robot_model.hpp"
+#include "app/world/lag_model_adapter.hpp"
+#include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario.hpp"
 
 #include <mujoco/mujoco.h>
 
 namespace rh1 {
-
-struct VideoSettings {
-  std::string path;
-  int width = 640, height = 480, fps = 30;
-  std::string camera = "follow";
-  bool shadows = true;
-};
 
 struct RunResult {
   std::string controller;
@@ -36,7 +29,7 @@ struct RunResult {
   bool passed = false;
   bool verdict_ok = false;  // passed == expected, and the expected reason is among failures
   std::string video_error;  // non-empty when a requested video could not be made
-  long video_frames = 0;
+  long video_frames = 0;    // both set by the video's observer
   bool simulated = true;  // false when the plan's check failed the run before any physics
 };
 
@@ -50,6 +43,21 @@ struct StepView {
   Eigen::Vector2d start_base_xy;
 };
 
+// Watches a run without changing it: the telemetry, the video, a benchmark's recorder.
+class RunObserver {
+ public:
+  virtual ~RunObserver() = default;
+  // The world is built and the robot placed, before the plan check. A throw here ends the run
+  // before any physics (an unwritable telemetry path is bad input, not a late crash).
+  virtual void open(const mjModel* /*m*/, const RobotModel& /*robot*/,
+                    const Scenario& /*scenario*/) {}
+  // The plan was accepted (or forced): physics starts. Not called when the plan refused it.
+  virtual void beginPhysics() {}
+  virtual void step(const StepView& view) = 0;
+  // Always last, simulated or not; may add what it made to the result (the video's frames).
+  virtual void close(RunResult& /*result*/) {}
+};
+
 // Makes the controller for a run. `initial` is the state the robot starts in (placed in
 // `home` on the terrain): the start pose a real robot's odometry would be initialised with.
 // Controllers must not keep it: after construction they see only SensorState.
@@ -57,15 +65,13 @@ using ControllerFactory = std::function<std::unique_ptr<Controller>(
     const mjModel*, const RobotModel&, const Scenario&, const mjData* initial)>;
 
 struct RunOptions {
-  std::string telemetry_path;  // empty: no telemetry
-  bool progress = false;       // a progress line on stderr
+  bool progress = false;  // a progress line on stderr
   // Replaces the scenario's own controller (tests inject faulty ones).
   ControllerFactory controller_factory;
-  // Called after every physics step (e.g. to capture video frames); never changes physics.
+  // Called after every physics step; never changes physics.
   std::function<void(const StepView&)> on_step;
-  // Renders the run to an MP4 when set. A failing video never stops the run: its error is
-  // returned in RunResult::video_error with the verdict intact.
-  std::optional<VideoSettings> video;
+  // Outputs that watch the run (app/output: telemetry, video), in this order; not owned.
+  std::vector<RunObserver*> observers;
   // Simulate a walk whose plan breaks a limit (the plan's failure is still reported).
   bool force = false;
 };

@@ -14,7 +14,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "app/output/progress_bar.hpp"
+#include "app/core/exit_codes.hpp"
+#include "app/core/progress_bar.hpp"
 
 namespace rh1 {
 namespace {
@@ -99,15 +100,15 @@ ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status, 
     }
   }
   if (r.report.is_null()) {
-    r.outcome = status.code == 2 ? Outcome::kBadInput : Outcome::kError;
+    r.outcome = status.code == exit_code::kBadInput ? Outcome::kBadInput : Outcome::kError;
     r.error = status.describe(timeout_s) + ", no report" + (said.empty() ? "" : ": " + said);
     return r;
   }
 
   // judged: the exit code must agree with the report
   const bool verdict_ok = r.report["verdict_ok"].get<bool>();
-  if (status.code == 0 || status.code == 1) {
-    if ((status.code == 0) != verdict_ok) {
+  if (status.code == exit_code::kOk || status.code == exit_code::kFailed) {
+    if ((status.code == exit_code::kOk) != verdict_ok) {
       r.outcome = Outcome::kError;
       r.error = status.describe(timeout_s) + " disagrees with the report's verdict_ok";
       return r;
@@ -117,7 +118,7 @@ ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status, 
   }
   // e.g. exit 3 after the report: the video could not be made; the verdict stands in the
   // report but the run is an error
-  r.outcome = status.code == 2 ? Outcome::kBadInput : Outcome::kError;
+  r.outcome = status.code == exit_code::kBadInput ? Outcome::kBadInput : Outcome::kError;
   r.error = status.describe(timeout_s) + (said.empty() ? "" : ": " + said);
   return r;
 }

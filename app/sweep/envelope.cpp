@@ -8,6 +8,7 @@
 #include <map>
 #include <set>
 
+#include "lag/math/angles.hpp"
 #include "app/core/errors.hpp"
 #include "app/sweep/sweep.hpp"
 
@@ -17,7 +18,6 @@ namespace {
 using nlohmann::json;
 using tinyxml2::XMLElement;
 
-constexpr double kPi = 3.14159265358979323846;
 
 const char* kindName(QuantityKind k) {
   switch (k) {
@@ -213,7 +213,7 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
     // flat ground, no events: `walk_steps` steps at the speed, half steps at either end
     removeChildren(root, "terrain");
     removeChildren(root, "events");
-    const double v = value / 3.6, th = q.angle_deg * kPi / 180;
+    const double v = value / 3.6, th = lag::degToRad(q.angle_deg);
     double lx = v * std::cos(th) * T;
     const double s = v * std::sin(th);
     // side steps: the stepping side's foot steps out by d, the other closes; a pair (2 T)
@@ -237,7 +237,7 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
     XMLElement* events = root->FirstChildElement("events");
     if (!events) events = newSection(root, "events");
     removeChildren(events, "push");
-    const double force = value / kPushDuration, a = q.angle_deg * kPi / 180;
+    const double force = value / kPushDuration, a = lag::degToRad(q.angle_deg);
     double fx = force * std::cos(a), fy = force * std::sin(a);
     if (std::fabs(fx) < 1e-9 * force) fx = 0;
     if (std::fabs(fy) < 1e-9 * force) fy = 0;
@@ -257,7 +257,7 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
       // step to 2.8 m, terrain following
       // the height rounded up to a micrometre, so that a ramp down from it never ends below
       // the floor (the world builder refuses that) for the digits written
-      const double h = std::ceil(kRampLength * std::tan(value * kPi / 180) * 1e6) / 1e6;
+      const double h = std::ceil(kRampLength * std::tan(lag::degToRad(value)) * 1e6) / 1e6;
       if (q.sense > 0) {
         addChild(terrain, "ramp",
                  {{"x", envelopeNumber(kRampX)},

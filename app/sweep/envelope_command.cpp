@@ -10,15 +10,16 @@
 #include <optional>
 #include <string>
 
+#include "app/core/exit_codes.hpp"
+#include "app/core/shared_files.hpp"
 #include "app/core/atomic_file.hpp"
 #include "app/sweep/envelope.hpp"
 #include "app/core/errors.hpp"
-#include "app/output/progress_bar.hpp"
+#include "app/core/progress_bar.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/suite/shard.hpp"
 #include "app/suite/suite_process.hpp"
 #include "app/suite/suite_runner.hpp"
-#include "app/scenario/world_builder.hpp"
 
 namespace rh1 {
 namespace {
@@ -26,7 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-constexpr int kOk = 0, kBadInput = 2, kInternal = 3;
+using namespace exit_code;  // NOLINT: the codes read as words here
 
 std::string env(const char* name, const std::string& fallback) {
   const char* v = std::getenv(name);
@@ -38,7 +39,20 @@ Probe probeOf(double value, const ScenarioResult& r) {
   Probe p;
   p.value = value;
   p.variant = r.job.name;
-  if (r.outcome == Outcome::kError || r.outcome == Outcome::kBadInput || !r.report.is_object()) {
+  // a value the world cannot be built with (the child's bad input) is invalid, as one the
+  // format refuses; anything else without a report is the bench's own error
+  if (r.outcome == Outcome::kBadInput) {
+    const std::string detail = r.error.empty() ? "bad input" : r.error;
+    p.outcome = "invalid";
+    p.error = detail;
+    p.failures = json::array({{{"criterion", "invalid"},
+                               {"value", value},
+                               {"limit", nullptr},
+                               {"time", nullptr},
+                               {"detail", detail}}});
+    return p;
+  }
+  if (r.outcome == Outcome::kError || !r.report.is_object()) {
     p.outcome = "error";
     p.error = r.error.empty() ? "no report" : r.error;
     return p;
@@ -66,7 +80,7 @@ std::string cell(const json& v, const std::string& unit) {
 std::string plotEnvelope(const std::string& json_path, const std::string& png_path) {
   const std::string python = env("RH1_PYTHON", "/usr/bin/python3");
   const std::string script =
-      env("RH1_PLOT_ENVELOPE_SCRIPT", std::string(RH1_SOURCE_DIR) + "/scripts/plot_envelope.py");
+      env("RH1_PLOT_ENVELOPE_SCRIPT", sharedFile("scripts/plot_envelope.py"));
   if (::access(python.c_str(), X_OK) != 0)
     return "no plot: " + python +
            " not found (install the Debian packages python3-matplotlib python3-numpy)";
@@ -135,9 +149,8 @@ int envelopeCommand(const EnvelopeArgs& a) {
         double duration_s = 0;
         try {
           // the variant as the child will read it
-          const Scenario parsed = parseScenarioText(xml, file.string());
-          buildWorld(parsed);  // the terrain must build too, as `validate` checks
-          duration_s = parsed.duration;
+          // (a terrain that does not build is the child's bad input: see probeOf)
+          duration_s = parseScenarioText(xml, file.string()).duration;
         } catch (const InputError& e) {
           // a value the format does not take (e.g. out of an attribute's range) fails it
           Probe p;

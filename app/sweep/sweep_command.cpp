@@ -10,6 +10,7 @@
 #include <optional>
 #include <set>
 
+#include "app/core/exit_codes.hpp"
 #include "app/core/atomic_file.hpp"
 #include "app/core/errors.hpp"
 #include "app/scenario/scenario_parser.hpp"
@@ -22,7 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kOk = 0, kBadInput = 2, kInternal = 3;
+using namespace exit_code;  // NOLINT: the codes read as words here
 
 std::string describe(const std::vector<SweepParam>& params, const std::vector<std::string>& v) {
   std::string text;

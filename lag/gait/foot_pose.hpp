@@ -4,9 +4,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-namespace lag {
+#include "lag/math/angles.hpp"
 
-constexpr double kPi = 3.14159265358979323846;
+namespace lag {
 
 // [m] two soles further apart in height than this stand on two levels (a stair between them):
 // the swing then lifts before it moves (SwingTrajectory), the pelvis takes its stair lean

@@ -4,12 +4,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "lag/math/angles.hpp"
 #include "lag/gait/torso_lean.hpp"
 
 namespace lag {
 namespace {
 
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = kRadPerDeg;
 
 std::string format(const char* fmt, double a, double b = 0.0) {
   char buf[256];

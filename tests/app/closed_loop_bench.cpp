@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <vector>
 
-#include "app/sim/mujoco_handles.hpp"
-#include "app/scenario/robot_model.hpp"
+#include "app/world/mujoco_handles.hpp"
+#include "app/world/robot_model.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
-#include "app/scenario/world_builder.hpp"
+#include "app/world/world_builder.hpp"
 
 int main(int argc, char** argv) {
   using namespace rh1;

@@ -9,10 +9,10 @@
 #include <exception>
 
 #include "app/control/gait_shaper.hpp"
-#include "app/sim/mujoco_handles.hpp"
+#include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
-#include "app/scenario/world_builder.hpp"
+#include "app/world/world_builder.hpp"
 
 using namespace rh1;
 

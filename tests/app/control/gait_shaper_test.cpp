@@ -1,0 +1,120 @@
+// Gait shaping end to end (app/gait_shaper.hpp, rh1bench tune): a walk written with format
+// v1's gait alone is refused by the plan check with shaping off and fits with shaping on; the
+// file's own shaping attributes are kept exactly; tune turns the refused file into one that
+// plans within every limit, the same way for the same seed.
+#include "app/control/gait_shaper.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "app/world/mujoco_handles.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sim/simulation.hpp"
+#include "app/cli/tune_command.hpp"
+#include "app/world/world_builder.hpp"
+
+namespace rh1 {
+namespace {
+
+namespace fs = std::filesystem;
+
+// straight at 0.5 km/h with DESIGN.md's example gait
+const char* kV1Walk = R"(<scenario name="v1_walk" duration="10" version="1" expect="pass">
+  <gait SHAPING step_time="0.8" double_support="0.2" com_height="0.72" swing_height="0.04"/>
+  <walk>
+    <step lx="0.11" ly="0.18" repeat="8"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+</scenario>
+)";
+
+std::string writeScenario(const std::string& name, const std::string& shaping) {
+  std::string text = kV1Walk;
+  text.replace(text.find("SHAPING"), 7, shaping);
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+struct Planned {
+  WalkPlan plan;
+  ShapingReport report;
+  Scenario shaped;
+};
+
+Planned planScenario(const std::string& path) {
+  Planned out;
+  out.shaped = parseScenarioFile(path);
+  const PlacedScenario w = placeScenario(out.shaped);
+  out.report = shapeScenario(out.shaped, w.m(), w.robot, w.data.get(), w.lag_model);
+  out.plan = planWalk(w.m(), w.robot, out.shaped, w.data.get(), w.lag_model);
+  return out;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(GaitShaperTest, AV1WalkIsRefusedWithShapingOffAndFitsWithIt) {
+  const Planned off = planScenario(writeScenario("v1_off.xml", "shaping=\"off\""));
+  EXPECT_FALSE(off.report.applied);
+  EXPECT_FALSE(off.plan.violations.empty());
+  const Planned on = planScenario(writeScenario("v1_auto.xml", ""));
+  ASSERT_TRUE(on.report.applied);
+  EXPECT_TRUE(on.plan.violations.empty()) << on.plan.violations.front().message();
+  EXPECT_GT(on.report.score, 0.0);
+  EXPECT_GT(on.shaped.gait.toe_off_deg, 0.0);  // a quantity the file leaves open, chosen
+}
+
+TEST(GaitShaperTest, ShapingAttributesWrittenInTheFileAreKeptExactly) {
+  const Planned p = planScenario(
+      writeScenario("v1_given.xml", "toe_off_deg=\"17.5\" zmp_offset_x=\"-0.03\""));
+  EXPECT_DOUBLE_EQ(p.shaped.gait.toe_off_deg, 17.5);
+  EXPECT_DOUBLE_EQ(p.shaped.gait.zmp_offset_x, -0.03);
+  for (const ShapedValue& v : p.report.values)
+    if (v.attribute == "toe_off_deg" || v.attribute == "zmp_offset_x") {
+      EXPECT_TRUE(v.given);
+      EXPECT_FALSE(v.free);
+    }
+  // the user's timing is never shaped
+  EXPECT_DOUBLE_EQ(p.shaped.gait.step_time, 0.8);
+  EXPECT_DOUBLE_EQ(p.shaped.gait.double_support, 0.2);
+}
+
+TEST(GaitShaperTest, TuneTurnsARefusedWalkIntoOneWithinEveryLimitTheSameWayForASeed) {
+  const std::string in = writeScenario("v1_tune_in.xml", "shaping=\"off\"");
+  TuneArgs args;
+  args.file = in;
+  args.budget = 24;
+  args.seed = 7;
+  args.out = ::testing::TempDir() + "v1_tuned_a.xml";
+  EXPECT_EQ(tuneCommand(args), 0);
+  const std::string a = readFile(args.out);
+  EXPECT_NE(a.find("toe_off_deg="), std::string::npos);
+  // the tuned file plans within every limit as written (its shaping is off)
+  const Planned tuned = planScenario(args.out);
+  EXPECT_FALSE(tuned.report.applied);
+  EXPECT_TRUE(tuned.plan.violations.empty());
+  args.out = ::testing::TempDir() + "v1_tuned_b.xml";
+  EXPECT_EQ(tuneCommand(args), 0);
+  EXPECT_EQ(readFile(args.out), a);
+}
+
+TEST(GaitShaperTest, TuneRefusesBadInputWithExitTwo) {
+  TuneArgs args;
+  args.file = ::testing::TempDir() + "no_such_scenario.xml";
+  args.out = ::testing::TempDir() + "never.xml";
+  EXPECT_EQ(tuneCommand(args), 2);
+  args.file = writeScenario("v1_tune_bad_out.xml", "");
+  args.out = "/nonexistent-dir/tuned.xml";
+  EXPECT_EQ(tuneCommand(args), 2);
+}
+
+}  // namespace
+}  // namespace rh1

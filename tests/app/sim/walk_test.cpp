@@ -1,0 +1,288 @@
+// Walking end to end: plans of the suite's scenarios stay inside the limits; a plan that does
+// not is failed before any physics (and simulated with force); walks are deterministic; the
+// walking controller never reads MuJoCo's true base state after its start.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "app/control/gait_shaper.hpp"
+#include "app/world/lag_model_adapter.hpp"
+#include "app/world/mujoco_handles.hpp"
+#include "app/scenario/scenario_parser.hpp"
+#include "app/sim/sensor_reader.hpp"
+#include "app/sim/simulation.hpp"
+#include "app/control/walk_controller.hpp"
+#include "app/control/walk_plan.hpp"
+#include "app/world/world_builder.hpp"
+
+namespace rh1 {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kScenarios = std::string(RH1_SOURCE_DIR) + "/scenarios/";
+
+// the scenario's walk planned from where the robot is placed, no physics, shaped as `run`
+// shapes it
+WalkPlan planOf(const Scenario& as_written) {
+  Scenario s = as_written;
+  ModelPtr m = buildWorld(s);
+  const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+  DataPtr d = makeData(m.get());
+  placeRobot(m.get(), d.get(), robot);
+  const LagModel lag_model = buildLagModel(m.get(), s.robot_model);
+  shapeScenario(s, m.get(), robot, d.get(), lag_model);
+  return planWalk(m.get(), robot, s, d.get(), lag_model);
+}
+
+// push_lateral's walk with its one push (0.1 s at mid single support) of another force
+RunResult pushedWalk(const Vec3& force_N) {
+  Scenario s = parseScenarioFile(kScenarios + "push_lateral.xml");
+  if (s.pushes.size() != 1) throw std::runtime_error("push_lateral.xml: expected one push");
+  s.pushes[0].force = force_N;
+  // the fixed gait these pushes were measured on (push_lateral.xml's before the planner shaped
+  // it): the tests are of the controller's push handling, not of the shaping
+  s.gait.shaping_auto = false;
+  s.gait.toe_off_deg = 14;
+  s.gait.toe_off_lead = 0.05;
+  s.gait.zmp_offset_x = -0.04;
+  return runScenario(s, {});
+}
+
+class WalkTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { installMujocoHandlers(); }
+};
+
+TEST_F(WalkTest, PlanOfEveryPassingScenarioStaysInsideTheLimits) {
+  int planned = 0;
+  for (const auto& entry : fs::directory_iterator(kScenarios)) {
+    if (entry.path().extension() != ".xml") continue;
+    const Scenario s = parseScenarioFile(entry.path().string());
+    if (!s.walk || s.expect != Expect::kPass) continue;
+    const WalkPlan plan = planOf(s);
+    EXPECT_TRUE(plan.violations.empty())
+        << s.name << ": " << (plan.violations.empty() ? "" : plan.violations.front().message());
+    EXPECT_GT(plan.samples.size(), 1000u) << s.name;
+    ++planned;
+  }
+  EXPECT_GE(planned, 2);
+}
+
+TEST_F(WalkTest, ImpossibleStepIsFailedBeforePhysicsNamingStepAndJoint) {
+  Scenario s = parseScenarioFile(kScenarios + "expected_fail/walk_step_too_long.xml");
+  s.gait.shaping_auto = false;  // the fixed gait: the same plan for the shorter forced run
+  const RunResult r = runScenario(s, {});
+  EXPECT_FALSE(r.simulated);
+  EXPECT_FALSE(r.passed);
+  // one failure per kind of limit the plan breaks (here speed, range and torque), each
+  // naming the file, its line, the step and the joint
+  ASSERT_GE(r.failures.size(), 1u);
+  ASSERT_LE(r.failures.size(), 3u);
+  bool joint_limits = false;
+  for (const Failure& f : r.failures) {
+    joint_limits = joint_limits || f.criterion == Criterion::kJointLimits;
+    EXPECT_TRUE(f.criterion == Criterion::kJointLimits || f.criterion == Criterion::kTorque)
+        << criterionName(f.criterion);
+    EXPECT_THAT(f.detail, ::testing::HasSubstr("walk_step_too_long.xml:"));
+    EXPECT_THAT(f.detail, ::testing::HasSubstr("at step "));
+    EXPECT_THAT(f.detail, ::testing::ContainsRegex("[lr]_(hip|knee|ankle)_"));
+  }
+  EXPECT_TRUE(joint_limits);
+  for (size_t i = 1; i < r.failures.size(); ++i)
+    EXPECT_LE(r.failures[i - 1].time, r.failures[i].time);  // earliest first
+  EXPECT_EQ(r.metrics.sim_time, 0.0);
+  EXPECT_TRUE(r.verdict_ok);
+
+  RunOptions force;
+  force.force = true;
+  Scenario shorter = s;
+  shorter.duration = 2.0;
+  const RunResult forced = runScenario(shorter, force);
+  EXPECT_TRUE(forced.simulated);
+  EXPECT_GT(forced.metrics.sim_time, 0.5);
+  ASSERT_GE(forced.failures.size(), r.failures.size());
+  for (size_t i = 0; i < r.failures.size(); ++i)
+    EXPECT_EQ(forced.failures[i].criterion, r.failures[i].criterion);
+}
+
+TEST_F(WalkTest, PlanCsvHasTheContractColumnsAndOneRowPerTick) {
+  const Scenario s = parseScenarioFile(kScenarios + "step_in_place.xml");
+  ModelPtr m = buildWorld(s);
+  const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+  DataPtr d = makeData(m.get());
+  placeRobot(m.get(), d.get(), robot);
+  const WalkPlan plan = planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+  const std::string path = ::testing::TempDir() + "plan.csv";
+  writePlanCsv(path, plan, robot, {{"toe_off_deg", 12.5}, {"zmp_offset_x", -0.045}});
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(
+      header.rfind("t,support,zmp_ref_x,zmp_ref_y,com_x,com_y,com_z,com_ddx,com_ddy,lfoot_x", 0),
+      0u);
+  EXPECT_THAT(header, ::testing::HasSubstr(",rfoot_yaw,q_l_hip_yaw,"));
+  // then the additions: speeds, predicted torques, the dynamics' ZMP
+  EXPECT_THAT(header, ::testing::HasSubstr(",q_r_wrist_roll,qd_l_hip_yaw,"));
+  EXPECT_THAT(header, ::testing::HasSubstr(",qd_r_wrist_roll,tau_l_hip_yaw,"));
+  // and the step with the gait values the walk uses (the shaping's, one set per walk)
+  EXPECT_THAT(header, ::testing::EndsWith(
+                          ",tau_r_wrist_roll,zmp_dyn_x,zmp_dyn_y,step,shape_toe_off_deg,"
+                          "shape_zmp_offset_x"));
+  size_t rows = 0;
+  std::string last;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, plan.samples.size());
+  EXPECT_THAT(last, ::testing::EndsWith(",12.5,-0.045"));
+}
+
+// The ZMP the planned whole-body motion needs, against the support the plan stands on: well
+// inside for a walk whose reference sits at the sole centre, and that much nearer the heel
+// when the reference is moved 8 cm back (the margin is a real distance, not a constant).
+TEST_F(WalkTest, PlanReportsHowFarInsideItsSupportTheDynamicZmpStays) {
+  auto marginFor = [](const std::string& gait) {
+    const Scenario s =
+        parseScenarioText("<scenario name=\"w\" duration=\"12\" version=\"1\"><gait " + gait +
+                              "/><walk><step lx=\"0.1\" ly=\"0.18\" repeat=\"6\"/><step lx=\"0\" "
+                              "ly=\"0.18\"/></walk></scenario>",
+                          "w.xml");
+    return planOf(s).min_dynamic_zmp_margin;
+  };
+  const double centred = marginFor("step_time=\"0.8\" double_support=\"0.2\"");
+  const double back = marginFor("step_time=\"0.8\" double_support=\"0.2\" zmp_offset_x=\"-0.08\"");
+  EXPECT_GT(centred, 0.045);  // the sole's half width is 6.5 cm
+  EXPECT_LT(centred, 0.065);
+  EXPECT_LT(back, centred - 0.02);  // 8 cm back leaves 3 cm to the heel edge in single support
+  EXPECT_GT(back, 0.0);
+}
+
+// A 10 N·s shove sideways towards the stance foot is survived: the ankles answer it by loading
+// that foot, and the force-split control lets them (held to the plan's split, it fell).
+TEST_F(WalkTest, TenNewtonSecondsSidewaysIsSurvived) {
+  const RunResult r = pushedWalk({0, -100, 0});  // 100 N for 0.1 s
+  EXPECT_FALSE(r.metrics.fell);
+}
+
+// stairs_up_6cm's walk swinging every axis at once (no vertical lift first): its toes meet the
+// first riser. The plan refuses it; run anyway, the judges call the stubbed toe a fall, as
+// the issue counts a sole catching an edge (the sole geom touching with a side, not its
+// bottom), though nothing but the sole touched.
+TEST_F(WalkTest, ToeStubbingARiserIsAFall) {
+  Scenario s = parseScenarioFile(kScenarios + "stairs_up_6cm.xml");
+  ASSERT_TRUE(s.walk);
+  // as if the file wrote swing_vertical="0": the shaping keeps it, and shapes the rest
+  s.gait.swing_vertical = 0.0;
+  s.gait.given.insert("swing_vertical");
+  bool in_terrain = false;
+  for (const lag::PlanViolation& v : planOf(s).violations)
+    in_terrain |= v.kind == lag::PlanViolation::Kind::kTerrainClearance;
+  EXPECT_TRUE(in_terrain);
+  s.walk->collision_check = false;
+  s.duration = 11.0;  // past the first stair
+  const RunResult r = runScenario(s, {});
+  EXPECT_TRUE(r.simulated);
+  EXPECT_TRUE(r.metrics.fell);
+  bool struck = false;
+  for (const Failure& f : r.failures)
+    struck |= f.criterion == Criterion::kFall && f.detail.find("with a side") != std::string::npos;
+  EXPECT_TRUE(struck);
+}
+
+// An 8 N·s shove forwards passes every criterion: the body pitches forward and the swing
+// foot ahead meets the ground 0.125 s early; the force-split loop, engaged by its load,
+// shortens that leg instead of pressing it on into the ground (without it: 1.82 × the ankle
+// roll's nominal torque and 1.6 mm of ZMP margin).
+TEST_F(WalkTest, EightNewtonSecondsForwardsPassesWithEarlyTouchdownHandled) {
+  const RunResult r = pushedWalk({80, 0, 0});  // 80 N for 0.1 s
+  EXPECT_TRUE(r.passed) << (r.failures.empty() ? "" : r.failures.front().detail);
+}
+
+TEST_F(WalkTest, SameWalkTwiceGivesIdenticalMetrics) {
+  Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
+  s.duration = 3.0;
+  const RunResult a = runScenario(s, {}), b = runScenario(s, {});
+  EXPECT_EQ(a.metrics.min_zmp_margin, b.metrics.min_zmp_margin);
+  EXPECT_EQ(a.metrics.max_torque_ratio, b.metrics.max_torque_ratio);
+  EXPECT_EQ(a.metrics.final_error, b.metrics.final_error);
+  EXPECT_EQ(a.metrics.torque_rms_ratio, b.metrics.torque_rms_ratio);
+  EXPECT_EQ(a.estimator, "imu+encoders");
+}
+
+// The controller keeps nothing of the start state: moving the simulated base after it was
+// built (sensors unchanged) must not change a single torque.
+TEST_F(WalkTest, ControllerDoesNotReadTheTrueBaseState) {
+  const Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
+  const PlacedScenario placed = placeScenario(s);
+  const mjModel* m = placed.m();
+  const RobotModel& robot = placed.robot;
+  DataPtr d = makeData(m);
+  mj_copyData(d.get(), m, placed.data.get());
+  DataPtr moved = makeData(m);
+  mj_copyData(moved.get(), m, d.get());
+
+  WalkController reference(m, robot, s, prepareWalk(m, robot, s, d.get(), placed.lag_model),
+                           placed.lag_model);
+  WalkController probe(m, robot, s, prepareWalk(m, robot, s, moved.get(), placed.lag_model),
+                       placed.lag_model);
+  // the truth changes under the second controller: base 3 m away, tilted
+  moved->qpos[0] += 3.0;
+  moved->qpos[3] = 0.9;
+  moved->qpos[4] = 0.3;
+  mj_forward(m, moved.get());
+
+  SensorState sensors;
+  Eigen::VectorXd tau_a(21), tau_b(21);
+  for (int k = 0; k < 1500; ++k) {
+    mj_step1(m, d.get());
+    readSensors(m, d.get(), robot, sensors);
+    reference.compute(sensors, tau_a);
+    probe.compute(sensors, tau_b);
+    ASSERT_EQ(tau_a, tau_b) << "tick " << k;
+    for (int i = 0; i < 21; ++i) d->ctrl[robot.joints[i].actuator_id] = tau_a[i];
+    mj_step2(m, d.get());
+  }
+}
+
+}  // namespace
+}  // namespace rh1
+
+namespace rh1 {
+namespace {
+
+// On a ramp a drift of the feet re-fits the landings not yet started; on flat ground, or with
+// the feet where the plan has them, nothing changes.
+TEST_F(WalkTest, LandingRefitsTheStepsNotYetStartedToWhereTheFeetAre) {
+  auto refitsAfterDrift = [](const std::string& file, const Eigen::Vector2d& drift) {
+    const Scenario s = parseScenarioFile(kScenarios + file);
+    ModelPtr m = buildWorld(s);
+    const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+    DataPtr d = makeData(m.get());
+    placeRobot(m.get(), d.get(), robot);
+    const LagModel lag_model = buildLagModel(m.get(), s.robot_model);
+    WalkSetup setup = makeWalkSetup(m.get(), robot, s, d.get());
+    auto planner = makePlanner(setup, s, lag_model);
+    StepChanges changes(setup, s);
+    // to the 8th step's double support: on the ramp of ramp_up_5deg (x about 0.7 m)
+    while (planner->numStartedSteps() < 8) planner->step();
+    const std::vector<lag::Footstep> before = planner->footsteps();
+    changes.landed(drift, *planner);
+    const std::vector<lag::Footstep> after = planner->footsteps();
+    double moved = 0;
+    for (size_t i = 10; i < before.size() && i < after.size(); ++i)
+      moved = std::max(moved, (after[i].pose.p_W - before[i].pose.p_W).norm());
+    return std::make_pair(changes.refits(), moved);
+  };
+  const auto ramp = refitsAfterDrift("ramp_up_5deg.xml", {-0.05, 0});
+  EXPECT_EQ(ramp.first, 1);
+  EXPECT_GT(ramp.second, 0.002);  // 5 cm up a 5 deg slope: 4 mm of rise, and the top's shift
+  EXPECT_EQ(refitsAfterDrift("ramp_up_5deg.xml", {0, 0}).first, 0);
+  EXPECT_EQ(refitsAfterDrift("walk_slow.xml", {-0.05, 0}).first, 0);
+}
+
+}  // namespace
+}  // namespace rh1
