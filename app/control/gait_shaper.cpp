@@ -79,7 +79,7 @@ lag::LegGeometry legGeometry(const mjModel* m, const RobotModel& robot, const mj
     for (int k = 0; k < 3; ++k) ahead += (d->xanchor[3 * ankle + k] - d->site_xpos[3 * site + k]) * R[3 * k];
     leg.ankle_ahead_of_sole_centre_m = ahead;
   }
-  leg.sole_half_length_m = setup.sole.half_length;
+  leg.sole_half_length_m = setup.sole.half_length_m;
   const double sole_z = 0.5 * (setup.request.left0.p_W.z() + setup.request.right0.p_W.z());
   leg.home_com_height_m = setup.request.p_W_com0.z() - sole_z;
   return leg;

@@ -43,12 +43,12 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
   w.steps = expandSteps(*s.walk);
   w.requested_steps = w.steps;
   w.follow_terrain = s.walk->terrain == TerrainMode::kFollow;
-  w.sole.half_length = m->geom_size[3 * robot.sole_geoms[0]];
-  w.sole.half_width = m->geom_size[3 * robot.sole_geoms[0] + 1];
-  w.sole.support_point_x = s.gait.zmp_offset_x;
+  w.sole.half_length_m = m->geom_size[3 * robot.sole_geoms[0]];
+  w.sole.half_width_m = m->geom_size[3 * robot.sole_geoms[0] + 1];
+  w.sole.support_point_x_m = s.gait.zmp_offset_x;
   w.sole.keep_zmp_from_edges = true;
-  w.sole.edge_clearance = s.walk->edge_clearance;
-  w.sole.riser_clearance = s.walk->riser_clearance;
+  w.sole.edge_clearance_m = s.walk->edge_clearance;
+  w.sole.riser_clearance_m = s.walk->riser_clearance;
   w.file = s.file;
   if (w.follow_terrain)
     followTerrain(w.steps, 0, w.request.left0, w.request.right0, w.request.first_swing, w.terrain,

@@ -31,8 +31,8 @@ struct WalkSetup {
   std::vector<PlannedStep> steps;            // with terrain following applied
   std::vector<PlannedStep> requested_steps;  // as the file asks, before terrain following
   bool follow_terrain = false;
-  TerrainHeight terrain;
-  SoleSize sole;
+  lag::GroundHeight terrain;
+  lag::FootholdOptions sole;
   std::string file;  // the scenario, for errors
   lag::WholeBodyParams whole_body;
 };

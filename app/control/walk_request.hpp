@@ -7,13 +7,11 @@
 #include <vector>
 
 #include "app/scenario/scenario.hpp"
+#include "lag/gait/foothold.hpp"
 #include "lag/planning/gait_planner.hpp"
 #include "lag/gait/step_queue.hpp"
 
 namespace rh1 {
-
-// Height [m] of the terrain under (x, y) in the world.
-using TerrainHeight = std::function<double(double x, double y)>;
 
 // The planner's parameters; `home_com_height` [m] above the soles is the default Zc.
 // `toe_offset` [m]: sole centre to toe tip, from the model.
@@ -32,19 +30,6 @@ struct PlannedStep {
 };
 std::vector<PlannedStep> expandSteps(const WalkSpec& walk);
 
-// Half-sizes of the sole rectangle, centred on the sole site [m].
-struct SoleSize {
-  double half_length = 0.11, half_width = 0.065;
-  double support_point_x = 0;  // [m] where the ZMP reference lies, forward of the sole centre
-  // move a landing by up to 6 cm so that its ZMP point keeps edge_clearance inside the
-  // ground's support (from a change of slope, or from a convex edge's end of the face it rests on)
-  bool keep_zmp_from_edges = false;
-  double edge_clearance = 0.03;  // [m]
-  // [m] with keep_zmp_from_edges: the ground this far ahead of the toe must not rise more than
-  // 1 cm above the sole (a riser), so the next swing can lift the toe clear of the nosing; 0: off
-  double riser_clearance = 0;
-};
-
 // Fills lz, roll and pitch of the steps from index `first` on from the terrain under each
 // landing sole: a plane fitted to the heights over the sole, raised so the sole rests on the
 // highest of them; lz is its height at the sole centre over the support sole. A landing whose
@@ -52,8 +37,9 @@ struct SoleSize {
 // InputError naming `file` and the step's line. Steps before `first` (already started) are
 // kept and only used to lay out the feet.
 void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::FootPose& left0,
-                   const lag::FootPose& right0, lag::Side first_swing, const TerrainHeight& terrain,
-                   const SoleSize& sole, const std::string& file);
+                   const lag::FootPose& right0, lag::Side first_swing,
+                   const lag::GroundHeight& terrain, const lag::FootholdOptions& sole,
+                   const std::string& file);
 
 // A <command> as lag's StepCommand (radians, lag's pitch sign).
 lag::StepCommand stepCommand(const CommandEvent& command);

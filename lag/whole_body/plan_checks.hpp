@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include "lag/gait/foothold.hpp"
 #include "lag/gait/foot_pose.hpp"
 #include "lag/planning/gait_planner.hpp"
 
@@ -83,9 +84,6 @@ double polygonDistance(const std::array<Eigen::Vector2d, 4>& a,
 std::optional<PlanViolation> checkSwingFootClearance(const std::vector<GaitSample>& plan,
                                                      const SoleRectangle& sole,
                                                      double min_distance_m = 0.01);
-
-// The ground's height under a point (x, y) [m], from whatever knows the terrain.
-using GroundHeight = std::function<double(double x, double y)>;
 
 // The swing sole's clearance above the terrain in single support: its bottom face's long
 // edges, sampled every 2 cm, against the height of the ground under each sample (negative:

@@ -2,6 +2,7 @@
 add_executable(lag_tests
   control/foot_force_control_test.cpp
   control/step_adjustment_test.cpp
+  gait/foothold_test.cpp
   gait/footsteps_test.cpp
   gait/step_queue_test.cpp
   gait/swing_trajectory_test.cpp

@@ -7,11 +7,12 @@
 
 #include "app/core/errors.hpp"
 #include "app/control/walk_request.hpp"
+#include "lag/math/angles.hpp"
 
 namespace rh1 {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;  // [rad/deg]
+constexpr double kDeg = lag::kRadPerDeg;
 
 std::vector<PlannedStep> straight(int n, double lx) {
   std::vector<PlannedStep> steps(static_cast<size_t>(n));
@@ -35,7 +36,7 @@ TEST(FollowTerrain, SlopeGivesPitchAndRise) {
   auto steps = straight(2, 0.2);
   followTerrain(
       steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft,
-      [&](double x, double) { return x * t; }, SoleSize{}, "f.xml");
+      [&](double x, double) { return x * t; }, lag::FootholdOptions{}, "f.xml");
   // first landing at x = 0.2 over a support at z = 0 (x = 0): lz = 0.2 tan 5
   EXPECT_NEAR(steps[0].params.lz, 0.2 * t, 1e-9);
   EXPECT_NEAR(steps[0].params.pitch, -5 * kDeg, 1e-9);  // lag: toe-down positive
@@ -49,13 +50,13 @@ TEST(FollowTerrain, SoleAcrossAChangeOfSlopeRestsOnTheSurface) {
   const double t = std::tan(5 * kDeg);
   auto terrain = [&](double x, double) { return x > 0.2 ? (x - 0.2) * t : 0.0; };
   auto steps = straight(1, 0.2);
-  const SoleSize sole;
+  const lag::FootholdOptions sole;
   followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
   const lag::StepParams& p = steps[0].params;
   EXPECT_LT(p.pitch, 0);  // toe up, less than the slope
   EXPECT_GT(p.pitch, -5 * kDeg);
   // no terrain point under the sole is above the sole's plane
-  for (double u = -sole.half_length; u <= sole.half_length + 1e-12; u += 0.01) {
+  for (double u = -sole.half_length_m; u <= sole.half_length_m + 1e-12; u += 0.01) {
     const double sole_z = p.lz + std::tan(-p.pitch) * u;
     EXPECT_GE(sole_z, terrain(0.2 + u, 0) - 1e-9) << "u = " << u;
   }
@@ -65,7 +66,7 @@ TEST(FollowTerrain, SoleAcrossAStairEdgeIsRefusedNamingTheLine) {
   auto terrain = [](double x, double) { return x > 0.25 ? 0.06 : 0.0; };
   auto steps = straight(1, 0.25);
   try {
-    followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, SoleSize{},
+    followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, lag::FootholdOptions{},
                   "stairs.xml");
     FAIL() << "no error";
   } catch (const InputError& e) {
@@ -79,7 +80,7 @@ TEST(FollowTerrain, GivenValuesOverrideTheTerrain) {
   steps[0].params.lz = 0.03;
   followTerrain(
       steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, [](double x, double) { return x; },
-      SoleSize{}, "f.xml");
+      lag::FootholdOptions{}, "f.xml");
   EXPECT_DOUBLE_EQ(steps[0].params.lz, 0.03);
 }
 
@@ -89,11 +90,11 @@ TEST(FollowTerrain, SoleAcrossTheTopOfARampLiesOnOneFace) {
   const double t = std::tan(5 * kDeg);
   auto terrain = [&](double x, double) { return x < 0.2 ? x * t : 0.2 * t; };
   auto steps = straight(1, 0.2);
-  const SoleSize sole;
+  const lag::FootholdOptions sole;
   followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
   const lag::StepParams& p = steps[0].params;
   int touching = 0;
-  for (double u = -sole.half_length; u <= sole.half_length + 1e-12; u += sole.half_length / 2) {
+  for (double u = -sole.half_length_m; u <= sole.half_length_m + 1e-12; u += sole.half_length_m / 2) {
     const double sole_z = p.lz + std::tan(-p.pitch) * u;
     EXPECT_GE(sole_z, terrain(0.2 + u, 0) - 1e-9) << "u = " << u;
     if (sole_z - terrain(0.2 + u, 0) < 1e-6) ++touching;
@@ -107,10 +108,10 @@ TEST(FollowTerrain, SoleAcrossTheTopOfARampLiesOnOneFace) {
 double landingOverAKink(double angle_deg, bool keep_zmp_from_edges, double edge_clearance) {
   const double t = std::tan(angle_deg * kDeg);
   auto terrain = [&](double x, double) { return x > 0.16 ? (x - 0.16) * t : 0.0; };
-  SoleSize sole;
-  sole.support_point_x = -0.04;
+  lag::FootholdOptions sole;
+  sole.support_point_x_m = -0.04;
   sole.keep_zmp_from_edges = keep_zmp_from_edges;
-  sole.edge_clearance = edge_clearance;
+  sole.edge_clearance_m = edge_clearance;
   auto steps = straight(1, 0.2);
   followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
   return steps[0].params.lx;
@@ -130,8 +131,8 @@ TEST(FollowTerrain, AcrossTheTopOfARampTheZmpPointLiesOnTheFaceTheSoleRestsOn) {
   // 4 cm behind the centre, would be 1 cm behind the edge
   const double t = std::tan(5 * kDeg);
   auto terrain = [&](double x, double) { return x < 0.2 ? x * t : 0.2 * t; };
-  SoleSize sole;
-  sole.support_point_x = -0.04;
+  lag::FootholdOptions sole;
+  sole.support_point_x_m = -0.04;
   sole.keep_zmp_from_edges = true;
   auto steps = straight(1, 0.23);
   followTerrain(steps, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
@@ -160,16 +161,16 @@ TEST(FollowTerrain, RiserClearanceKeepsTheToeShortOfARiser) {
   // of the riser; with a 3 cm riser clearance it moves back until the toe is 3 cm short,
   // without it stays
   auto terrain = [](double x, double) { return x >= 0.35 ? 0.06 : 0.0; };
-  SoleSize sole;
+  lag::FootholdOptions sole;
   sole.keep_zmp_from_edges = true;
   auto kept = straight(1, 0.23);
   followTerrain(kept, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
   EXPECT_DOUBLE_EQ(kept[0].params.lx, 0.23);
 
-  sole.riser_clearance = 0.03;
+  sole.riser_clearance_m = 0.03;
   auto moved = straight(1, 0.23);
   followTerrain(moved, 0, foot(0, 0.09), foot(0, -0.09), lag::Side::kLeft, terrain, sole, "f.xml");
-  const double toe = moved[0].params.lx + sole.half_length;
+  const double toe = moved[0].params.lx + sole.half_length_m;
   EXPECT_LE(toe, 0.35 - 0.03 + 1e-9) << "lx " << moved[0].params.lx;
   EXPECT_GE(toe, 0.35 - 0.03 - 0.01 - 1e-9);   // the smallest 1 cm move that clears it
   EXPECT_NEAR(moved[0].params.lz, 0.0, 1e-9);  // still on the lower tread

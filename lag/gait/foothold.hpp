@@ -1,0 +1,57 @@
+// Where a sole comes to rest on uneven ground: the plane it lands on (height, slopes along
+// and across the sole), and the small forward shift of a landing that keeps its ZMP point off
+// an edge of the ground's support and its toe short of a riser. The ground is any height
+// field; the bench gives it MuJoCo ray casts, a robot would give it its terrain map.
+#pragma once
+
+#include <functional>
+
+#include "lag/gait/foot_pose.hpp"
+#include "lag/gait/footsteps.hpp"
+
+namespace lag {
+
+// The ground's height under a point (x, y) [m], from whatever knows the terrain.
+using GroundHeight = std::function<double(double x, double y)>;
+
+// [m] ground under a sole farther than this from one plane: the sole would straddle an edge
+inline constexpr double kMaxFootholdUnevenness_m = 0.01;
+
+struct FootholdOptions {
+  // the sole's rectangle, centred on the sole frame
+  double half_length_m = 0.11, half_width_m = 0.065;
+  double support_point_x_m = 0;  // where the ZMP reference lies, forward of the sole centre
+  // move a landing by up to 6 cm so that its ZMP point keeps edge_clearance_m inside the
+  // ground's support (from a change of slope, or from a convex edge's end of the face it
+  // rests on)
+  bool keep_zmp_from_edges = false;
+  double edge_clearance_m = 0.03;
+  // with keep_zmp_from_edges: the ground this far ahead of the toe must not rise more than
+  // 1 cm above the sole (a riser), so the next swing can lift the toe clear of the nosing;
+  // 0: off
+  double riser_clearance_m = 0;
+};
+
+// The plane a flat sole comes to rest on: the least-squares plane through a 5 x 3 grid of
+// heights over the sole, raised until no ground point is above it (so the sole rests on the
+// surface, also across a change of slope), or the plane of its heel or toe half when that
+// touches more ground (on one face of an edge).
+struct RestingPlane {
+  double height_m = 0;                 // at the sole centre
+  double rise_fwd = 0, rise_left = 0;  // slopes along and across the sole
+  double unevenness_m = 0;             // spread of the ground about the whole sole's plane
+  int contacts = 0;                    // grid points touching it
+  bool one_face = false;               // a half's plane: the sole rests on one face of an edge
+};
+
+// The ground under a step's landing from `support`, the step laid out on level ground
+// (level.lz is ignored).
+struct Foothold {
+  double lx_shift_m = 0;  // the forward shift chosen (0 unless keep_zmp_from_edges)
+  RestingPlane plane;     // under the shifted landing
+  bool even() const { return plane.unevenness_m <= kMaxFootholdUnevenness_m; }
+};
+Foothold fitFoothold(const FootPose& support, const StepParams& level, Side side,
+                     const GroundHeight& ground, const FootholdOptions& options);
+
+}  // namespace lag

@@ -1,0 +1,67 @@
+// Where a sole comes to rest: closed-form planes on slopes, the unevenness that marks a sole
+// across a stair edge, and the shift that keeps the ZMP point off a change of slope.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lag/gait/foothold.hpp"
+#include "lag/math/angles.hpp"
+
+namespace lag {
+namespace {
+
+FootPose standingAt(double x, double y) {
+  FootPose p;
+  p.p_W = Eigen::Vector3d(x, y, 0);
+  return p;
+}
+
+StepParams forward(double lx) {
+  StepParams s;
+  s.lx = lx;
+  s.ly = 0.18;
+  return s;
+}
+
+TEST(Foothold, APlaneGroundGivesItsOwnHeightAndSlopes) {
+  // z = 0.05 + x tan 4° + y tan 2°: the resting plane is the ground itself
+  const double tx = std::tan(degToRad(4)), ty = std::tan(degToRad(2));
+  const GroundHeight ground = [&](double x, double y) { return 0.05 + x * tx + y * ty; };
+  const Foothold f = fitFoothold(standingAt(0, -0.09), forward(0.2), Side::kLeft, ground, {});
+  EXPECT_TRUE(f.even());
+  EXPECT_EQ(f.lx_shift_m, 0.0);
+  // the left landing: 0.2 ahead and 0.18 to the left of the right support at y = -0.09
+  EXPECT_NEAR(f.plane.height_m, 0.05 + 0.2 * tx + 0.09 * ty, 1e-12);
+  EXPECT_NEAR(f.plane.rise_fwd, tx, 1e-12);
+  EXPECT_NEAR(f.plane.rise_left, ty, 1e-12);
+  EXPECT_NEAR(f.plane.unevenness_m, 0.0, 1e-12);
+  EXPECT_FALSE(f.plane.one_face);
+}
+
+TEST(Foothold, ASoleAcrossAStepEdgeIsUneven) {
+  // a 5 cm step at x = 0.2, under the middle of the landing sole
+  const GroundHeight ground = [](double x, double) { return x > 0.2 ? 0.05 : 0.0; };
+  const Foothold f = fitFoothold(standingAt(0, -0.09), forward(0.2), Side::kLeft, ground, {});
+  EXPECT_FALSE(f.even());
+  EXPECT_GT(f.plane.unevenness_m, kMaxFootholdUnevenness_m);
+  // resting on the step's top (the highest ground), not hanging below it
+  EXPECT_NEAR(f.plane.height_m, 0.05, 1e-12);
+}
+
+TEST(Foothold, TheShiftKeepsTheZmpPointClearOfAChangeOfSlope) {
+  // flat, then rising at 5° from x = 0.2: a landing centred on the kink has its ZMP point on it
+  const double t = std::tan(degToRad(5));
+  const GroundHeight ground = [&](double x, double) { return x > 0.2 ? (x - 0.2) * t : 0.0; };
+  FootholdOptions options;
+  options.keep_zmp_from_edges = true;
+  options.edge_clearance_m = 0.03;
+  const Foothold f = fitFoothold(standingAt(0, -0.09), forward(0.2), Side::kLeft, ground, options);
+  EXPECT_GE(std::abs(f.lx_shift_m), 0.03 - 1e-12);
+  EXPECT_LE(std::abs(f.lx_shift_m), 0.06 + 1e-12);
+  options.keep_zmp_from_edges = false;
+  EXPECT_EQ(fitFoothold(standingAt(0, -0.09), forward(0.2), Side::kLeft, ground, options).lx_shift_m,
+            0.0);
+}
+
+}  // namespace
+}  // namespace lag
