@@ -27,6 +27,7 @@ target_link_libraries(lag PUBLIC Eigen3::Eigen)
 # moving-part COM, whole-body reference, support torques, plan checks
 target_sources(lag PRIVATE
   model/dynamics.cpp
+  whole_body/foot_reach.cpp
   model/kinematic_tree.cpp
   model/leg_ik.cpp
   model/motion_rates.cpp

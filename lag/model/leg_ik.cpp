@@ -118,6 +118,7 @@ struct LegIkGeometry {
   double H01 = 0.0, H11 = 1.0, H21 = 0.0, H20 = 0.0, H22 = 1.0;  // of Rz(q1)·Rx(q2)·Ry(q3)
   bool reachable = true;
   double reach_error_m = 0.0;
+  double hip_to_ankle_m = 0.0, reach_m = 0.0;
 };
 
 LegIkGeometry legIkGeometry(const LegChain& leg, const Eigen::Isometry3d& X_WB,
@@ -131,13 +132,15 @@ LegIkGeometry legIkGeometry(const LegChain& leg, const Eigen::Isometry3d& X_WB,
   g.r = target.R_WL0.transpose() * (p_WH - target.p_WA);
   const Eigen::Vector3d& r = g.r;
   const double c = r.norm();
+  g.hip_to_ankle_m = c;
 
   // knee from the triangle hip-knee-ankle (flexion positive)
   g.cos_knee = (c * c - a * a - b * b) / (2 * a * b);
   if (std::abs(g.cos_knee) > 1.0) {
     g.reachable = false;
     g.cos_knee = std::clamp(g.cos_knee, -1.0, 1.0);
-    g.reach_error_m = g.cos_knee > 0 ? c - (a + b) : std::abs(a - b) - c;
+    g.reach_m = g.cos_knee > 0 ? a + b : std::abs(a - b);
+    g.reach_error_m = std::abs(c - g.reach_m);
   }
   g.sin_knee = std::sqrt((1.0 - g.cos_knee) * (1.0 + g.cos_knee));  // q4 is in [0, π]
   // ankle: (r_z' + i·(−r_x)) = (a cos q4 + b + i·a sin q4)·e^{i q5} with r_z' = √(r_y² + r_z²),
@@ -177,6 +180,8 @@ LegIkResult solveLegIk(const KinematicTree& tree, const LegChain& leg,
   LegIkResult out;
   out.reachable = g.reachable;
   out.reach_error_m = g.reach_error_m;
+  out.hip_to_ankle_m = g.hip_to_ankle_m;
+  out.reach_m = g.reach_m;
   const double q1 = std::atan2(-g.H01, g.H11);
   const double q2 = std::atan2(g.H21, std::hypot(g.H01, g.H11));
   const double q3 = std::atan2(-g.H20, g.H22);

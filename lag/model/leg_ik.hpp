@@ -46,6 +46,11 @@ struct LegIkResult {
   // stretches the leg a little still gets a usable, continuous reference, and is told.
   bool reachable = true;
   double reach_error_m = 0.0;  // [m]
+  // [m] the hip centre's distance to the target ankle centre, and (when not reachable) the
+  // bound it crosses: thigh + shank, or |thigh − shank| for a target too near. The plan check
+  // reports these, in the leg's own terms, rather than the angles of a leg that misses.
+  double hip_to_ankle_m = 0.0;
+  double reach_m = 0.0;
   // first joint (index into q, chain order) outside its range, −1 if none. The angle is not
   // clamped: the caller decides (plan checks report it).
   int out_of_range = -1;

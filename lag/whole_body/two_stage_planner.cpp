@@ -39,6 +39,13 @@ struct TwoStagePlanner::Lookahead {
     return errorOf(sample[middle], config[middle]);
   }
 
+  // the whole-body configuration of one first-stage sample, noting a foot out of reach
+  Configuration solve(const GaitSample& s) {
+    const WholeBodyReference ref = solver.solve(s);
+    if (!unreachable) unreachable = unreachableFoot(ref, s);
+    return ref.config;
+  }
+
   // starts the solved samples at `anchor` (whose error is `anchor_error`); errors then
   // come out for the ticks after it
   void anchorAt(const GaitSample& anchor, const Eigen::Vector2d& anchor_error) {
@@ -47,7 +54,7 @@ struct TwoStagePlanner::Lookahead {
     solved = 1;
     since = 0;
     sample[0] = anchor;
-    config[0] = solver.solve(anchor).config;
+    config[0] = solve(anchor);
     last_error = anchor_error;
   }
 
@@ -59,7 +66,7 @@ struct TwoStagePlanner::Lookahead {
     since = 0;
     newest = (newest + 1) % 3;
     sample[newest] = s;
-    config[newest] = solver.solve(s).config;
+    config[newest] = solve(s);
     if (++solved < 3) return;
     const Eigen::Vector2d e = middleError();
     for (int j = 1; j <= kEvery; ++j)
@@ -84,6 +91,7 @@ struct TwoStagePlanner::Lookahead {
   GaitSample sample[3];  // the last three solved samples, kEvery ticks apart
   Configuration config[3];
   int newest = 0, solved = 0, since = 0;
+  std::optional<UnreachableFoot> unreachable;  // the first met since the last restart
   SupportWorkspace ws;
   SupportDynamics dyn;
   Eigen::VectorXd v, vd;
@@ -104,11 +112,12 @@ TwoStagePlanner::~TwoStagePlanner() = default;
 void TwoStagePlanner::restartLookahead() {
   Lookahead& la = *lookahead_;
   la.ahead = now_;
+  la.unreachable.reset();  // the steps ahead may have changed: look again
   const int size = la.errors.size();
   if (!have_last_) {
     // the walk's start, at rest: sample 0's error is the static one, e(0)
     const GaitSample first = la.ahead.step();
-    const Configuration c = la.solver.solve(first).config;
+    const Configuration c = la.solve(first);
     la.v = Eigen::VectorXd::Zero(c.q.size() + 6);
     la.vd = la.v;
     const Eigen::Vector2d e0 = la.errorOf(first, c);
@@ -156,6 +165,11 @@ bool TwoStagePlanner::finished() const {
 
 Eigen::Vector2d TwoStagePlanner::zmpError() const {
   return lookahead_ ? lookahead_->errors.front() : Eigen::Vector2d::Zero();
+}
+
+const std::optional<UnreachableFoot>& TwoStagePlanner::unreachableAhead() const {
+  static const std::optional<UnreachableFoot> kNone;
+  return lookahead_ ? lookahead_->unreachable : kNone;
 }
 
 }  // namespace lag

@@ -23,6 +23,7 @@
 
 #include "lag/planning/gait_planner.hpp"
 #include "lag/planning/preview_window.hpp"
+#include "lag/whole_body/foot_reach.hpp"
 #include "lag/whole_body/support_torques.hpp"
 #include "lag/whole_body/whole_body_reference.hpp"
 
@@ -62,6 +63,10 @@ class TwoStagePlanner {
   int numStartedSteps() const { return now_.numStartedSteps(); }
   // the multibody ZMP error p_ref − p_dyn of the first stage at time() [m]
   Eigen::Vector2d zmpError() const;
+  // The first foot out of reach that the look-ahead's whole-body solves met since it last
+  // (re)started. From the tick it is met on, the correction carries the ZMP of a leg that
+  // misses its foot: the samples given out after it are not to be trusted.
+  const std::optional<UnreachableFoot>& unreachableAhead() const;
 
  private:
   struct Lookahead;

@@ -1,6 +1,7 @@
 # tests of lag/
 add_executable(lag_tests
   foot_force_control_test.cpp
+  foot_reach_test.cpp
   footsteps_test.cpp
   gait_planner_test.cpp
   gait_shaping_test.cpp
