@@ -7,6 +7,8 @@ add_library(rh1_app STATIC
   sim/lag_model_adapter.cpp
   scenario/model_info.cpp
   control/nearest_fit.cpp
+  control/plan_check.cpp
+  control/reach_text.cpp
   sim/mujoco_handles.cpp
   output/progress_bar.cpp
   output/report.cpp

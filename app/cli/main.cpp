@@ -13,7 +13,8 @@
 #include "app/control/gait_shaper.hpp"
 #include "app/output/html_report.hpp"
 #include "app/scenario/model_info.hpp"
-#include "app/control/nearest_fit.hpp"
+#include "app/control/plan_check.hpp"
+#include "app/control/reach_text.hpp"
 #include "app/sim/mujoco_handles.hpp"
 #include "app/output/progress_bar.hpp"
 #include "app/output/report.hpp"
@@ -277,6 +278,33 @@ void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagMode
   std::cout << std::flush;
 }
 
+// A refused plan's findings on stderr, each with its FILE:LINE (a foot out of reach first,
+// then the first break of each kind), and the nearest change that fits. kFailed if any.
+int printPlanFindings(const PlanCheck& check) {
+  if (!check.refused()) return kOk;
+  const WalkPlan& plan = check.plan;
+  if (plan.unreachable) printError("", unreachableText(*plan.unreachable, plan.unreachable_where));
+  for (size_t i = 0; i < plan.violations.size(); ++i)
+    printError(plan.violations_where[i], plan.violations[i].message());
+  printError(plan.unreachable ? plan.unreachable_where : plan.violations_where.front(),
+             "nearest change that fits: " + check.nearest_fit);
+  return kFailed;
+}
+
+// What the plan's figures cover: all of the walk, or the part before a foot goes out of reach.
+std::string planVerdictText(const WalkPlan& plan) {
+  if (plan.unreachable) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf),
+                  ", puts a foot out of reach at t = %.3f s: the figures below stop before it\n",
+                  plan.unreachable->t_s);
+    return buf;
+  }
+  if (!plan.violations.empty()) return ", breaks a limit\n";
+  return ", within every joint range, speed and nominal torque; swing feet clear of each other "
+         "and of the terrain\n";
+}
+
 // Plans a walk without physics, writes the plan CSV, checks it against the limits.
 int planCommand(const std::string& file, const std::string& csv) {
   return guarded(file, [&] {
@@ -287,43 +315,44 @@ int planCommand(const std::string& file, const std::string& csv) {
     if (!csv.empty()) probe.emplace(csv);
     probe.reset();
     const PlacedScenario world = placeScenario(s);
-    const mjModel* m = world.m();
     const RobotModel& robot = world.robot;
-    const mjData* d = world.data.get();
-    const LagModel& lag_model = world.lag_model;
-    const ShapingReport shaping = shapeScenario(s, m, robot, d, lag_model);
-    const WalkPlan plan = planWalk(m, robot, s, d, lag_model);
+    const PlanCheck check = checkPlan(s, as_written, world.m(), robot, world.data.get(),
+                                      world.lag_model, /*suggest_fit=*/true);
+    const WalkPlan& plan = check.plan;
     if (!csv.empty()) {
       std::vector<GaitValue> gait;
-      for (const ShapedValue& v : shaping.values) gait.push_back({v.attribute, v.value});
+      for (const ShapedValue& v : check.shaping.values) gait.push_back({v.attribute, v.value});
       writePlanCsv(csv, plan, robot, gait);
     }
     const double t_end = plan.samples.empty() ? 0 : plan.samples.back().t_s;
-    std::cout << s.name << ": planned " << plan.samples.size() << " ticks (" << t_end << " s)";
-    std::cout << (!plan.violations.empty()
-                      ? ", breaks a limit\n"
-                      : ", within every joint range, speed and nominal torque; swing feet clear of "
-                        "each other and of the terrain\n");
-    printPeakUsage(plan, robot, lag_model);
-    std::cout << shapingSummary(shaping) << std::flush;
-    if (plan.violations.empty()) return kOk;
-    for (size_t i = 0; i < plan.violations.size(); ++i)
-      printError(plan.violations_where[i], plan.violations[i].message());
-    printError(plan.violations_where.front(),
-               "nearest change that fits: " +
-                   findNearestFit(as_written, m, robot, d, lag_model).text);
-    return kFailed;
+    std::cout << s.name << ": planned " << plan.samples.size() << " ticks (" << t_end << " s)"
+              << planVerdictText(plan);
+    printPeakUsage(plan, robot, world.lag_model);
+    std::cout << shapingSummary(check.shaping) << std::flush;
+    return printPlanFindings(check);
   });
 }
 
-int validateCommand(const std::vector<std::string>& files) {
+// Every check `run` makes before its first tick (and with `with_plan`, its plan check too),
+// without simulating: 0 valid, 2 bad input, 1 a plan `run` would refuse.
+int validateCommand(const std::vector<std::string>& files, bool with_plan) {
   int code = kOk;
   for (const auto& file : files) {
     code = worse(code, guarded(file, [&] {
-                   const Scenario s = parseScenarioFile(file);
-                   ModelPtr m = buildWorld(s);  // terrain and model must build too
-                   readRobotModel(m.get(), s.robot_model);
-                   std::cout << file << ": ok (" << s.name << ")\n";
+                   const Scenario as_written = parseScenarioFile(file);
+                   const PlacedScenario world = placeAndCheckScenario(as_written);
+                   if (with_plan && as_written.walk) {
+                     Scenario s = as_written;
+                     const PlanCheck check =
+                         checkPlan(s, as_written, world.m(), world.robot, world.data.get(),
+                                   world.lag_model, /*suggest_fit=*/true);
+                     if (check.refused()) {
+                       std::cout << file << ": the plan is refused (" << s.name << ")\n"
+                                 << std::flush;
+                       return printPlanFindings(check);
+                     }
+                   }
+                   std::cout << file << ": ok (" << as_written.name << ")\n";
                    return kOk;
                  }));
   }
@@ -379,10 +408,14 @@ int main(int argc, char** argv) {
   plan->add_option("--csv", plan_csv, "plan CSV, one row per control tick");
 
   std::vector<std::string> validate_files;
-  auto* validate = app.add_subcommand("validate", "parse and check scenario files only");
+  bool validate_plan = false;
+  auto* validate = app.add_subcommand(
+      "validate", "every check `run` makes before simulating (model, world, pushes), no physics");
   validate->add_option("FILE", validate_files, "scenario files")
       ->required()
       ->check(CLI::ExistingFile);
+  validate->add_flag("--plan", validate_plan,
+                     "the plan check too, shaped as `run` shapes it (exit 1 for a refused plan)");
 
   TuneArgs tune_args;
   auto* tune = app.add_subcommand(
@@ -415,7 +448,7 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
   if (*run) return runCommand(run_args);
-  if (*validate) return validateCommand(validate_files);
+  if (*validate) return validateCommand(validate_files, validate_plan);
   if (*plan) return planCommand(plan_file, plan_csv);
   if (*tune) return tuneCommand(tune_args);
   if (*info) return infoCommand(model_path, info_json);

@@ -7,6 +7,7 @@
 #include "app/core/atomic_file.hpp"
 #include "app/core/errors.hpp"
 #include "app/control/gait_shaper.hpp"
+#include "app/control/reach_text.hpp"
 #include "app/sim/mujoco_handles.hpp"
 #include "app/output/progress_bar.hpp"
 #include "app/scenario/scenario_parser.hpp"
@@ -95,11 +96,14 @@ int tuneCommand(const TuneArgs& args) {
     printFigures("as written (shaping off)", before);
     printFigures("tuned                   ", planUsage(plan, robot, lag_model));
     std::cout << shapingSummary(after);
+    const bool kept = plan.violations.empty() && !plan.unreachable;
     std::printf("  wrote %s; its plan at the model's tick %s\n", args.out.c_str(),
-                plan.violations.empty() ? "keeps every limit" : "still breaks a limit:");
+                kept ? "keeps every limit" : "still breaks a limit:");
+    if (plan.unreachable)
+      std::printf("    %s\n", unreachableText(*plan.unreachable, plan.unreachable_where).c_str());
     for (const lag::PlanViolation& v : plan.violations)
       std::printf("    %s\n", v.message().c_str());
-    return plan.violations.empty() ? kOk : kFailed;
+    return kept ? kOk : kFailed;
   } catch (const InputError& e) {
     std::cerr << "rh1bench: " << e.where() << ": " << e.message() << std::endl;
     return kBadInput;

@@ -89,7 +89,7 @@ lag::LegGeometry legGeometry(const mjModel* m, const RobotModel& robot, const mj
 
 lag::PlanUsage planUsage(const WalkPlan& plan, const RobotModel& robot, const LagModel& lag_model) {
   lag::PlanUsage u;
-  if (plan.joints.empty()) {
+  if (plan.joints.empty() || plan.unreachable) {  // figures of a part of the walk only
     u.complete = false;
     return u;
   }

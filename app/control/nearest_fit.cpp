@@ -21,11 +21,15 @@ bool fits(Scenario candidate, const mjModel* m, const RobotModel& robot, const m
     options.budget = kShapingBudget;
     shapeScenario(candidate, m, robot, initial, lag_model, options);
     const WalkPlan plan = planWalk(m, robot, candidate, initial, lag_model);
-    return !plan.joints.empty() && plan.violations.empty();
+    return !plan.joints.empty() && !plan.unreachable && plan.violations.empty();
   } catch (const std::exception&) {
     return false;  // a candidate the planner refuses outright does not fit
   }
 }
+
+// A step's width is scaled towards the format's standing width, not towards zero: the feet
+// side by side at the default distance is the step of no length sideways.
+const double kStandingWidth_m = StepSpec{}.ly;
 
 double longestStep(const Scenario& s) {
   double longest = 0.0;
@@ -33,17 +37,50 @@ double longestStep(const Scenario& s) {
   return longest;
 }
 
+// the step width farthest from standing (wider or narrower) [m]
+double widestStep(const Scenario& s) {
+  double widest = kStandingWidth_m;
+  for (const StepSpec& step : s.walk->steps)
+    if (std::abs(step.ly - kStandingWidth_m) > std::abs(widest - kStandingWidth_m))
+      widest = step.ly;
+  return widest;
+}
+
+double scaledWidth(double ly, double k) {
+  return kStandingWidth_m + k * (ly - kStandingWidth_m);
+}
+
 Scenario withStepsScaled(const Scenario& s, double k) {
   Scenario c = s;
   for (StepSpec& step : c.walk->steps) {
     step.lx *= k;
+    step.ly = scaledWidth(step.ly, k);
     step.yaw_deg *= k;
   }
   for (CommandEvent& command : c.commands) {
     if (command.lx) *command.lx *= k;
+    if (command.ly) *command.ly = scaledWidth(*command.ly, k);
     if (command.yaw_deg) *command.yaw_deg *= k;
   }
   return c;
+}
+
+// "steps of 0.180 m fit (the longest asked: 0.190 m)", with the width when it was scaled too
+std::string shorterStepsText(double k, double longest, double widest, bool lengthwise,
+                             bool widthwise) {
+  char buf[256];
+  if (lengthwise && widthwise)
+    std::snprintf(buf, sizeof(buf),
+                  "steps of %.3f m, %.3f m apart, fit (the longest asked: %.3f m, the widest: "
+                  "%.3f m)",
+                  k * longest, scaledWidth(widest, k), longest, widest);
+  else if (widthwise)
+    std::snprintf(buf, sizeof(buf), "steps %.3f m apart fit (the widest asked: %.3f m)",
+                  scaledWidth(widest, k), widest);
+  else
+    std::snprintf(buf, sizeof(buf), "steps of %.3f m fit (the longest asked: %.3f m)",
+                  k * longest, longest);
+  return buf;
 }
 
 Scenario withStepsSlowed(const Scenario& s, double f) {
@@ -80,16 +117,16 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
   char buf[256];
   std::string tried;
 
-  const double longest = longestStep(s);
-  if (s.walk->terrain == TerrainMode::kFlat && longest > 0.02) {
+  const double longest = longestStep(s), widest = widestStep(s);
+  const bool lengthwise = longest > 0.02;
+  const bool widthwise = std::abs(widest - kStandingWidth_m) > 0.02;
+  if (s.walk->terrain == TerrainMode::kFlat && (lengthwise || widthwise)) {
     // the shortest steps that still walk: a fifth of what was asked
     const double k = bisect(
         1.0, 0.2, [&](double x) { return withStepsScaled(s, x); }, m, robot, initial, lag_model);
     if (!std::isnan(k)) {
-      std::snprintf(buf, sizeof(buf), "steps of %.3f m fit (the longest asked: %.3f m)",
-                    k * longest, longest);
       out.found = true;
-      out.text = buf;
+      out.text = shorterStepsText(k, longest, widest, lengthwise, widthwise);
     } else {
       tried += "no steps down to a fifth of their length fit";
     }

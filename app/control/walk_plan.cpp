@@ -8,6 +8,7 @@
 #include "app/core/errors.hpp"
 #include "app/sim/mujoco_handles.hpp"
 #include "app/judge/support_polygon.hpp"
+#include "app/control/reach_text.hpp"
 #include "app/scenario/terrain_probe.hpp"
 #include "lag/model/motion_rates.hpp"
 #include "lag/whole_body/support_torques.hpp"
@@ -93,6 +94,7 @@ void StepChanges::applyDue(double t, lag::TwoStagePlanner& planner) {
     for (size_t i = started; i < steps.size(); ++i) {
       if (isClosingStep(steps, i)) continue;
       steps[i].params = lag::applyCommand(steps[i].params, command);
+      steps[i].line = commands_[next_].line;  // what the plan finds there, it names the command
       if (command.lz) steps[i].lz_given = true;
       if (command.roll) steps[i].roll_given = true;
       if (command.pitch) steps[i].pitch_given = true;
@@ -187,11 +189,28 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
   lag::WholeBodyReferenceSolver solver(
       lag_model.tree, lag::WholeBodyLayout::fromTree(lag_model.tree), setup.whole_body);
   WalkPlan plan;
+  // the FILE:LINE of a walk's step (1-based; 0 and the closing step: the <walk>)
+  auto where = [&](int step) {
+    const std::vector<PlannedStep>& steps = changes.steps();
+    const int line = step >= 1 && step <= static_cast<int>(steps.size())
+                         ? steps[static_cast<size_t>(step - 1)].line
+                         : (s.walk ? s.walk->line : 0);
+    return fileLine(s.file, line);
+  };
   const long ticks = std::lround(s.duration / setup.params.dt_s);
   for (long k = 0; k < ticks && !planner->finished(); ++k) {
     changes.applyDue(planner->time(), *planner);
-    plan.samples.push_back(planner->step());
-    plan.configs.push_back(solver.solve(plan.samples.back()).config);
+    const lag::GaitSample sample = planner->step();
+    const lag::WholeBodyReference ref = solver.solve(sample);
+    // a foot out of reach here or in the look-ahead: nothing from this tick on is real
+    plan.unreachable = lag::unreachableFoot(ref, sample);
+    if (!plan.unreachable) plan.unreachable = planner->unreachableAhead();
+    if (plan.unreachable) {
+      plan.unreachable_where = where(plan.unreachable->step);
+      break;
+    }
+    plan.samples.push_back(sample);
+    plan.configs.push_back(ref.config);
   }
   if (plan.samples.size() < 3) return plan;
 
@@ -233,18 +252,22 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
   std::stable_sort(
       plan.violations.begin(), plan.violations.end(),
       [](const lag::PlanViolation& a, const lag::PlanViolation& b) { return a.t_s < b.t_s; });
-  for (const lag::PlanViolation& v : plan.violations) {
-    const int step = v.step;
-    const int line = step >= 1 && step <= static_cast<int>(setup.steps.size())
-                         ? setup.steps[static_cast<size_t>(step - 1)].line
-                         : (s.walk ? s.walk->line : 0);
-    plan.violations_where.push_back(fileLine(s.file, line));
-  }
+  for (const lag::PlanViolation& v : plan.violations) plan.violations_where.push_back(where(v.step));
   return plan;
 }
 
 std::vector<Failure> planFailures(const WalkPlan& plan) {
   std::vector<Failure> out;
+  if (plan.unreachable) {
+    Failure f;
+    f.criterion = "joint_limits";  // the leg's length is the knee's straight stop
+    f.value = plan.unreachable->distance_m;
+    f.limit = plan.unreachable->reach_m;
+    f.time = plan.unreachable->t_s;
+    f.detail = "the plan puts a foot out of reach before any physics: " +
+               unreachableText(*plan.unreachable, plan.unreachable_where);
+    out.push_back(f);
+  }
   for (size_t i = 0; i < plan.violations.size(); ++i) {
     const lag::PlanViolation& v = plan.violations[i];
     Failure f;

@@ -18,6 +18,7 @@
 #include "app/scenario/scenario.hpp"
 #include "app/control/walk_request.hpp"
 #include "lag/planning/gait_planner.hpp"
+#include "lag/whole_body/foot_reach.hpp"
 #include "lag/whole_body/plan_checks.hpp"
 #include "lag/whole_body/two_stage_planner.hpp"
 #include "lag/whole_body/whole_body_reference.hpp"
@@ -63,6 +64,8 @@ class StepChanges {
   // a foot has landed; `drift`: where the stance foot really is less where the plan has it
   void landed(const Eigen::Vector2d& drift, lag::TwoStagePlanner& planner);
   int refits() const { return refits_; }  // re-fits that changed the plan
+  // the walk's steps as changed so far; a step a command changed carries the command's line
+  const std::vector<PlannedStep>& steps() const { return setup_.steps; }
 
  private:
   void refit(lag::TwoStagePlanner& planner);
@@ -75,6 +78,11 @@ class StepChanges {
 };
 
 struct WalkPlan {
+  // The first planned foot out of its leg's reach (met by the plan's own whole-body solve or
+  // by the second preview stage's look-ahead), with the FILE:LINE of its step. The plan stops
+  // before the tick it is met on: every figure below covers only the ticks before it.
+  std::optional<lag::UnreachableFoot> unreachable;
+  std::string unreachable_where;
   std::vector<lag::GaitSample> samples;
   std::vector<lag::Configuration> configs;
   std::vector<lag::PlannedJointSample> joints;  // q, q̇, predicted τ per tick
@@ -97,9 +105,10 @@ struct WalkPlan {
 WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
                   const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0);
 
-// The plan's failures as judges' failures, one per kind it breaks: joint_limits (range,
-// speed), torque, self_collision (the swing foot too near the support foot) or fall (a swing
-// sole into the terrain).
+// The plan's failures as judges' failures, one per kind it breaks: joint_limits (a foot out
+// of reach, first: the cause the others near it follow from; range, speed), torque,
+// self_collision (the swing foot too near the support foot) or fall (a swing sole into the
+// terrain).
 std::vector<Failure> planFailures(const WalkPlan& plan);
 
 // One gait quantity as the walk uses it (the shaping's choice or the file's value), for the

@@ -10,7 +10,7 @@
 
 #include "app/core/errors.hpp"
 #include "app/control/gait_shaper.hpp"
-#include "app/control/nearest_fit.hpp"
+#include "app/control/plan_check.hpp"
 #include "app/judge/judges.hpp"
 #include "app/sim/mujoco_handles.hpp"
 #include "app/sim/sensor_reader.hpp"
@@ -60,6 +60,12 @@ PlacedScenario placeScenario(const Scenario& s) {
   placeRobot(model.get(), data.get(), robot);
   LagModel lag_model = buildLagModel(model.get(), s.robot_model);
   return {std::move(model), std::move(robot), std::move(data), std::move(lag_model)};
+}
+
+PlacedScenario placeAndCheckScenario(const Scenario& s) {
+  PlacedScenario placed = placeScenario(s);
+  resolvePushes(placed.m(), s);
+  return placed;
 }
 
 void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot) {
@@ -135,14 +141,10 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
   std::vector<Failure> plan_failures;
   if (scenario.walk) {
     const LagModel lag_model = buildLagModel(m, scenario.robot_model);
-    shapeScenario(scenario, m, robot, d, lag_model);
-    const WalkPlan plan = planWalk(m, robot, scenario, d, lag_model);
-    plan_failures = planFailures(plan);
-    // refused before physics: say what would fit (the planner's own search, not a hint)
-    if (!plan_failures.empty() && !options.force)
-      plan_failures.front().detail +=
-          "; nearest change that fits: " +
-          findNearestFit(as_written, m, robot, d, lag_model).text;
+    const PlanCheck check = checkPlan(scenario, as_written, m, robot, d, lag_model, !options.force);
+    plan_failures = check.failures;
+    if (check.refused() && !options.force)
+      plan_failures.front().detail += "; nearest change that fits: " + check.nearest_fit;
   }
   if (!plan_failures.empty() && !options.force) {
     RunResult result;

@@ -89,6 +89,12 @@ struct PlacedScenario {
 // Throws InputError as buildWorld and readRobotModel do.
 PlacedScenario placeScenario(const Scenario& scenario);
 
+// Every check runScenario makes before its first tick but the plan's (see plan_check.hpp):
+// the world compiles, the robot model and its lag model have what the bench needs, the robot
+// stands placed, every <push> names a body of the model. Throws InputError as runScenario
+// does, at the scenario's FILE:LINE (`validate`).
+PlacedScenario placeAndCheckScenario(const Scenario& scenario);
+
 // True when the verdict matches the scenario's expectation (DESIGN.md).
 bool verdictMatches(const Scenario& scenario, bool passed, const std::vector<Failure>& failures);
 

@@ -2,6 +2,7 @@
 add_executable(app_tests
   gait_shaper_test.cpp
   model_test.cpp
+  plan_reach_test.cpp
   scenario_parser_test.cpp
   support_polygon_test.cpp
   video_test.cpp

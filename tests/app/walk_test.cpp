@@ -63,6 +63,8 @@ TEST_F(WalkTest, PlanOfEveryPassingScenarioStaysInsideTheLimits) {
     const Scenario s = parseScenarioFile(entry.path().string());
     if (!s.walk || s.expect != "pass") continue;
     const WalkPlan plan = planOf(s);
+    EXPECT_FALSE(plan.unreachable) << s.name << ": a foot out of reach at step "
+                                   << plan.unreachable->step;
     EXPECT_TRUE(plan.violations.empty())
         << s.name << ": " << (plan.violations.empty() ? "" : plan.violations.front().message());
     EXPECT_GT(plan.samples.size(), 1000u) << s.name;
@@ -71,27 +73,31 @@ TEST_F(WalkTest, PlanOfEveryPassingScenarioStaysInsideTheLimits) {
   EXPECT_GE(planned, 2);
 }
 
-TEST_F(WalkTest, ImpossibleStepIsFailedBeforePhysicsNamingStepAndJoint) {
+TEST_F(WalkTest, ImpossibleStepIsFailedBeforePhysicsNamingTheStepOutOfReach) {
   Scenario s = parseScenarioFile(kScenarios + "expected_fail/walk_step_too_long.xml");
   s.gait.shaping_auto = false;  // the fixed gait: the same plan for the shorter forced run
   const RunResult r = runScenario(s, {});
   EXPECT_FALSE(r.simulated);
   EXPECT_FALSE(r.passed);
-  // one failure per kind of limit the plan breaks (here speed, range and torque), each
-  // naming the file, its line, the step and the joint
+  // the leading foot out of reach first, naming the file, the step's line and the step; then
+  // one failure per kind of limit the plan breaks before it, each naming its joint
   ASSERT_GE(r.failures.size(), 1u);
-  ASSERT_LE(r.failures.size(), 3u);
-  bool joint_limits = false;
-  for (const Failure& f : r.failures) {
-    joint_limits = joint_limits || f.criterion == "joint_limits";
+  ASSERT_LE(r.failures.size(), 4u);
+  EXPECT_EQ(r.failures.front().criterion, "joint_limits");
+  EXPECT_THAT(r.failures.front().detail,
+              ::testing::HasSubstr("l foot out of reach at step 1 (" + kScenarios +
+                                   "expected_fail/walk_step_too_long.xml:7): "));
+  for (size_t i = 1; i < r.failures.size(); ++i) {
+    const Failure& f = r.failures[i];
     EXPECT_TRUE(f.criterion == "joint_limits" || f.criterion == "torque") << f.criterion;
     EXPECT_THAT(f.detail, ::testing::HasSubstr("walk_step_too_long.xml:"));
     EXPECT_THAT(f.detail, ::testing::HasSubstr("at step "));
     EXPECT_THAT(f.detail, ::testing::ContainsRegex("[lr]_(hip|knee|ankle)_"));
+    EXPECT_LT(f.time, r.failures.front().time);  // before the plan stopped
+    if (i > 1) {
+      EXPECT_LE(r.failures[i - 1].time, f.time);  // earliest first
+    }
   }
-  EXPECT_TRUE(joint_limits);
-  for (size_t i = 1; i < r.failures.size(); ++i)
-    EXPECT_LE(r.failures[i - 1].time, r.failures[i].time);  // earliest first
   EXPECT_EQ(r.metrics.sim_time, 0.0);
   EXPECT_TRUE(r.verdict_ok);
 

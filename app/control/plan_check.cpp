@@ -1,0 +1,20 @@
+#include "app/control/plan_check.hpp"
+
+#include "app/control/nearest_fit.hpp"
+
+namespace rh1 {
+
+PlanCheck checkPlan(Scenario& scenario, const Scenario& as_written, const mjModel* m,
+                    const RobotModel& robot, const mjData* initial, const LagModel& lag_model,
+                    bool suggest_fit) {
+  PlanCheck check;
+  check.shaping = shapeScenario(scenario, m, robot, initial, lag_model);
+  check.plan = planWalk(m, robot, scenario, initial, lag_model);
+  check.failures = planFailures(check.plan);
+  // refused before physics: say what would fit (the planner's own search, not a hint)
+  if (check.refused() && suggest_fit)
+    check.nearest_fit = findNearestFit(as_written, m, robot, initial, lag_model).text;
+  return check;
+}
+
+}  // namespace rh1
