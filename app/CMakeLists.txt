@@ -5,6 +5,7 @@ add_library(rh1_app STATIC
   control/joint_gains.cpp
   judge/judges.cpp
   sim/lag_model_adapter.cpp
+  scenario/model_errors.cpp
   scenario/model_info.cpp
   control/nearest_fit.cpp
   control/plan_check.cpp

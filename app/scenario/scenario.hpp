@@ -138,6 +138,10 @@ struct Scenario {
   std::string expect_reason;  // empty: any failure
   std::string description;
   std::string robot_model;  // absolute or relative-to-cwd path of the MJCF
+  // <robot model="..."> as written, and its line, for errors about the model (empty and 0:
+  // the default model, no <robot>)
+  std::string robot_model_written;
+  int robot_line = 0;
   TerrainSpec terrain;
   GaitSpec gait;
   std::optional<WalkSpec> walk;  // absent: stand still

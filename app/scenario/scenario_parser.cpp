@@ -416,6 +416,8 @@ Scenario parseScenarioText(const std::string& text, const std::string& file) {
           noChildren(e, file);
           fs::path p(model);
           s.robot_model = (p.is_absolute() ? p : base / p).lexically_normal().string();
+          s.robot_model_written = model;
+          s.robot_line = e->GetLineNum();
         }},
        {"terrain",
         [&](const XMLElement* e) {

@@ -2,11 +2,14 @@
 
 #include <tinyxml2.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <sstream>
 
 #include "app/core/errors.hpp"
+#include "app/scenario/model_errors.hpp"
 
 namespace rh1 {
 namespace {
@@ -136,19 +139,41 @@ void addAssets(XMLDocument& doc, XMLElement* root) {
   add("material", {{"name", "rh1bench_terrain"}, {"rgba", "0.55 0.5 0.42 1"}});
 }
 
+// Reads the robot's MJCF into `doc`; why it cannot, at the scenario's <robot> line.
+void readRobotXml(const Scenario& s, XMLDocument& doc) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status status = fs::status(s.robot_model, ec);
+  if (!fs::exists(status))
+    throw robotModelError(s, "cannot read " + modelAsNamed(s) + ": no such file");
+  if (fs::is_directory(status))
+    throw robotModelError(s, "cannot read " + modelAsNamed(s) + ": it is a directory");
+  errno = 0;
+  const tinyxml2::XMLError loaded = doc.LoadFile(s.robot_model.c_str());
+  const int open_errno = errno;
+  if (loaded == tinyxml2::XML_SUCCESS) return;
+  if (loaded == tinyxml2::XML_ERROR_FILE_NOT_FOUND ||
+      loaded == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED ||
+      loaded == tinyxml2::XML_ERROR_FILE_READ_ERROR)
+    throw robotModelError(s, "cannot read " + modelAsNamed(s) + ": " +
+                                 (open_errno ? std::strerror(open_errno) : doc.ErrorName()));
+  // tinyxml2's text repeats the error id and line; keep what it saw
+  const std::string text = doc.ErrorStr() ? doc.ErrorStr() : "";
+  const size_t colon = text.find(": ", text.find("Line number="));
+  throw robotModelError(s, modelAsNamed(s) + " is not valid XML (" + doc.ErrorName() +
+                               " at its line " + std::to_string(doc.ErrorLineNum()) + ")" +
+                               (colon == std::string::npos ? "" : ": " + text.substr(colon + 2)));
+}
+
 }  // namespace
 
 std::string composeWorldXml(const Scenario& scenario) {
   XMLDocument doc;
-  if (doc.LoadFile(scenario.robot_model.c_str()) != tinyxml2::XML_SUCCESS) {
-    const int line = doc.ErrorLineNum();
-    throw InputError(fileLine(scenario.robot_model, line),
-                     std::string("cannot read the robot model: ") +
-                         (doc.ErrorStr() ? doc.ErrorStr() : "unknown error"));
-  }
+  readRobotXml(scenario, doc);
   XMLElement* root = doc.RootElement();
   if (!root || std::strcmp(root->Name(), "mujoco") != 0)
-    throw InputError(scenario.robot_model, "the robot model's root element must be <mujoco>");
+    throw robotModelError(scenario, modelAsNamed(scenario) + " is not MJCF: its root element is <" +
+                                        (root ? root->Name() : "") + ">, not <mujoco>");
   XMLElement* world = childOrNew(doc, root, "worldbody", false);
 
   addAssets(doc, root);
@@ -201,7 +226,7 @@ std::string composeWorldXml(const Scenario& scenario) {
 
 namespace {
 
-ModelPtr compileXml(const std::string& xml, const std::string& source) {
+ModelPtr compileXml(const std::string& xml, const Scenario& scenario) {
   // mjVFS holds 2000 file names inline: far too large for the stack
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
@@ -213,14 +238,23 @@ ModelPtr compileXml(const std::string& xml, const std::string& source) {
   char error[1024] = "";
   mjModel* m = mj_loadXML(name, vfs.get(), error, sizeof(error));
   mj_deleteVFS(vfs.get());
-  if (!m) throw InputError(source, std::string("MuJoCo cannot compile the model: ") + error);
+  if (!m) {
+    // MuJoCo's line numbers count in the composed world, not in the model file: hence
+    // "the world built on" it
+    std::string why = error;
+    while (!why.empty() && why.back() == '\n') why.pop_back();
+    for (char& c : why)
+      if (c == '\n') c = ' ';
+    throw robotModelError(scenario, "MuJoCo cannot compile the world built on " +
+                                        modelAsNamed(scenario) + ": " + why);
+  }
   return ModelPtr(m);
 }
 
 }  // namespace
 
 ModelPtr buildWorld(const Scenario& scenario) {
-  return compileXml(composeWorldXml(scenario), scenario.robot_model);
+  return compileXml(composeWorldXml(scenario), scenario);
 }
 
 ModelPtr loadModelFile(const std::string& path) {

@@ -17,7 +17,8 @@ constexpr int kTerrainGroup = 0;
 // terrain that cannot be built (e.g. a ramp whose top would go below the ground).
 std::string composeWorldXml(const Scenario& scenario);
 
-// Compiles composeWorldXml(); MuJoCo's compile errors become InputError on the robot file.
+// Compiles composeWorldXml(); MuJoCo's compile errors become InputError at the scenario's
+// <robot> line (model_errors.hpp), as do composeWorldXml's about the robot file.
 ModelPtr buildWorld(const Scenario& scenario);
 
 // Compiles a standalone MJCF file (no terrain), e.g. for `info`.

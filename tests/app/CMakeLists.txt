@@ -1,6 +1,7 @@
 # tests of app/ (and of the model in mjcf/)
 add_executable(app_tests
   gait_shaper_test.cpp
+  input_errors_test.cpp
   model_test.cpp
   plan_reach_test.cpp
   scenario_parser_test.cpp

@@ -79,6 +79,18 @@ TEST(ScenarioParser, RobotModelIsRelativeToTheFile) {
   EXPECT_EQ(s.robot_model, "/repo/mjcf/x.xml");
 }
 
+TEST(ScenarioParser, RobotModelKeepsItsTextAndLineForErrors) {
+  const Scenario s = parseScenarioText(
+      "<scenario name=\"a\" duration=\"1\" version=\"1\">\n\n  <robot model=\"../mjcf/x.xml\"/>\n"
+      "</scenario>",
+      "/repo/scenarios/a.xml");
+  EXPECT_EQ(s.robot_model_written, "../mjcf/x.xml");
+  EXPECT_EQ(s.robot_line, 3);
+  const Scenario plain = parseScenarioText(R"(<scenario name="a" duration="1" version="1"/>)",
+                                           "/repo/scenarios/a.xml");
+  EXPECT_EQ(plain.robot_line, 0);  // the default model: errors name the scenario file
+}
+
 TEST(ScenarioParser, DefaultsWithoutOptionalElements) {
   const Scenario s = parseScenarioText(R"(<scenario name="a" duration="2" version="1"/>)", "a.xml");
   EXPECT_FALSE(s.walk.has_value());
