@@ -94,7 +94,7 @@ void StepChanges::applyDue(double t, lag::TwoStagePlanner& planner) {
     for (size_t i = started; i < steps.size(); ++i) {
       if (isClosingStep(steps, i)) continue;
       steps[i].params = lag::applyCommand(steps[i].params, command);
-      steps[i].line = commands_[next_].line;  // what the plan finds there, it names the command
+      steps[i].line = commands_[next_].line;  // a finding at this step names the command
       if (command.lz) steps[i].lz_given = true;
       if (command.roll) steps[i].roll_given = true;
       if (command.pitch) steps[i].pitch_given = true;
@@ -189,7 +189,7 @@ WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
   lag::WholeBodyReferenceSolver solver(
       lag_model.tree, lag::WholeBodyLayout::fromTree(lag_model.tree), setup.whole_body);
   WalkPlan plan;
-  // the FILE:LINE of a walk's step (1-based; 0 and the closing step: the <walk>)
+  // the FILE:LINE of a walk's step (1-based; the start, step 0, is the <walk>'s)
   auto where = [&](int step) {
     const std::vector<PlannedStep>& steps = changes.steps();
     const int line = step >= 1 && step <= static_cast<int>(steps.size())

@@ -9,7 +9,6 @@
 #include <optional>
 
 #include "app/core/errors.hpp"
-#include "app/control/gait_shaper.hpp"
 #include "app/control/plan_check.hpp"
 #include "app/judge/judges.hpp"
 #include "app/sim/mujoco_handles.hpp"
