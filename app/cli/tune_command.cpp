@@ -11,6 +11,7 @@
 #include "app/control/gait_shaper.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/core/progress_bar.hpp"
+#include "app/control/reach_text.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
 #include "app/world/world_builder.hpp"
@@ -97,11 +98,14 @@ int tuneCommand(const TuneArgs& args) {
     printFigures("as written (shaping off)", before);
     printFigures("tuned                   ", planUsage(plan, robot, lag_model));
     std::cout << shapingSummary(after);
+    const bool kept = plan.violations.empty() && !plan.unreachable;
     std::printf("  wrote %s; its plan at the model's tick %s\n", args.out.c_str(),
-                plan.violations.empty() ? "keeps every limit" : "still breaks a limit:");
+                kept ? "keeps every limit" : "still breaks a limit:");
+    if (plan.unreachable)
+      std::printf("    %s\n", unreachableText(*plan.unreachable, plan.unreachable_where).c_str());
     for (const lag::PlanViolation& v : plan.violations)
       std::printf("    %s\n", v.message().c_str());
-    return plan.violations.empty() ? kOk : kFailed;
+    return kept ? kOk : kFailed;
   } catch (const InputError& e) {
     std::cerr << "rh1bench: " << e.where() << ": " << e.message() << std::endl;
     return kBadInput;

@@ -9,8 +9,7 @@
 #include <optional>
 
 #include "app/core/errors.hpp"
-#include "app/control/gait_shaper.hpp"
-#include "app/control/nearest_fit.hpp"
+#include "app/control/plan_check.hpp"
 #include "app/judge/judges.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/sim/sensor_reader.hpp"
@@ -58,6 +57,12 @@ PlacedScenario placeScenario(const Scenario& s) {
   placeRobot(model.get(), data.get(), robot);
   LagModel lag_model = buildLagModel(model.get(), s.robot_model);
   return {std::move(model), std::move(robot), std::move(data), std::move(lag_model)};
+}
+
+PlacedScenario placeAndCheckScenario(const Scenario& s) {
+  PlacedScenario placed = placeScenario(s);
+  resolvePushes(placed.m(), s);
+  return placed;
 }
 
 void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot) {
@@ -138,15 +143,11 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
   std::optional<WalkSetup> walk_setup;  // built once: planned here, then walked
   if (scenario.walk) {
     lag_model = buildLagModel(m, scenario.robot_model);
-    shapeScenario(scenario, m, robot, d, *lag_model);
-    walk_setup = prepareWalk(m, robot, scenario, d, *lag_model);
-    const WalkPlan plan = planWalk(m, robot, scenario, *walk_setup, *lag_model);
-    plan_failures = planFailures(plan);
-    // refused before physics: say what would fit (the planner's own search, not a hint)
-    if (!plan_failures.empty() && !options.force)
-      plan_failures.front().detail +=
-          "; nearest change that fits: " +
-          findNearestFit(as_written, m, robot, d, *lag_model).text;
+    PlanCheck check = checkPlan(scenario, as_written, m, robot, d, *lag_model, !options.force);
+    plan_failures = check.failures;
+    if (check.refused() && !options.force)
+      plan_failures.front().detail += "; nearest change that fits: " + check.nearest_fit;
+    walk_setup = std::move(check.setup);
   }
   if (!plan_failures.empty() && !options.force) {
     RunResult result;

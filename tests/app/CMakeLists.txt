@@ -2,7 +2,9 @@
 
 # the single run: scenario format, world and model, judges, controllers, the run, its outputs
 add_executable(app_tests
+  cli/input_errors_test.cpp
   control/gait_shaper_test.cpp
+  control/plan_reach_test.cpp
   control/stripped_suite_test.cpp
   control/walk_request_test.cpp
   judge/support_polygon_test.cpp
