@@ -38,3 +38,10 @@ rh1_layering_probe(judge_includes_world rh1_judge "app/world/robot_model.hpp" TR
 add_test(NAME layering.sources
   COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sources.cmake)
+
+# `cmake --install` gives a working rh1bench with its model, and no source path in it
+add_test(NAME layering.install
+  COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+          -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/walk_slow.xml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+set_tests_properties(layering.install PROPERTIES RESOURCE_LOCK build_tree TIMEOUT 300)
