@@ -5,7 +5,9 @@
 #   scenario    the scenario format: types and parser (tinyxml2, no MuJoCo)
 #   world       the MuJoCo world: MJCF composition, the robot's ids, terrain, lag's model
 #   judge       the pass/fail criteria sampled each tick
-#   control     the controllers, the plan check, gait shaping and its nearest-fit search
+#   walk        a scenario's walk as the planner's input, the plan, its checks and failures
+#   shaping     gait shaping's search, the nearest change that fits, the plan check of a run
+#   control     the standing and walking controllers
 #   sim         one run: the loop of sensors, control, physics and judges
 #   output      what a run leaves: report, telemetry, video (observers of the run)
 #   suite       many runs, each in its own process; baselines, failure artefacts (no MuJoCo)
@@ -18,8 +20,10 @@ rh1_folder_library(rh1_world app/world
   LINKS rh1_scenario lag_model lag_whole_body mujoco::mujoco tinyxml2::tinyxml2
         nlohmann_json::nlohmann_json)
 rh1_folder_library(rh1_judge app/judge LINKS rh1_world)
-rh1_folder_library(rh1_control app/control LINKS rh1_judge lag NLopt::nlopt)
-rh1_folder_library(rh1_sim app/sim LINKS rh1_control)
+rh1_folder_library(rh1_walk app/walk LINKS rh1_judge lag)
+rh1_folder_library(rh1_shaping app/shaping LINKS rh1_walk NLopt::nlopt)
+rh1_folder_library(rh1_control app/control LINKS rh1_walk)
+rh1_folder_library(rh1_sim app/sim LINKS rh1_control rh1_shaping)
 rh1_folder_library(rh1_output app/output LINKS rh1_sim rh1_render nlohmann_json::nlohmann_json)
 rh1_folder_library(rh1_suite app/suite LINKS rh1_core nlohmann_json::nlohmann_json
   Threads::Threads)

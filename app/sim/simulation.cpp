@@ -9,14 +9,14 @@
 #include <optional>
 
 #include "app/core/errors.hpp"
-#include "app/control/plan_check.hpp"
+#include "app/shaping/plan_check.hpp"
 #include "app/judge/judges.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/sim/sensor_reader.hpp"
 #include "app/control/stand_controller.hpp"
 #include "app/world/terrain_probe.hpp"
 #include "app/control/walk_controller.hpp"
-#include "app/control/walk_plan.hpp"
+#include "app/walk/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
 
 namespace rh1 {

@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <exception>
 
-#include "app/control/gait_shaper.hpp"
+#include "app/shaping/gait_shaper.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"

@@ -2,7 +2,7 @@
 // v1's gait alone is refused by the plan check with shaping off and fits with shaping on; the
 // file's own shaping attributes are kept exactly; tune turns the refused file into one that
 // plans within every limit, the same way for the same seed.
-#include "app/control/gait_shaper.hpp"
+#include "app/shaping/gait_shaper.hpp"
 
 #include <gtest/gtest.h>
 

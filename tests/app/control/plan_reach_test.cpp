@@ -10,7 +10,7 @@
 #include <regex>
 #include <string>
 
-#include "app/control/plan_check.hpp"
+#include "app/shaping/plan_check.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/sim/simulation.hpp"

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "app/core/errors.hpp"
-#include "app/control/walk_request.hpp"
+#include "app/walk/walk_request.hpp"
 #include "lag/math/angles.hpp"
 
 namespace rh1 {

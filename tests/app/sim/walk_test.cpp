@@ -8,15 +8,17 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "app/control/gait_shaper.hpp"
+#include "app/shaping/gait_shaper.hpp"
 #include "app/world/lag_model_adapter.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/sensor_reader.hpp"
 #include "app/sim/simulation.hpp"
 #include "app/control/walk_controller.hpp"
-#include "app/control/walk_plan.hpp"
+#include "app/walk/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
+#include "app/walk/plan_csv.hpp"
+#include "app/walk/step_changes.hpp"
 
 namespace rh1 {
 namespace {

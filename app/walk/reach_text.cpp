@@ -1,4 +1,4 @@
-#include "app/control/reach_text.hpp"
+#include "app/walk/reach_text.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,11 +1,11 @@
-#include "app/control/nearest_fit.hpp"
+#include "app/shaping/nearest_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "app/control/gait_shaper.hpp"
-#include "app/control/walk_plan.hpp"
+#include "app/shaping/gait_shaper.hpp"
+#include "app/walk/walk_plan.hpp"
 
 namespace rh1 {
 namespace {

@@ -1,4 +1,4 @@
-#include "app/control/walk_request.hpp"
+#include "app/walk/walk_request.hpp"
 
 #include <algorithm>
 #include <cmath>

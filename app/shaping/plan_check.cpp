@@ -1,6 +1,6 @@
-#include "app/control/plan_check.hpp"
+#include "app/shaping/plan_check.hpp"
 
-#include "app/control/nearest_fit.hpp"
+#include "app/shaping/nearest_fit.hpp"
 
 namespace rh1 {
 

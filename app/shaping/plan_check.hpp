@@ -9,12 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "app/control/gait_shaper.hpp"
-#include "app/control/walk_plan.hpp"
+#include "app/shaping/gait_shaper.hpp"
+#include "app/walk/walk_plan.hpp"
 #include "app/judge/metrics.hpp"
 #include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/world/lag_model_adapter.hpp"
+#include "app/walk/plan_failures.hpp"
 
 namespace rh1 {
 

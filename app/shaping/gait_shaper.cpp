@@ -1,4 +1,4 @@
-#include "app/control/gait_shaper.hpp"
+#include "app/shaping/gait_shaper.hpp"
 
 #include <tinyxml2.h>
 

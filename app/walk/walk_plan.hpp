@@ -1,0 +1,53 @@
+// The walk of a scenario planned without physics: the same planner, step changes and
+// whole-body reference the walking controller uses, run over the whole walk, then checked
+// against the robot's limits (reach, ranges, speeds, predicted torque over nominal, swing-foot
+// clearance) — `rh1bench plan`, and `run`'s check before any physics.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/scenario/scenario.hpp"
+#include "app/walk/walk_setup.hpp"
+#include "app/world/lag_model_adapter.hpp"
+#include "app/world/robot_model.hpp"
+#include "lag/whole_body/foot_reach.hpp"
+#include "lag/whole_body/plan_checks.hpp"
+
+namespace rh1 {
+
+struct WalkPlan {
+  // The first planned foot out of its leg's reach (met by the plan's own whole-body solve or
+  // by the second preview stage's look-ahead), with the FILE:LINE of its step. The plan stops
+  // before the tick it is met on: every figure below covers only the ticks before it.
+  std::optional<lag::UnreachableFoot> unreachable;
+  std::string unreachable_where;
+  std::vector<lag::GaitSample> samples;
+  std::vector<lag::Configuration> configs;
+  std::vector<lag::PlannedJointSample> joints;  // q, q̇, predicted τ per tick
+  std::vector<Eigen::Vector2d> zmp_dynamics;    // the ZMP the whole-body motion needs
+  // [m] how far inside the planned support polygon (the standing soles; a foot whose heel
+  // is up by more than 1° only by its toe edge) that ZMP stays at worst (negative:
+  // outside), and when [s]
+  double min_dynamic_zmp_margin = std::nan(""), min_dynamic_zmp_margin_t = 0;
+  // the swing soles' least clearance above the terrain (negative: inside it)
+  lag::TerrainClearance terrain_clearance;
+  // the first of each kind (range, speed, torque, swing-foot clearance, swing sole in the
+  // terrain), earliest first,
+  // with their FILE:LINE
+  std::vector<lag::PlanViolation> violations;
+  std::vector<std::string> violations_where;
+};
+
+// Plans until the walk is finished or the scenario's duration, whichever comes first.
+WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+                  const WalkSetup& setup, const LagModel& lag_model);
+// The same from the placed state; plan_dt_s > 0: at that tick instead of the model's timestep.
+WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+                  const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0);
+
+}  // namespace rh1

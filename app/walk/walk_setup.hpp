@@ -1,0 +1,53 @@
+// A scenario's walk set up to plan from where the robot was placed: the gait's parameters,
+// the steps with terrain following applied, the ground, the sole, the whole-body posture,
+// and the planner built from them. The plan check and the walking controller both start here.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/scenario/scenario.hpp"
+#include "app/walk/walk_request.hpp"
+#include "app/world/lag_model_adapter.hpp"
+#include "app/world/robot_model.hpp"
+#include "lag/gait/foothold.hpp"
+#include "lag/planning/gait_planner.hpp"
+#include "lag/whole_body/two_stage_planner.hpp"
+#include "lag/whole_body/whole_body_reference.hpp"
+
+namespace rh1 {
+
+// Everything needed to plan a scenario's walk from where the robot was placed.
+struct WalkSetup {
+  lag::GaitParams params;
+  lag::WalkRequest request;
+  std::vector<PlannedStep> steps;            // with terrain following applied
+  std::vector<PlannedStep> requested_steps;  // as the file asks, before terrain following
+  bool follow_terrain = false;
+  lag::GroundHeight terrain;
+  lag::FootholdOptions sole;
+  std::string file;  // the scenario, for errors
+  lag::WholeBodyParams whole_body;
+};
+
+// `initial`: the placed start state. Throws InputError (naming the scenario) for a gait the
+// planner refuses.
+// plan_dt_s > 0 plans at that tick instead of the model's timestep (the shaping search's
+// coarse plans).
+WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+                        const mjData* initial, double plan_dt_s = 0.0);
+// The planner of the scenario's gait; with <gait zmp_correction="on"> its second preview
+// stage works on the multibody ZMP of `lag_model` (which must outlive the planner).
+std::unique_ptr<lag::TwoStagePlanner> makePlanner(const WalkSetup& setup, const Scenario& scenario,
+                                                  const LagModel& lag_model);
+
+// The walk's setup with the whole-body posture nominal at the model's home keyframe: what
+// the plan check and the controller both plan from. A run prepares it once and hands the same
+// setup to both, so that the walk checked is the walk simulated.
+WalkSetup prepareWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+                      const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0);
+
+}  // namespace rh1
