@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "app/scenario/scenario.hpp"
-#include "lag/gait/foothold.hpp"
+#include "lag/planning/foothold.hpp"
 #include "lag/planning/gait_planner.hpp"
 #include "lag/gait/step_queue.hpp"
 

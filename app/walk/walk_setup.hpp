@@ -13,7 +13,7 @@
 #include "app/walk/walk_request.hpp"
 #include "app/world/lag_model_adapter.hpp"
 #include "app/world/robot_model.hpp"
-#include "lag/gait/foothold.hpp"
+#include "lag/planning/foothold.hpp"
 #include "lag/planning/gait_planner.hpp"
 #include "lag/whole_body/two_stage_planner.hpp"
 #include "lag/whole_body/whole_body_reference.hpp"

@@ -11,7 +11,7 @@
 
 #include <Eigen/Core>
 
-#include "lag/gait/foothold.hpp"
+#include "lag/planning/foothold.hpp"
 #include "lag/gait/foot_pose.hpp"
 #include "lag/planning/gait_planner.hpp"
 

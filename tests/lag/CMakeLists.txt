@@ -2,13 +2,13 @@
 add_executable(lag_tests
   control/foot_force_control_test.cpp
   control/step_adjustment_test.cpp
-  gait/foothold_test.cpp
   gait/footsteps_test.cpp
   gait/step_queue_test.cpp
   gait/swing_trajectory_test.cpp
   gait/toe_off_test.cpp
   gait/torso_lean_test.cpp
   math/quintic_test.cpp
+  planning/foothold_test.cpp
   planning/gait_planner_test.cpp
   planning/gait_shaping_test.cpp
   planning/preview_control_test.cpp

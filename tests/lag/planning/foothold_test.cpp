@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "lag/gait/foothold.hpp"
+#include "lag/planning/foothold.hpp"
 #include "lag/math/angles.hpp"
 
 namespace lag {

@@ -1,4 +1,4 @@
-#include "lag/gait/foothold.hpp"
+#include "lag/planning/foothold.hpp"
 
 #include <algorithm>
 #include <cmath>
