@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "app/core/tick_parts.hpp"
+
 namespace rh1 {
 
 struct SensorState {
@@ -57,6 +59,9 @@ class Controller {
   // actuators' range.
   virtual void compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) = 0;
   virtual const ControlReference& reference() const = 0;
+  // The bench's per-part breakdown: a controller that can tell its parts apart charges them
+  // to `parts` (null: stop timing); one that cannot leaves them to the run loop's "other".
+  virtual void timeParts(TickParts* /*parts*/) {}
 };
 
 }  // namespace rh1

@@ -61,6 +61,20 @@ WalkController::WalkController(const mjModel* m, const RobotModel& robot, const 
   reference_.q = config_[1].q;
 }
 
+void WalkController::timeParts(TickParts* parts) {
+  parts_ = parts;
+  clock_.attach(parts);
+  planner_->timeLookaheadInto(parts ? &parts->seconds[kPartLookahead] : nullptr);
+  lookahead_charged_ = parts ? parts->seconds[kPartLookahead] : 0.0;
+}
+
+void WalkController::markPlanner() {
+  if (!parts_) return;
+  clock_.mark(kPartPlanner);
+  parts_->seconds[kPartPlanner] -= parts_->seconds[kPartLookahead] - lookahead_charged_;
+  lookahead_charged_ = parts_->seconds[kPartLookahead];
+}
+
 void WalkController::advance() {
   config_[0] = config_[1];
   config_[1] = config_[2];
@@ -68,16 +82,20 @@ void WalkController::advance() {
   sample_[1] = sample_[2];
   changes_->applyDue(planner_->time(), *planner_);
   if (!planner_->finished()) sample_[2] = planner_->step();
+  markPlanner();
   solver_->solve(sample_[2], whole_body_);
   config_[2] = whole_body_.config;
+  clock_.mark(kPartReference);
 }
 
 void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) {
+  clock_.start();
   if (tick_++ > 0) advance();
   const lag::Configuration& c = config_[1];
   lag::centralRates(config_[0], config_[1], config_[2], dt_, v_, vd_);
   lag::feedForwardTorques(lag_.tree, sites_, c, v_, vd_, sample_[1].support, ws_, ff_,
                           sample_[1].right_share);
+  clock_.mark(kPartFeedForward);
 
   const long n = static_cast<long>(robot_.joints.size());
   const auto qd_ref = v_.tail(n);
@@ -92,17 +110,20 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
     const Eigen::Vector2d drift = (state.sole_position_W[left ? 0 : 1] - planned).head<2>();
     changes_->landed(drift, *planner_);
   }
+  markPlanner();
 
   // balance: estimate the COM from encoders and IMU, feed its DCM error back into the ZMP
   // (ankle torques) and the torso tilt into the pelvis target of the leg IK
   const Eigen::Matrix3d R_W_torso = state.imu_quat.normalized().toRotationMatrix();
   const lag::BaseEstimate& est = estimator_->update(
       state.q, R_W_torso, plan.left.pose, plan.right.pose, plan.support, plan.right_share);
+  clock_.mark(kPartEstimator);
   const double heading = std::atan2(c.X_WB.rotation()(1, 0), c.X_WB.rotation()(0, 0));
   const lag::StabilizerOutput stab =
       lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,
                      plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
                      ff_.F_left[5], ff_.F_right[5], R_W_torso, heading, plan.pelvis_pitch_rad);
+  clock_.mark(kPartStabilizer);
   // stepping: a DCM error that the ankles cannot absorb before touchdown moves the landing
   // (not on followed terrain: a moved landing would need the terrain under it fitted again)
   if (plan.phase.kind == lag::PhaseKind::kSingle && !setup_.follow_terrain) {
@@ -120,6 +141,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
       landing_shift_ += *change;
     }
   }
+  markPlanner();
 
   // the split of the weight with both feet down: the plan's, moved by the stabilizer's
   // sideways ZMP shift beyond kSplitDeadband_m (a push the ankles answer by loading one foot
@@ -143,6 +165,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   Eigen::Isometry3d X_W_left = plan.left.pose.X_W(), X_W_right = plan.right.pose.X_W();
   X_W_left.translation().z() += 0.5 * dz;
   X_W_right.translation().z() -= 0.5 * dz;
+  clock_.mark(kPartStabilizer);
 
   Eigen::VectorXd& q_ref = reference_.q;
   q_ref = c.q;
@@ -151,6 +174,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   const lag::WholeBodyLayout& layout = solver_->layout();
   lag::setLegAngles(layout.left, lag::solveLegIk(lag_.tree, layout.left, X_WB, X_W_left), q_ref);
   lag::setLegAngles(layout.right, lag::solveLegIk(lag_.tree, layout.right, X_WB, X_W_right), q_ref);
+  clock_.mark(kPartReference);
 
   tau =
       ff_.tau + gains_.kp.cwiseProduct(q_ref - state.q) + gains_.kd.cwiseProduct(qd_ref - state.qd);
@@ -184,6 +208,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
     const auto& p = feet[i].pose;
     reference_.upcoming_footsteps.emplace_back(p.p_W.x(), p.p_W.y(), p.p_W.z(), p.yaw());
   }
+  clock_.mark(kPartStabilizer);
 }
 
 }  // namespace rh1

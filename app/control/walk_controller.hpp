@@ -37,10 +37,13 @@ class WalkController : public Controller {
   std::string estimator() const override { return "imu+encoders"; }
   void compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) override;
   const ControlReference& reference() const override { return reference_; }
+  void timeParts(TickParts* parts) override;
 
  private:
   // Plans and solves the whole-body reference one tick ahead (for central differences).
   void advance();
+  // ends a lap of planner work: the look-ahead inside it is charged apart (by the planner)
+  void markPlanner();
 
   const RobotModel& robot_;
   LagModel lag_;
@@ -70,6 +73,11 @@ class WalkController : public Controller {
   Eigen::Vector2d landing_shift_ = Eigen::Vector2d::Zero();  // [m] and by how much
   double omega_ = 0;                    // [1/s] natural frequency of the cart-table, sqrt(g / Zc)
   int ankle_pitch_[2], ankle_roll_[2];  // joint indices, left and right
+
+  // the bench's per-part breakdown (off unless timeParts() attached one)
+  TickParts* parts_ = nullptr;
+  PartClock clock_;
+  double lookahead_charged_ = 0;  // [s] of parts_'s look-ahead, already off the planner's laps
 };
 
 }  // namespace rh1

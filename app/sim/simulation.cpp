@@ -175,25 +175,52 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
     }
   }
 
+  // the per-part breakdown, when asked for (no clock is read otherwise)
+  TickParts* parts = options.tick_parts;
+  PartClock clock;
+  clock.attach(parts);
+  controller->timeParts(parts);
+  auto charged = [parts] {
+    double sum = 0;
+    if (parts)
+      for (double s : parts->seconds) sum += s;
+    return sum;
+  };
+
   const auto wall_start = std::chrono::steady_clock::now();
   const long steps = std::lround(scenario.duration / m->opt.timestep);
+  clock.start();
   for (long k = 0; k < steps; ++k) {
     // positions, velocities and contacts of this state; then control; then accelerations
     // and integration. Force/torque sensors are acceleration-stage sensors, so the controller
     // sees those of the previous tick (a 1 ms delay, as on the real robot).
     mj_step1(m, d);
+    clock.mark(kPartPhysics);
     readSensors(m, d, robot, sensors);
+    const double before = charged();
     controller->compute(sensors, tau);
+    if (parts) {
+      // the controller charged its own parts: what it left unnamed goes to "other"
+      const double inside = charged() - before;
+      clock.mark(kPartOther);
+      parts->seconds[kPartOther] -= inside;
+    }
     for (size_t i = 0; i < robot.joints.size(); ++i) {
       const int a = robot.joints[i].actuator_id;
       d->ctrl[a] = std::clamp(tau[static_cast<long>(i)], m->actuator_ctrlrange[2 * a],
                               m->actuator_ctrlrange[2 * a + 1]);
     }
     applyPushes(d, pushes);
+    clock.mark(kPartOther);
     mj_step2(m, d);
+    clock.mark(kPartPhysics);
 
     judges.sample(m, d, controller->reference());
-    if (telemetry) telemetry->row(m, d, judges.last(), controller->reference());
+    clock.mark(kPartJudges);
+    if (telemetry) {
+      telemetry->row(m, d, judges.last(), controller->reference());
+      clock.mark(kPartTelemetry);
+    }
     if (options.on_step || video) {
       const StepView view{m,       d, judges.last(), controller->reference(), judges.failures(),
                           start_xy};
@@ -201,8 +228,11 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
       if (video) video->onStep(view);
     }
     progress.update(d->time);
+    if (parts) ++parts->ticks;
     if (judges.shouldStop(d->time)) break;
+    clock.mark(kPartOther);
   }
+  controller->timeParts(nullptr);
   if (video) {
     try {
       video->finish();

@@ -68,6 +68,8 @@ struct RunOptions {
   std::optional<VideoSettings> video;
   // Simulate a walk whose plan breaks a limit (the plan's failure is still reported).
   bool force = false;
+  // When set, each tick's time is added to it part by part (closed_loop_bench --parts).
+  TickParts* tick_parts = nullptr;
 };
 
 // Throws InputError for a scenario that cannot be built (unknown push body, bad terrain,

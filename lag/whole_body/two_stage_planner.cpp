@@ -1,5 +1,6 @@
 #include "lag/whole_body/two_stage_planner.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <deque>
 #include <stdexcept>
@@ -8,6 +9,26 @@
 #include "lag/model/motion_rates.hpp"
 
 namespace lag {
+namespace {
+
+// adds the time from its construction to its end to *seconds (nothing when null)
+class ScopedSeconds {
+ public:
+  explicit ScopedSeconds(double* seconds) : seconds_(seconds) {
+    if (seconds_) start_ = std::chrono::steady_clock::now();
+  }
+  ~ScopedSeconds() {
+    if (seconds_)
+      *seconds_ +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  double* seconds_;
+  std::chrono::steady_clock::time_point start_{};
+};
+
+}  // namespace
 
 // The first stage one horizon ahead, its whole-body motion, and the second preview stage.
 // The whole-body motion is solved only every kEvery ticks: the multibody ZMP error changes
@@ -102,6 +123,7 @@ TwoStagePlanner::TwoStagePlanner(const GaitParams& params, const WalkRequest& wa
 TwoStagePlanner::~TwoStagePlanner() = default;
 
 void TwoStagePlanner::restartLookahead() {
+  const ScopedSeconds timed(lookahead_seconds_);
   Lookahead& la = *lookahead_;
   la.ahead = now_;
   const int size = la.errors.size();
@@ -127,6 +149,7 @@ GaitSample TwoStagePlanner::step() {
   last_ = s;
   have_last_ = true;
   if (!lookahead_) return s;
+  const ScopedSeconds timed(lookahead_seconds_);
   Lookahead& la = *lookahead_;
   s.p_W_com.head<2>() += la.second.position();
   s.v_W_com.head<2>() += la.second.velocity();

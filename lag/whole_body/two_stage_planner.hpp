@@ -62,6 +62,9 @@ class TwoStagePlanner {
   int numStartedSteps() const { return now_.numStartedSteps(); }
   // the multibody ZMP error p_ref − p_dyn of the first stage at time() [m]
   Eigen::Vector2d zmpError() const;
+  // Adds the seconds the look-ahead takes (in step() and its restarts) to *seconds, for the
+  // bench's per-part breakdown; null (the default) reads no clock.
+  void timeLookaheadInto(double* seconds) { lookahead_seconds_ = seconds; }
 
  private:
   struct Lookahead;
@@ -71,6 +74,7 @@ class TwoStagePlanner {
   std::unique_ptr<Lookahead> lookahead_;  // null: no second stage
   GaitSample last_;                       // the first stage's last sample given out
   bool have_last_ = false;
+  double* lookahead_seconds_ = nullptr;
 };
 
 }  // namespace lag

@@ -1,9 +1,16 @@
 // Cost of the bench on top of the physics: runs a scenario closed-loop (controller, planner,
 // judges, telemetry off), records the torques it applied, then replays the same torques
 // through mj_step alone from the same start, and prints both real-time factors and the ratio.
+// With --parts it also runs the walk with every part timed (telemetry written to a scratch
+// file) and prints µs per tick for each (best of the repeats, part by part).
 // Not a test (timings vary with the machine): run it through scripts/bench.
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <string>
 #include <vector>
 
 #include "app/sim/mujoco_handles.hpp"
@@ -14,13 +21,21 @@
 
 int main(int argc, char** argv) {
   using namespace rh1;
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: %s SCENARIO [REPEATS]\n", argv[0]);
+  bool parts_wanted = false;
+  std::vector<const char*> args;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--parts") == 0)
+      parts_wanted = true;
+    else
+      args.push_back(argv[i]);
+  }
+  if (args.empty()) {
+    std::fprintf(stderr, "usage: %s SCENARIO [REPEATS] [--parts]\n", argv[0]);
     return 2;
   }
   installMujocoHandlers();
-  const Scenario s = parseScenarioFile(argv[1]);
-  const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
+  const Scenario s = parseScenarioFile(args[0]);
+  const int repeats = args.size() > 1 ? std::atoi(args[1]) : 3;
 
   double best_closed = 1e9, best_bare = 1e9, sim_time = 0;
   for (int r = 0; r < repeats; ++r) {
@@ -54,5 +69,32 @@ int main(int argc, char** argv) {
               best_bare, sim_time / best_bare);
   std::printf("  bench cost on top of the physics: %+.1f %% (target <= 15 %%)\n",
               (best_closed / best_bare - 1) * 100);
+  if (!parts_wanted) return 0;
+
+  // the breakdown: each part's best over the repeats, so another process's burst in one run
+  // does not land on one part
+  TickParts best;
+  best.seconds.fill(1e9);
+  const std::string telemetry = "/tmp/closed_loop_bench_" + std::to_string(getpid()) + ".csv";
+  for (int r = 0; r < repeats; ++r) {
+    TickParts parts;
+    RunOptions options;
+    options.tick_parts = &parts;
+    options.telemetry_path = telemetry;
+    runScenario(s, options);
+    best.ticks = parts.ticks;
+    for (int p = 0; p < kNumTickParts; ++p)
+      best.seconds[p] = std::min(best.seconds[p], parts.seconds[p]);
+  }
+  std::remove(telemetry.c_str());
+  const double per_tick = 1e6 / static_cast<double>(std::max(1L, best.ticks));
+  double bench = 0;
+  std::printf("  per tick, timed run (us, best of %d per part):", repeats);
+  for (int p = 0; p < kNumTickParts; ++p) {
+    if (p != kPartPhysics && p != kPartTelemetry) bench += best.seconds[p] * per_tick;
+    std::printf("%s %s %.2f", p % 5 == 0 ? "\n   " : "", tickPartName(p), best.seconds[p] * per_tick);
+  }
+  std::printf("\n    bench without telemetry %.2f us against physics %.2f us (%+.1f %%)\n", bench,
+              best.seconds[kPartPhysics] * per_tick, 100 * bench / (best.seconds[kPartPhysics] * per_tick));
   return 0;
 }
