@@ -7,6 +7,7 @@
 
 #include "app/sim/mujoco_handles.hpp"
 #include "app/scenario/terrain_probe.hpp"
+#include "app/scenario/world_builder.hpp"
 
 namespace rh1 {
 namespace {
@@ -49,6 +50,27 @@ const char* warningName(int i) {
   }
 }
 
+// [m] a height no point of the terrain (the geoms terrainHeight()'s ray sees) rises above: the
+// world's horizontal planes at their height, any other geom its bounding sphere's top; +inf
+// when a tilted plane or a terrain geom on a moving body leaves no bound
+double terrainTop(const mjModel* m) {
+  double top = 0.0;  // terrainHeight() reads 0 where its ray hits nothing
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_group[g] != kTerrainGroup) continue;
+    if (m->geom_bodyid[g] != 0) return std::numeric_limits<double>::infinity();
+    const double* q = m->geom_quat + 4 * g;
+    const double z = m->geom_pos[3 * g + 2];
+    if (m->geom_type[g] == mjGEOM_PLANE) {
+      const double normal_z = 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);  // of the plane's z axis
+      if (normal_z < 1.0 - 1e-12) return std::numeric_limits<double>::infinity();
+      top = std::max(top, z);
+    } else {
+      top = std::max(top, z + m->geom_rbound[g]);
+    }
+  }
+  return top;
+}
+
 // geoms without a name are named by their body and index
 std::string geomName(const mjModel* m, int geom) {
   if (const char* name = mj_id2name(m, mjOBJ_GEOM, geom)) return name;
@@ -64,6 +86,7 @@ Judges::Judges(const mjModel* m, const RobotModel& robot, const Criteria& criter
       criteria_(criteria),
       weight_(robot.mass * std::abs(m->opt.gravity[2])),
       standing_base_height_(standing_base_height),
+      terrain_top_(terrainTop(m)),
       start_base_xy_(start_base_xy),
       torque_sq_sum_(robot.joints.size(), 0.0),
       torque_peak_(robot.joints.size(), 0.0) {
@@ -185,12 +208,18 @@ void Judges::checkFall(const mjModel* m, const mjData* d) {
   const double tilt_deg =
       std::acos(std::clamp(d->xmat[9 * robot_.torso_body + 8], -1.0, 1.0)) * kRadToDeg;
   const double* base = d->xpos + 3 * robot_.root_body;
-  const double height = base[2] - terrainHeight(m, d, base[0], base[1]);
   if (tilt_deg > kFallTilt) {
     metrics_.fell = true;
     metrics_.fall_time = d->time;
     fall_detail_ = "torso tilt " + fmt(tilt_deg, 4) + " deg > " + fmt(kFallTilt) + " deg";
-  } else if (height < kFallHeightFraction * standing_base_height_) {
+    return;
+  }
+  // the terrain's ray (most of the judges' tick) only when the base may be that low: the
+  // terrain under it is no higher than terrain_top_, so a base higher than the fall height
+  // above that has not fallen (the same verdict as with the ray, rounding included)
+  if (base[2] - terrain_top_ >= kFallHeightFraction * standing_base_height_) return;
+  const double height = base[2] - terrainHeight(m, d, base[0], base[1]);
+  if (height < kFallHeightFraction * standing_base_height_) {
     metrics_.fell = true;
     metrics_.fall_time = d->time;
     fall_detail_ = "base height " + fmt(height, 3) + " m < " + fmt(kFallHeightFraction * 100, 3) +
@@ -276,10 +305,18 @@ void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& r
   last_.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com + 3 * robot_.root_body);
   last_.zmp = computeZmp(contacts_);
   last_.zmp_margin = kNaN;
-  points_.clear();
-  for (const auto& c : contacts_) points_.emplace_back(c.p_W.x(), c.p_W.y());
-  last_.support_hull = convexHull(points_);
-  if (last_.zmp.valid && last_.zmp.fz > kLoadedFraction * weight_ && d->time >= kSettleTime) {
+  // the support polygon (a sort of the contacts and the hull) only when the ZMP is judged
+  // against it, or for an observer that draws it: it was most of the judges' tick
+  const bool judged =
+      last_.zmp.valid && last_.zmp.fz > kLoadedFraction * weight_ && d->time >= kSettleTime;
+  if (judged || hull_every_tick_) {
+    points_.clear();
+    for (const auto& c : contacts_) points_.emplace_back(c.p_W.x(), c.p_W.y());
+    convexHull(points_, last_.support_hull);  // into the reused storage
+  } else {
+    last_.support_hull.clear();
+  }
+  if (judged) {
     last_.zmp_margin = signedDistance(last_.support_hull, last_.zmp.p);
     margins_.push_back(last_.zmp_margin);
     bool new_min = false;

@@ -24,7 +24,9 @@ struct TickSample {
   char support = '-';  // L, R, D (both soles loaded) or - (none)
   Zmp zmp;
   double zmp_margin = 0;                      // [m] NaN when not evaluated this tick
-  std::vector<Eigen::Vector2d> support_hull;  // [m] convex hull of the ground contacts
+  // [m] convex hull of the ground contacts: built only on the ticks the ZMP is judged (else
+  // empty), or on every tick after Judges::keepHullEveryTick (the video draws it)
+  std::vector<Eigen::Vector2d> support_hull;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
 };
 
@@ -43,6 +45,8 @@ class Judges {
   // `reference`: what the controller aimed at this tick (its walking phase sets the speed).
   void sample(const mjModel* m, const mjData* d, const ControlReference& reference);
   const TickSample& last() const { return last_; }
+  // Builds TickSample::support_hull on every tick, judged or not (for an observer drawing it).
+  void keepHullEveryTick(bool on) { hull_every_tick_ = on; }
 
   // The simulation can stop: MuJoCo is unhealthy, or the robot has been down a while.
   bool shouldStop(double t) const;
@@ -67,6 +71,7 @@ class Judges {
   Criteria criteria_;
   double weight_;  // [N]
   double standing_base_height_;
+  double terrain_top_;  // [m] no terrain point is higher (+inf: unknown)
   Eigen::Vector2d start_base_xy_;
   std::array<int, mjNWARNING> warnings_seen_{};
   TickSample last_;
@@ -76,6 +81,7 @@ class Judges {
   std::vector<double> torque_peak_;  // per joint, robot order; into the by-name map at finish()
   long ticks_ = 0;
   bool unhealthy_ = false;
+  bool hull_every_tick_ = false;
   std::vector<Failure> failures_;
   std::vector<std::string> failure_keys_;
   double worst_excess_time_ = 0, worst_speed_time_ = 0, worst_torque_time_ = 0;

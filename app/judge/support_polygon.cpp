@@ -46,6 +46,12 @@ double distanceToSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 }  // namespace
 
 std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> pts) {
+  std::vector<Eigen::Vector2d> hull;
+  convexHull(pts, hull);
+  return hull;
+}
+
+void convexHull(std::vector<Eigen::Vector2d>& pts, std::vector<Eigen::Vector2d>& hull) {
   // Andrew's monotone chain; a tolerance merges the near-duplicate points MuJoCo reports
   // for a box corner touching twice
   constexpr double kTol = 1e-9;
@@ -55,8 +61,11 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> pts) {
   pts.erase(std::unique(pts.begin(), pts.end(),
                         [](const auto& a, const auto& b) { return (a - b).norm() < kTol; }),
             pts.end());
-  if (pts.size() < 3) return pts;
-  std::vector<Eigen::Vector2d> hull(2 * pts.size());
+  if (pts.size() < 3) {
+    hull.assign(pts.begin(), pts.end());
+    return;
+  }
+  hull.resize(2 * pts.size());
   size_t k = 0;
   for (size_t i = 0; i < pts.size(); ++i) {
     while (k >= 2 && cross(hull[k - 2], hull[k - 1], pts[i]) <= kTol) --k;
@@ -69,9 +78,10 @@ std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> pts) {
   hull.resize(k - 1);
   if (hull.size() < 3) {
     // all points collinear: keep the two extremes
-    return {pts.front(), pts.back()};
+    hull.resize(2);
+    hull[0] = pts.front();
+    hull[1] = pts.back();
   }
-  return hull;
 }
 
 double signedDistance(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& p) {

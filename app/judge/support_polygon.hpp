@@ -28,6 +28,9 @@ Zmp computeZmp(const std::vector<PointContact>& contacts);
 
 // Convex hull of 2-D points, counter-clockwise, no repeated or collinear vertices.
 std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
+// The same into `hull`, sorting `points` in place: no allocation once both have grown to the
+// contact count (the judges' tick).
+void convexHull(std::vector<Eigen::Vector2d>& points, std::vector<Eigen::Vector2d>& hull);
 
 // Signed distance from `p` to the convex polygon `hull` (counter-clockwise): positive
 // inside (distance to the nearest edge), zero on an edge, negative outside. A hull of one

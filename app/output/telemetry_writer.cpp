@@ -1,6 +1,7 @@
 #include "app/output/telemetry_writer.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 
@@ -14,14 +15,19 @@ void rpy(const double* R, double out[3]) {
   out[2] = std::atan2(R[3], R[0]);
 }
 
-void put(std::ostream& out, double v) {
+// ",%.6g" of v: std::to_chars with a precision is specified as printf's %.6g in the C locale
+// (the same characters), without printf's format parsing and locale; the row's cost was
+// mostly these
+void put(std::string& out, double v) {
   if (std::isnan(v)) {
-    out << ",nan";
+    out += ",nan";
     return;
   }
   char buf[32];
-  std::snprintf(buf, sizeof(buf), ",%.6g", v);
-  out << buf;
+  buf[0] = ',';
+  const std::to_chars_result r =
+      std::to_chars(buf + 1, buf + sizeof(buf), v, std::chars_format::general, 6);
+  out.append(buf, r.ptr);
 }
 
 }  // namespace
@@ -45,10 +51,12 @@ TelemetryWriter::TelemetryWriter(const std::string& path, const RobotModel& robo
 
 void TelemetryWriter::row(const mjModel* /*m*/, const mjData* d, const TickSample& s,
                           const ControlReference& ref) {
-  std::ostream& out = file_.stream();
+  std::string& out = line_;
   char t[32];
-  std::snprintf(t, sizeof(t), "%.4f", d->time);
-  out << t << ',' << s.support;
+  const int t_len = std::snprintf(t, sizeof(t), "%.4f", d->time);
+  out.assign(t, static_cast<size_t>(t_len));
+  out += ',';
+  out += s.support;
   const double nan = std::nan("");
   put(out, s.zmp.valid ? s.zmp.p.x() : nan);
   put(out, s.zmp.valid ? s.zmp.p.y() : nan);
@@ -76,7 +84,8 @@ void TelemetryWriter::row(const mjModel* /*m*/, const mjData* d, const TickSampl
   put(out, ref.foot_height_split);
   for (int i = 0; i < 3; ++i) put(out, ref.com_ref[i]);
   for (int i = 0; i < 3; ++i) put(out, ref.com_estimate[i]);
-  out << '\n';
+  out += '\n';
+  file_.stream().write(out.data(), static_cast<std::streamsize>(out.size()));
 }
 
 }  // namespace rh1

@@ -21,6 +21,7 @@ class TelemetryWriter {
  private:
   const RobotModel& robot_;
   AtomicFile file_;
+  std::string line_;  // one row, built here and written at once (its storage reused)
 };
 
 }  // namespace rh1

@@ -174,6 +174,7 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
       video_error = e.what();
     }
   }
+  judges.keepHullEveryTick(video != nullptr);  // the video draws the support polygon
 
   // the per-part breakdown, when asked for (no clock is read otherwise)
   TickParts* parts = options.tick_parts;
