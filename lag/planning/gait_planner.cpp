@@ -204,6 +204,7 @@ GaitSample GaitPlanner::step() {
   return sample;
 }
 
+// TwoStagePlanner::finished() repeats these tests on a sample: keep the two in step
 bool GaitPlanner::finished() const {
   const double t = time();
   if (schedule_.at(t).kind != PhaseKind::kEnd) return false;

@@ -118,6 +118,7 @@ class GaitPlanner {
   bool finished() const;
 
   double time() const { return static_cast<double>(tick_) * params_.dt_s; }  // [s] next sample
+  long tick() const { return tick_; }  // the next sample's number: time() = tick()·dt
   const GaitParams& params() const { return params_; }
   const GaitSchedule& schedule() const { return schedule_; }
   const std::vector<Footstep>& footsteps() const { return queue_.footsteps(); }

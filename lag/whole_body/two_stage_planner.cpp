@@ -75,7 +75,8 @@ struct TwoStagePlanner::Lookahead {
   // one first-stage tick further ahead; every kEvery ticks one more whole-body solve, and
   // the errors of the kEvery ticks up to the middle solved sample
   void tick() {
-    const GaitSample s = ahead.step();
+    upcoming.push_back(ahead.step());
+    const GaitSample& s = upcoming.back();
     if (++since < kEvery) return;
     since = 0;
     newest = (newest + 1) % 3;
@@ -101,6 +102,9 @@ struct TwoStagePlanner::Lookahead {
   PreviewController second;
   PreviewWindow errors;                 // e(k), ..., e(k + N)
   std::deque<Eigen::Vector2d> pending;  // errors of the ticks after the window, in order
+  // the first stage's samples from the planner's time() on, as `ahead` computed them: what
+  // TwoStagePlanner::now_ would compute next (see there)
+  std::deque<GaitSample> upcoming;
   Eigen::Vector2d last_error = Eigen::Vector2d::Zero();
   GaitSample sample[3];  // the last three solved samples, kEvery ticks apart
   Configuration config[3];
@@ -122,14 +126,22 @@ TwoStagePlanner::TwoStagePlanner(const GaitParams& params, const WalkRequest& wa
 
 TwoStagePlanner::~TwoStagePlanner() = default;
 
+void TwoStagePlanner::catchUp() const {
+  for (; behind_ > 0; --behind_) now_.step();
+  behind_started_ = 0;
+}
+
 void TwoStagePlanner::restartLookahead() {
   const ScopedSeconds timed(lookahead_seconds_);
   Lookahead& la = *lookahead_;
+  catchUp();
   la.ahead = now_;
+  la.upcoming.clear();
   const int size = la.errors.size();
   if (!have_last_) {
     // the walk's start, at rest: sample 0's error is the static one, e(0)
-    const GaitSample first = la.ahead.step();
+    la.upcoming.push_back(la.ahead.step());
+    const GaitSample first = la.upcoming.back();
     const Configuration c = la.solver.solve(first).config;
     la.v = Eigen::VectorXd::Zero(c.q.size() + 6);
     la.vd = la.v;
@@ -145,7 +157,18 @@ void TwoStagePlanner::restartLookahead() {
 }
 
 GaitSample TwoStagePlanner::step() {
-  GaitSample s = now_.step();
+  GaitSample s;
+  if (lookahead_ && !lookahead_->upcoming.empty()) {
+    // the look-ahead computed this sample already (now_ falls one more tick behind); the
+    // markStarted that now_.step() would make is kept aside until now_ catches up
+    s = lookahead_->upcoming.front();
+    lookahead_->upcoming.pop_front();
+    ++behind_;
+    if (s.phase.kind != PhaseKind::kStart) behind_started_ = std::max(behind_started_, s.phase.step);
+  } else {
+    catchUp();
+    s = now_.step();
+  }
   last_ = s;
   have_last_ = true;
   if (!lookahead_) return s;
@@ -160,17 +183,41 @@ GaitSample TwoStagePlanner::step() {
 }
 
 void TwoStagePlanner::replaceFutureSteps(std::vector<StepParams> steps) {
+  catchUp();
   now_.replaceFutureSteps(std::move(steps));
   if (lookahead_) restartLookahead();
 }
 
 void TwoStagePlanner::shiftSwingLanding(const Eigen::Vector2d& shift) {
+  catchUp();
   now_.shiftSwingLanding(shift);
   if (lookahead_) restartLookahead();
 }
 
+double TwoStagePlanner::timeToLanding() const {
+  if (behind_ == 0) return now_.timeToLanding();
+  // GaitPlanner::timeToLanding() of the last sample's phase, which now_ would have
+  const Phase& phase = last_.phase;
+  if (phase.kind != PhaseKind::kSingle) return 0.0;
+  return phase.duration_s - phase.t_s;
+}
+
 bool TwoStagePlanner::finished() const {
-  if (!now_.finished()) return false;
+  if (behind_ > 0 && lookahead_ && !lookahead_->upcoming.empty()) {
+    // GaitPlanner::finished() of now_ caught up, without catching up: its cart state is what
+    // the next sample reports (p, v, a of x, y, and the COM height's rate at that time), so
+    // the same tests on the same numbers (keep in step with GaitPlanner::finished)
+    if (now_.schedule().at(time()).kind != PhaseKind::kEnd) return false;
+    const GaitSample& next = lookahead_->upcoming.front();
+    const Eigen::Vector2d position = next.p_W_com.head<2>(), velocity = next.v_W_com.head<2>(),
+                          acceleration = next.a_W_com.head<2>();
+    if (!((position - now_.zmpReference().finalPoint()).norm() < kRestPosition_m &&
+          velocity.norm() < kRestVelocity_mps && acceleration.norm() < kRestAcceleration_mps2 &&
+          std::abs(next.v_W_com.z()) < kRestVelocity_mps))
+      return false;
+  } else if (!now_.finished()) {
+    return false;
+  }
   if (!lookahead_) return true;
   const PreviewController& c = lookahead_->second;
   return c.position().norm() < kRestPosition_m && c.velocity().norm() < kRestVelocity_mps &&

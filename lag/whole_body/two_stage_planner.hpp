@@ -17,6 +17,7 @@
 // stays continuous.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -50,16 +51,18 @@ class TwoStagePlanner {
   void replaceFutureSteps(std::vector<StepParams> steps);
   // GaitPlanner::shiftSwingLanding, then the look-ahead again from now
   void shiftSwingLanding(const Eigen::Vector2d& shift);
-  double timeToLanding() const { return now_.timeToLanding(); }
+  double timeToLanding() const;
   // the first stage at rest and the correction settled
   bool finished() const;
 
   bool corrected() const { return lookahead_ != nullptr; }
-  double time() const { return now_.time(); }
+  // as GaitPlanner::time() of now_ caught up (the same product, so the same bits)
+  double time() const { return static_cast<double>(now_.tick() + behind_) * now_.params().dt_s; }
   const GaitParams& params() const { return now_.params(); }
+  // stepping changes neither the schedule nor the footsteps: now_'s are current while behind
   const GaitSchedule& schedule() const { return now_.schedule(); }
   const std::vector<Footstep>& footsteps() const { return now_.footsteps(); }
-  int numStartedSteps() const { return now_.numStartedSteps(); }
+  int numStartedSteps() const { return std::max(now_.numStartedSteps(), behind_started_); }
   // the multibody ZMP error p_ref − p_dyn of the first stage at time() [m]
   Eigen::Vector2d zmpError() const;
   // Adds the seconds the look-ahead takes (in step() and its restarts) to *seconds, for the
@@ -69,8 +72,18 @@ class TwoStagePlanner {
  private:
   struct Lookahead;
   void restartLookahead();
+  // steps now_ up to the last sample given out
+  void catchUp() const;
 
-  GaitPlanner now_;                       // the first stage at time()
+  // The first stage at time(), or behind_ ticks short of it. The look-ahead's copy of the
+  // first stage has already computed every sample of the coming horizon, bit for bit the
+  // sample now_ would compute (the same planner state stepped the same way), so step() hands
+  // those out and now_ is stepped only when its own state is needed: a restart of the
+  // look-ahead, a step change, the walk's end. That saves one first-stage tick (its preview
+  // update over the whole horizon) per control tick. Mutable: catching up changes no result.
+  mutable GaitPlanner now_;
+  mutable long behind_ = 0;
+  mutable int behind_started_ = 0;        // StepQueue::markStarted of the ticks behind
   std::unique_ptr<Lookahead> lookahead_;  // null: no second stage
   GaitSample last_;                       // the first stage's last sample given out
   bool have_last_ = false;
