@@ -27,6 +27,7 @@ class TelemetryWriter : public RunObserver {
   std::string path_;
   const RobotModel* robot_ = nullptr;  // the run's, valid from open() to close()
   std::optional<AtomicFile> file_;
+  std::string line_;  // one row, built here and written at once (its storage reused)
 };
 
 }  // namespace rh1

@@ -53,6 +53,7 @@ class VideoOutput : public RunObserver {
   void beginPhysics() override;
   void step(const StepView& view) override;
   void close(RunResult& result) override;
+  bool drawsSupportHull() const override { return true; }
 
  private:
   VideoSettings settings_;

@@ -56,6 +56,9 @@ class RunObserver {
   virtual void step(const StepView& view) = 0;
   // Always last, simulated or not; may add what it made to the result (the video's frames).
   virtual void close(RunResult& /*result*/) {}
+  // True for an observer that reads StepView::sample.support_hull on every tick: the judges
+  // then build it on ticks they do not judge the ZMP on as well.
+  virtual bool drawsSupportHull() const { return false; }
 };
 
 // Makes the controller for a run. `initial` is the state the robot starts in (placed in
@@ -74,6 +77,8 @@ struct RunOptions {
   std::vector<RunObserver*> observers;
   // Simulate a walk whose plan breaks a limit (the plan's failure is still reported).
   bool force = false;
+  // When set, each tick's time is added to it part by part (closed_loop_bench --parts).
+  TickParts* tick_parts = nullptr;
 };
 
 // Throws InputError for a scenario that cannot be built (unknown push body, bad terrain,
