@@ -121,52 +121,82 @@ bool verdictMatches(const Scenario& s, bool passed, const std::vector<Failure>& 
                      [&](const Failure& f) { return f.criterion == *s.expect_reason; });
 }
 
-RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
-  Scenario scenario = as_written;  // with the shaping the planner chooses (gait_shaper.hpp)
-  ModelPtr model = buildWorld(scenario);
-  const mjModel* m = model.get();
-  const RobotModel robot = readRobotModel(m, scenario.robot_model);
-  const std::vector<ResolvedPush> pushes = resolvePushes(m, scenario);
-  DataPtr data = makeData(m);
-  mjData* d = data.get();
-  placeRobot(m, d, robot);
-  // the outputs open before the plan check: an unwritable path is bad input, not a late crash
-  for (RunObserver* o : options.observers) o->open(m, robot, scenario);
-  const double* base = d->xpos + 3 * robot.root_body;
-  const Eigen::Vector2d start_xy(base[0], base[1]);
-  const double standing_height = base[2] - terrainHeight(m, d, base[0], base[1]);
+namespace {
 
-  // a walk is planned and checked whole before any physics: a plan that breaks a joint range,
-  // speed or nominal torque, or brings the swing foot onto the support foot, fails here
-  std::vector<Failure> plan_failures;
+// A scenario's world built with the robot placed at its start: what one run works on. It
+// stays where it was made: the observers keep pointers to its robot and scenario.
+struct RunWorld {
+  Scenario scenario;  // with the shaping the planner chooses (gait_shaper.hpp)
+  ModelPtr model;
+  const mjModel* m = nullptr;
+  RobotModel robot;
+  std::vector<ResolvedPush> pushes;
+  DataPtr data;
+  mjData* d = nullptr;
+  Eigen::Vector2d start_xy = Eigen::Vector2d::Zero();
+  double standing_height = 0;  // [m] of the base over the terrain, placed
+};
+
+void buildRunWorld(const Scenario& as_written, RunWorld& w) {
+  w.scenario = as_written;
+  w.model = buildWorld(w.scenario);
+  w.m = w.model.get();
+  w.robot = readRobotModel(w.m, w.scenario.robot_model);
+  w.pushes = resolvePushes(w.m, w.scenario);
+  w.data = makeData(w.m);
+  w.d = w.data.get();
+  placeRobot(w.m, w.d, w.robot);
+  const double* base = w.d->xpos + 3 * w.robot.root_body;
+  w.start_xy = Eigen::Vector2d(base[0], base[1]);
+  w.standing_height = base[2] - terrainHeight(w.m, w.d, base[0], base[1]);
+}
+
+// A walk is planned and checked whole before any physics: a plan that breaks a joint range,
+// speed or nominal torque, puts a foot out of reach, or brings the swing foot onto the
+// support foot, fails here. The setup it planned from is the one the controller walks.
+struct CheckedWalk {
+  std::vector<Failure> failures;
   std::optional<LagModel> lag_model;
-  std::optional<WalkSetup> walk_setup;  // built once: planned here, then walked
-  if (scenario.walk) {
-    lag_model = buildLagModel(m, scenario.robot_model);
-    PlanCheck check = checkPlan(scenario, as_written, m, robot, d, *lag_model, !options.force);
-    plan_failures = check.failures;
-    if (check.refused() && !options.force)
-      plan_failures.front().detail += "; nearest change that fits: " + check.nearest_fit;
-    walk_setup = std::move(check.setup);
-  }
-  if (!plan_failures.empty() && !options.force) {
-    RunResult result;
-    result.controller = "lag_walk";
-    result.estimator = "none (not simulated)";
-    Judges judges(m, robot, scenario.criteria, standing_height, start_xy);
-    result.metrics = judges.finish(d, start_xy, 0.0);
-    result.failures = plan_failures;
-    result.passed = false;
-    result.simulated = false;
-    result.verdict_ok = verdictMatches(scenario, false, result.failures);
-    for (RunObserver* o : options.observers) o->close(result);
-    return result;
-  }
+  std::optional<WalkSetup> setup;
+};
+CheckedWalk checkWalk(RunWorld& w, const Scenario& as_written, bool force) {
+  CheckedWalk walk;
+  if (!w.scenario.walk) return walk;
+  walk.lag_model = buildLagModel(w.m, w.scenario.robot_model);
+  PlanCheck check = checkPlan(w.scenario, as_written, w.m, w.robot, w.d, *walk.lag_model, !force);
+  walk.failures = check.failures;
+  if (check.refused() && !force)
+    walk.failures.front().detail += "; nearest change that fits: " + check.nearest_fit;
+  walk.setup = std::move(check.setup);
+  return walk;
+}
 
-  std::unique_ptr<Controller> controller = options.controller_factory
-                                               ? options.controller_factory(m, robot, scenario, d)
-                                               : makeController(scenario, m, robot, walk_setup, lag_model);
-  Judges judges(m, robot, scenario.criteria, standing_height, start_xy);
+// The verdict of a walk the plan check refused: nothing simulated, the plan's failures.
+RunResult refusedRun(const RunWorld& w, const std::vector<Failure>& plan_failures) {
+  RunResult result;
+  result.controller = "lag_walk";
+  result.estimator = "none (not simulated)";
+  Judges judges(w.m, w.robot, w.scenario.criteria, w.standing_height, w.start_xy);
+  result.metrics = judges.finish(w.d, w.start_xy, 0.0);
+  result.failures = plan_failures;
+  result.passed = false;
+  result.simulated = false;
+  result.verdict_ok = verdictMatches(w.scenario, false, result.failures);
+  return result;
+}
+
+// The closed loop until the scenario's end or the judges stop it, then the verdict (the
+// plan's failures of a forced walk first).
+RunResult simulate(RunWorld& w, Controller& controller_ref, const RunOptions& options,
+                   const std::vector<Failure>& plan_failures) {
+  const mjModel* m = w.m;
+  mjData* d = w.d;
+  const RobotModel& robot = w.robot;
+  const Scenario& scenario = w.scenario;
+  const std::vector<ResolvedPush>& pushes = w.pushes;
+  const Eigen::Vector2d start_xy = w.start_xy;
+  Controller* controller = &controller_ref;
+  Judges judges(m, robot, scenario.criteria, w.standing_height, start_xy);
   SensorState sensors;
   Eigen::VectorXd tau(robot.joints.size());
   Progress progress(options.progress, scenario.name, scenario.duration);
@@ -243,6 +273,26 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
   result.passed = result.failures.empty();
   result.verdict_ok = verdictMatches(scenario, result.passed, result.failures);
   return result;
+}
+
+}  // namespace
+
+RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
+  RunWorld w;
+  buildRunWorld(as_written, w);
+  // the outputs open before the plan check: an unwritable path is bad input, not a late crash
+  for (RunObserver* o : options.observers) o->open(w.m, w.robot, w.scenario);
+  CheckedWalk walk = checkWalk(w, as_written, options.force);
+  if (!walk.failures.empty() && !options.force) {
+    RunResult result = refusedRun(w, walk.failures);
+    for (RunObserver* o : options.observers) o->close(result);
+    return result;
+  }
+  const std::unique_ptr<Controller> controller =
+      options.controller_factory ? options.controller_factory(w.m, w.robot, w.scenario, w.d)
+                                 : makeController(w.scenario, w.m, w.robot, walk.setup,
+                                                  walk.lag_model);
+  return simulate(w, *controller, options, walk.failures);
 }
 
 }  // namespace rh1
