@@ -90,16 +90,46 @@ void WalkController::advance() {
 void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) {
   clock_.start();
   if (tick_++ > 0) advance();
-  const lag::Configuration& c = config_[1];
-  lag::centralRates(config_[0], config_[1], config_[2], dt_, v_, vd_);
-  lag::feedForwardTorques(lag_.tree, sites_, c, v_, vd_, sample_[1].support, ws_, ff_,
-                          sample_[1].right_share);
+  feedForward();
   clock_.mark(kPartFeedForward);
+  refitAtLanding(state);
+  markPlanner();
 
-  const long n = static_cast<long>(robot_.joints.size());
-  const auto qd_ref = v_.tail(n);
+  // balance: estimate the COM from encoders and IMU, feed its DCM error back into the ZMP
+  // (ankle torques) and the torso tilt into the pelvis target of the leg IK
   const lag::GaitSample& plan = sample_[1];
+  const Eigen::Matrix3d R_W_torso = state.imu_quat.normalized().toRotationMatrix();
+  const lag::BaseEstimate& est = estimator_->update(
+      state.q, R_W_torso, plan.left.pose, plan.right.pose, plan.support, plan.right_share);
+  clock_.mark(kPartEstimator);
+  const lag::Configuration& c = config_[1];
+  const double heading = std::atan2(c.X_WB.rotation()(1, 0), c.X_WB.rotation()(0, 0));
+  const lag::StabilizerOutput stab =
+      lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,
+                     plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
+                     ff_.F_left[5], ff_.F_right[5], R_W_torso, heading, plan.pelvis_pitch_rad);
+  clock_.mark(kPartStabilizer);
+  adjustLanding(est, heading);
+  markPlanner();
+  const double dz = splitWeight(state, stab, heading);
+  clock_.mark(kPartStabilizer);
+  solveLegs(stab, dz);
+  clock_.mark(kPartReference);
+  jointTorques(state, stab, tau);
+  publishReference(est, dz);
+  clock_.mark(kPartStabilizer);
+}
 
+// the reference's rates by central differences of ticks k-1, k, k+1, and the support legs'
+// inverse dynamics on them
+void WalkController::feedForward() {
+  lag::centralRates(config_[0], config_[1], config_[2], dt_, v_, vd_);
+  lag::feedForwardTorques(lag_.tree, sites_, config_[1], v_, vd_, sample_[1].support, ws_, ff_,
+                          sample_[1].right_share);
+}
+
+void WalkController::refitAtLanding(const SensorState& state) {
+  const lag::GaitSample& plan = sample_[1];
   // a landing: the stance foot of the single support just ended tells how far the feet have
   // drifted from the plan, and the steps not yet started are fitted to the ground there
   if (plan.phase.kind == lag::PhaseKind::kDouble &&
@@ -109,20 +139,10 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
     const Eigen::Vector2d drift = (state.sole_position_W[left ? 0 : 1] - planned).head<2>();
     changes_->landed(drift, *planner_);
   }
-  markPlanner();
+}
 
-  // balance: estimate the COM from encoders and IMU, feed its DCM error back into the ZMP
-  // (ankle torques) and the torso tilt into the pelvis target of the leg IK
-  const Eigen::Matrix3d R_W_torso = state.imu_quat.normalized().toRotationMatrix();
-  const lag::BaseEstimate& est = estimator_->update(
-      state.q, R_W_torso, plan.left.pose, plan.right.pose, plan.support, plan.right_share);
-  clock_.mark(kPartEstimator);
-  const double heading = std::atan2(c.X_WB.rotation()(1, 0), c.X_WB.rotation()(0, 0));
-  const lag::StabilizerOutput stab =
-      lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,
-                     plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
-                     ff_.F_left[5], ff_.F_right[5], R_W_torso, heading, plan.pelvis_pitch_rad);
-  clock_.mark(kPartStabilizer);
+void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading) {
+  const lag::GaitSample& plan = sample_[1];
   // stepping: a DCM error that the ankles cannot absorb before touchdown moves the landing
   // (not on followed terrain: a moved landing would need the terrain under it fitted again)
   if (plan.phase.kind == lag::PhaseKind::kSingle && !setup_.follow_terrain) {
@@ -140,8 +160,11 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
       landing_shift_ += *change;
     }
   }
-  markPlanner();
+}
 
+double WalkController::splitWeight(const SensorState& state, const lag::StabilizerOutput& stab,
+                                   double heading) {
+  const lag::GaitSample& plan = sample_[1];
   // the split of the weight with both feet down: the plan's, moved by the stabilizer's
   // sideways ZMP shift beyond kSplitDeadband_m (a push the ankles answer by loading one foot
   // more must not be undone; ordinary walking corrections leave the plan's split). The force
@@ -161,11 +184,17 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
                                             loads.first + loads.second);
   const double dz =
       force_split_.update(loads.first, loads.second, measured_left, measured_right, engaged, dt_);
+  return dz;
+}
+
+// the leg IK from the stabilizer's pelvis to the planned soles, raised and lowered by the
+// weight split's height offset
+void WalkController::solveLegs(const lag::StabilizerOutput& stab, double dz) {
+  const lag::GaitSample& plan = sample_[1];
+  const lag::Configuration& c = config_[1];
   Eigen::Isometry3d X_W_left = plan.left.pose.X_W(), X_W_right = plan.right.pose.X_W();
   X_W_left.translation().z() += 0.5 * dz;
   X_W_right.translation().z() -= 0.5 * dz;
-  clock_.mark(kPartStabilizer);
-
   Eigen::VectorXd& q_ref = reference_.q;
   q_ref = c.q;
   Eigen::Isometry3d X_WB = c.X_WB;
@@ -173,8 +202,13 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   const lag::WholeBodyLayout& layout = solver_->layout();
   lag::setLegAngles(layout.left, lag::solveLegIk(lag_.tree, layout.left, X_WB, X_W_left), q_ref);
   lag::setLegAngles(layout.right, lag::solveLegIk(lag_.tree, layout.right, X_WB, X_W_right), q_ref);
-  clock_.mark(kPartReference);
+}
 
+void WalkController::jointTorques(const SensorState& state, const lag::StabilizerOutput& stab,
+                                  Eigen::Ref<Eigen::VectorXd> tau) {
+  const long n = static_cast<long>(robot_.joints.size());
+  const auto qd_ref = v_.tail(n);
+  const Eigen::VectorXd& q_ref = reference_.q;
   tau =
       ff_.tau + gains_.kp.cwiseProduct(q_ref - state.q) + gains_.kd.cwiseProduct(qd_ref - state.qd);
   // the ankle strategy gets only the headroom the ankles have under their rated torque; a
@@ -188,7 +222,12 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
     addWithin(ankle_pitch_[f], (*ankle[f])[0]);
     addWithin(ankle_roll_[f], (*ankle[f])[1]);
   }
+}
 
+// what the judges, the telemetry and the video read of this tick
+void WalkController::publishReference(const lag::BaseEstimate& est, double dz) {
+  const lag::GaitSample& plan = sample_[1];
+  const lag::Configuration& c = config_[1];
   const lag::GaitSchedule& schedule = planner_->schedule();
   reference_.walk_begin_s = schedule.startDuration();
   reference_.walk_end_s = schedule.startDuration() + schedule.numSteps() * schedule.stepTime() -
@@ -207,7 +246,6 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
     const auto& p = feet[i].pose;
     reference_.upcoming_footsteps.emplace_back(p.p_W.x(), p.p_W.y(), p.p_W.z(), p.yaw());
   }
-  clock_.mark(kPartStabilizer);
 }
 
 }  // namespace rh1

@@ -44,6 +44,15 @@ class WalkController : public Controller {
  private:
   // Plans and solves the whole-body reference one tick ahead (for central differences).
   void advance();
+  // the steps of one tick, in compute()'s order
+  void feedForward();
+  void refitAtLanding(const SensorState& state);
+  void adjustLanding(const lag::BaseEstimate& est, double heading);
+  double splitWeight(const SensorState& state, const lag::StabilizerOutput& stab, double heading);
+  void solveLegs(const lag::StabilizerOutput& stab, double dz);
+  void jointTorques(const SensorState& state, const lag::StabilizerOutput& stab,
+                    Eigen::Ref<Eigen::VectorXd> tau);
+  void publishReference(const lag::BaseEstimate& est, double dz);
   // ends a lap of planner work: the look-ahead inside it is charged apart (by the planner)
   void markPlanner();
 
