@@ -25,7 +25,7 @@
 #include "app/output/video_recorder.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
-#include "app/cli/suite_commands.hpp"
+#include "app/cli/many_run_subcommands.hpp"
 #include "app/cli/tune_command.hpp"
 #include "app/control/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
@@ -442,7 +442,7 @@ int main(int argc, char** argv) {
   info->add_flag("--json", info_json, "as JSON");
   info->add_option("--model", model_path, "MJCF file")->check(CLI::ExistingFile);
 
-  SuiteCommands suite_commands(app);
+  ManyRunSubcommands many_run_subcommands(app);
 
   try {
     app.parse(argc, argv);
@@ -459,6 +459,6 @@ int main(int argc, char** argv) {
   if (*plan) return planCommand(plan_file, plan_csv);
   if (*tune) return tuneCommand(tune_args);
   if (*info) return infoCommand(model_path, info_json);
-  if (auto code = suite_commands.run()) return *code;
+  if (auto code = many_run_subcommands.run()) return *code;
   return kBadInput;
 }

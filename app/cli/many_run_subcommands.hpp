@@ -1,4 +1,7 @@
-// The `suite`, `merge`, `sweep` and `envelope` subcommands of rh1bench.
+// The rh1bench subcommands that run many scenarios, each in a child process (`suite`,
+// `sweep`, `envelope`), and `merge`, which combines their shards: their options registered
+// with CLI11, and after parsing the call of the chosen one. Each command's work is in its
+// own file (suite_command, suite_merge, sweep/sweep_command, sweep/envelope_command).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -11,10 +14,10 @@
 
 namespace rh1 {
 
-class SuiteCommands {
+class ManyRunSubcommands {
  public:
   // Registers the subcommands on `app`.
-  explicit SuiteCommands(CLI::App& app);
+  explicit ManyRunSubcommands(CLI::App& app);
   // After parsing: the exit code when one of these subcommands was chosen.
   std::optional<int> run();
 

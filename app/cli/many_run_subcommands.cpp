@@ -1,10 +1,10 @@
-#include "app/cli/suite_commands.hpp"
+#include "app/cli/many_run_subcommands.hpp"
 
 #include "app/suite/suite_process.hpp"
 
 namespace rh1 {
 
-SuiteCommands::SuiteCommands(CLI::App& app) {
+ManyRunSubcommands::ManyRunSubcommands(CLI::App& app) {
   const int cores = availableCpus();
 
   // suite
@@ -101,7 +101,7 @@ SuiteCommands::SuiteCommands(CLI::App& app) {
       ->check(CLI::PositiveNumber);
 }
 
-std::optional<int> SuiteCommands::run() {
+std::optional<int> ManyRunSubcommands::run() {
   if (*suite_) return suiteCommand(suite_args_);
   if (*merge_) return mergeCommand(merge_args_);
   if (*sweep_) return sweepCommand(sweep_args_);
