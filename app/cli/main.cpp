@@ -11,7 +11,7 @@
 #include "lag/math/angles.hpp"
 #include "app/core/exit_codes.hpp"
 #include "app/core/errors.hpp"
-#include "app/suite/failure_artefacts.hpp"
+#include "app/suite/failed_run_artefacts.hpp"
 #include "app/control/gait_shaper.hpp"
 #include "app/suite_report/html_report.hpp"
 #include "app/world/model_info.hpp"
@@ -166,36 +166,16 @@ int runOne(const std::string& file, const RunArgs& args, ScenarioResult& record)
 // The video and plots of every run that was not as expected (the suite's rule), into `dir`.
 std::vector<Artefacts> runArtefacts(const std::vector<ScenarioResult>& records,
                                     const std::string& dir) {
-  std::vector<Artefacts> artefacts(records.size());
-  std::vector<ArtefactJob> wanted;
-  std::vector<size_t> index;
-  for (size_t i = 0; i < records.size(); ++i) {
-    const ScenarioResult& r = records[i];
-    std::error_code ec;
-    const bool have_video = !r.job.video_path.empty() && fs::exists(r.job.video_path, ec);
-    if (have_video) artefacts[i].video = fs::path(r.job.video_path).filename().string();
-    if (r.outcome == Outcome::kAsExpected || !r.report.is_object() || !wasSimulated(r.report))
-      continue;
-    wanted.push_back(
-        {r.job.name, r.job.file, r.job.report_path, r.job.telemetry_path, !have_video});
-    index.push_back(i);
-  }
-  if (wanted.empty()) return artefacts;
-  TempDir work("rh1bench-artefacts-");
-  const std::vector<Artefacts> made = renderFailureArtefacts(
-      wanted, artefactOptions(dir, "/proc/self/exe", availableCpus(), 600, work.path()));
-  for (size_t k = 0; k < made.size(); ++k) {
-    Artefacts& to = artefacts[index[k]];
-    if (!made[k].video.empty()) to.video = made[k].video;
-    to.plots = made[k].plots;
-    to.warnings = made[k].warnings;
-    std::cout << "  artefacts of " << wanted[k].name << ": "
-              << (to.video.empty() ? "no video" : (fs::path(dir) / to.video).string()) << ", "
-              << to.plots.size() << " plots in " << dir << '\n';
-    for (const auto& w : to.warnings) printError(wanted[k].name, "warning: " + w);
-  }
-  std::cout << std::flush;
-  return artefacts;
+  std::vector<bool> failed;
+  for (const auto& r : records) failed.push_back(r.outcome != Outcome::kAsExpected);
+  ArtefactMessages messages;
+  messages.line_start = "  artefacts of ";  // under the scenario's summary
+  messages.warn = [](const std::string& name, const std::string& warning) {
+    printError(name, "warning: " + warning);
+  };
+  return failedRunArtefacts(records, failed,
+                            artefactOptions(dir, "/proc/self/exe", availableCpus(), 600, ""),
+                            messages);
 }
 
 int runCommand(const RunArgs& args) {

@@ -40,4 +40,8 @@ std::vector<size_t> shardPositions(size_t total, const Shard& shard) {
   return positions;
 }
 
+std::string shardLabel(const std::optional<Shard>& shard) {
+  return shard ? " (shard " + shard->text() + ")" : "";
+}
+
 }  // namespace rh1

@@ -3,6 +3,7 @@
 // union is the list, and their sizes differ by at most one.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,8 @@ Shard parseShard(const std::string& text);
 
 // The positions of `total` items that belong to `shard`, ascending.
 std::vector<size_t> shardPositions(size_t total, const Shard& shard);
+
+// " (shard K/N)" for the summary lines of suite, sweep and envelope; "" for a whole run.
+std::string shardLabel(const std::optional<Shard>& shard);
 
 }  // namespace rh1
