@@ -1,27 +1,23 @@
 #include "app/cli/suite_command.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <vector>
 
-#include "app/core/exit_codes.hpp"
-#include "app/core/atomic_file.hpp"
-#include "app/suite/baseline.hpp"
+#include "app/cli/suite_outputs.hpp"
 #include "app/core/errors.hpp"
-#include "app/suite/failure_artefacts.hpp"
-#include "app/suite_report/html_report.hpp"
-#include "app/suite_report/junit.hpp"
+#include "app/core/exit_codes.hpp"
+#include "app/suite/baseline.hpp"
+#include "app/suite/command_guard.hpp"
 #include "app/suite/shard.hpp"
+#include "app/suite/suite_baseline.hpp"
 #include "app/suite/suite_discovery.hpp"
 #include "app/suite/suite_runner.hpp"
+#include "app/suite_report/suite_console.hpp"
 #include "app/suite_report/suite_table.hpp"
 
 namespace rh1 {
@@ -30,6 +26,80 @@ namespace {
 namespace fs = std::filesystem;
 
 using namespace exit_code;  // NOLINT: the codes read as words here
+
+void checkArgs(const SuiteArgs& a) {
+  if (a.video && a.out_dir.empty()) throw InputError("", "--video needs --out DIR");
+  if (a.update_baseline && a.baseline.empty())
+    throw InputError("", "--update-baseline needs --baseline FILE (the file to rewrite)");
+  if (!(a.timeout_s > 0)) throw InputError("", "--timeout must be positive");
+  if (a.jobs < 0) throw InputError("", "-j must be at least 1");
+}
+
+// The suite, and the part of it this run takes.
+struct SuiteScenarios {
+  std::vector<SuiteEntry> all;
+  std::optional<Shard> shard;
+  std::vector<SuiteEntry> entries;  // the shard's, in discovery order
+
+  // The name of every scenario when the suite runs whole; nullopt for a shard.
+  std::optional<std::set<std::string>> wholeSuite() const {
+    if (shard) return std::nullopt;
+    std::set<std::string> names;
+    for (const auto& e : all) names.insert(e.name);
+    return names;
+  }
+};
+
+SuiteScenarios suiteScenarios(const SuiteArgs& a) {
+  SuiteScenarios s;
+  s.all = discoverScenarios(a.dir);
+  if (s.all.empty())
+    throw InputError(a.dir, "no scenario files (*.xml with a <scenario> root) under it");
+  if (!a.shard.empty()) s.shard = parseShard(a.shard);
+  for (size_t i : shardPositions(s.all.size(), s.shard.value_or(Shard{})))
+    s.entries.push_back(s.all[i]);
+  return s;
+}
+
+bool comparesWithBaseline(const SuiteArgs& a) {
+  return !a.baseline.empty() && !a.update_baseline;
+}
+
+// The baseline to compare with, or the one to rewrite (empty when the file is new).
+Baseline readBaseline(const SuiteArgs& a) {
+  if (comparesWithBaseline(a) || (a.update_baseline && fs::exists(a.baseline)))
+    return loadBaseline(a.baseline);
+  return {};
+}
+
+// One child per scenario: its report (and telemetry, video) in --out, else in scratch.
+std::vector<ScenarioJob> scenarioJobs(const SuiteArgs& a, const std::vector<SuiteEntry>& entries,
+                                      const std::string& scratch) {
+  const fs::path dir = a.out_dir.empty() ? fs::path(scratch) : fs::path(a.out_dir);
+  std::vector<ScenarioJob> jobs;
+  for (const auto& e : entries) {
+    ScenarioJob job{e.key, e.file, e.name, "", "", "", e.duration_s};
+    job.report_path = (dir / (e.name + ".json")).string();
+    // telemetry is kept with --out; for a page without --out it is only needed (in
+    // scratch) to plot what fails
+    if (!a.out_dir.empty() || !a.html.empty())
+      job.telemetry_path = (dir / (e.name + ".csv")).string();
+    if (a.video) job.video_path = (dir / (e.name + ".mp4")).string();
+    jobs.push_back(job);
+  }
+  return jobs;
+}
+
+// Scenarios the baseline does not know are only noted; without a comparison nothing regresses.
+BaselineComparison compareIfAsked(const SuiteArgs& a, const Baseline& baseline,
+                                  const std::vector<ScenarioResult>& results,
+                                  const SuiteScenarios& scenarios) {
+  if (comparesWithBaseline(a))
+    return compareWithBaseline(baseline, a.baseline, results, scenarios.wholeSuite());
+  BaselineComparison none;
+  none.regressions.resize(results.size());
+  return none;
+}
 
 int outcomeCode(Outcome o) {
   switch (o) {
@@ -45,259 +115,61 @@ int outcomeCode(Outcome o) {
   return kInternal;
 }
 
-// The last `count` lines of `text`, each behind `prefix`.
-std::string lastLines(const std::string& text, size_t count, const std::string& prefix) {
-  std::istringstream in(text);
-  std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  std::string out;
-  for (size_t i = lines.size() > count ? lines.size() - count : 0; i < lines.size(); ++i)
-    out += prefix + lines[i] + '\n';
-  return out;
-}
-
-std::string suiteName(const std::string& dir) {
-  const fs::path p = fs::path(dir).lexically_normal();
-  std::string name = (p.has_filename() ? p.filename() : p.parent_path().filename()).string();
-  if (name.empty() || name == ".") name = fs::absolute(p).lexically_normal().filename().string();
-  return name.empty() ? "suite" : name;
-}
-
-void checkArgs(const SuiteArgs& a) {
-  if (a.video && a.out_dir.empty()) throw InputError("", "--video needs --out DIR");
-  if (a.update_baseline && a.baseline.empty())
-    throw InputError("", "--update-baseline needs --baseline FILE (the file to rewrite)");
-  if (!(a.timeout_s > 0)) throw InputError("", "--timeout must be positive");
-  if (a.jobs < 0) throw InputError("", "-j must be at least 1");
-}
-
-// A scenario the suite counts as failed: its artefacts are rendered unasked.
-bool isProblem(const ScenarioResult& r, const std::vector<Regression>& regressions) {
-  return r.outcome != Outcome::kAsExpected || !regressions.empty();
-}
-
-// Video and plots of every failed or regressed scenario that was simulated; the existing
-// NAME.mp4 of a --videos run is kept. Warnings (no ffmpeg, no matplotlib) go to stderr.
-std::vector<Artefacts> failureArtefacts(const SuiteArgs& a, const std::string& dir,
-                                        const std::vector<ScenarioResult>& results,
-                                        const std::vector<std::vector<Regression>>& regressions,
-                                        int jobs, const std::string& work_dir) {
-  std::vector<Artefacts> artefacts(results.size());
-  std::vector<ArtefactJob> wanted;
-  std::vector<size_t> index;
-  for (size_t i = 0; i < results.size(); ++i) {
-    const ScenarioResult& r = results[i];
-    std::error_code ec;
-    const bool have_video = !r.job.video_path.empty() && fs::exists(r.job.video_path, ec);
-    if (have_video) artefacts[i].video = fs::path(r.job.video_path).filename().string();
-    if (!isProblem(r, regressions[i]) || !r.report.is_object() || !wasSimulated(r.report)) continue;
-    wanted.push_back(
-        {r.job.name, r.job.file, r.job.report_path, r.job.telemetry_path, !have_video});
-    index.push_back(i);
+// The worst of every scenario's code; a regression fails the suite as a failed walk does.
+int suiteExitCode(const SuiteRun& run) {
+  int code = kOk;
+  for (size_t i = 0; i < run.results.size(); ++i) {
+    code = std::max(code, outcomeCode(run.results[i].outcome));
+    if (!run.comparison.regressions[i].empty()) code = std::max(code, kFailed);
   }
-  if (wanted.empty()) return artefacts;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw InputError(dir, "cannot create the artefact directory: " + ec.message());
-  const std::vector<Artefacts> made = renderFailureArtefacts(
-      wanted, artefactOptions(dir, a.executable, jobs, a.timeout_s, work_dir));
-  for (size_t k = 0; k < made.size(); ++k) {
-    Artefacts& to = artefacts[index[k]];
-    if (!made[k].video.empty()) to.video = made[k].video;
-    to.plots = made[k].plots;
-    to.warnings = made[k].warnings;
-    std::cout << "artefacts " << wanted[k].name << ": "
-              << (to.video.empty() ? "no video" : (fs::path(dir) / to.video).string()) << ", "
-              << to.plots.size() << " plots in " << dir << '\n';
-    for (const auto& w : to.warnings)
-      std::cerr << "rh1bench: warning: " << wanted[k].name << ": " << w << std::endl;
-  }
-  std::cout << std::flush;
-  return artefacts;
+  return code;
+}
+
+// The table, then what went wrong, then the notes and one final line.
+void printResults(const SuiteRun& run) {
+  std::cout << resultsTable(run.results, run.comparison.regressions)
+            << problemsText(run.results, run.comparison.regressions);
+  for (const auto& note : run.comparison.notes) std::cout << "note: " << note << '\n';
+  std::cout << run.summary_line << std::flush;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace
 
 int suiteCommand(const SuiteArgs& a) {
-  try {
+  return guardCommand("no results written", [&] {
     checkArgs(a);
     const auto wall_start = std::chrono::steady_clock::now();
-
-    // the scenarios of this shard
-    const std::vector<SuiteEntry> all = discoverScenarios(a.dir);
-    if (all.empty())
-      throw InputError(a.dir, "no scenario files (*.xml with a <scenario> root) under it");
-    std::optional<Shard> shard;
-    if (!a.shard.empty()) shard = parseShard(a.shard);
-    std::vector<SuiteEntry> entries;
-    for (size_t i : shardPositions(all.size(), shard.value_or(Shard{}))) entries.push_back(all[i]);
-
-    // the baseline to compare with (or to rewrite)
-    Baseline baseline;
-    const bool compare = !a.baseline.empty() && !a.update_baseline;
-    if (compare || (a.update_baseline && fs::exists(a.baseline)))
-      baseline = loadBaseline(a.baseline);
-
-    // outputs: every path must be writable before minutes of simulation
-    if (!a.out_dir.empty()) {
-      std::error_code ec;
-      fs::create_directories(a.out_dir, ec);
-      if (ec) throw InputError(a.out_dir, "cannot create the output directory: " + ec.message());
-    }
-    std::optional<AtomicFile> junit_file, baseline_file, html_file;
-    if (!a.junit.empty()) junit_file.emplace(a.junit);
-    if (!a.html.empty()) {
-      std::error_code ec;
-      const fs::path parent = fs::path(a.html).parent_path();
-      if (!parent.empty()) fs::create_directories(parent, ec);
-      html_file.emplace(a.html);
-    }
-    // where the failures' videos and plots go: --out, else a folder beside the page
-    const std::string artefact_dir = !a.out_dir.empty() ? a.out_dir
-                                     : !a.html.empty()  ? defaultArtefactDir(a.html)
-                                                        : "";
-    if (a.update_baseline) baseline_file.emplace(a.baseline);
+    const SuiteScenarios scenarios = suiteScenarios(a);
+    Baseline baseline = readBaseline(a);
+    SuiteOutputs outputs(a);  // every path writable before minutes of simulation
 
     // one child per scenario
     TempDir work("rh1bench-suite-");
-    std::vector<ScenarioJob> jobs;
-    for (const auto& e : entries) {
-      ScenarioJob job{e.key, e.file, e.name, "", "", "", e.duration_s};
-      const fs::path dir = a.out_dir.empty() ? fs::path(work.path()) : fs::path(a.out_dir);
-      job.report_path = (dir / (e.name + ".json")).string();
-      // telemetry is kept with --out; for a page without --out it is only needed (in
-      // scratch) to plot what fails
-      if (!a.out_dir.empty() || !a.html.empty())
-        job.telemetry_path = (dir / (e.name + ".csv")).string();
-      if (a.video) job.video_path = (dir / (e.name + ".mp4")).string();
-      jobs.push_back(job);
-    }
     const RunnerOptions options = runnerOptions(a.executable, a.jobs, a.timeout_s, work.path());
-    const std::vector<ScenarioResult> results = runScenarioJobs(jobs, options);
+    SuiteRun run;
+    run.results = runScenarioJobs(scenarioJobs(a, scenarios.entries, work.path()), options);
+    run.comparison = compareIfAsked(a, baseline, run.results, scenarios);
+    run.compared_with = comparesWithBaseline(a) ? &baseline : nullptr;
+    run.shard_label = shardLabel(scenarios.shard);
 
-    // regressions against the baseline; scenarios it does not know are only reported
-    std::vector<std::vector<Regression>> regressions(results.size());
-    std::vector<std::string> notes;
-    if (compare) {
-      for (size_t i = 0; i < results.size(); ++i) {
-        const ScenarioResult& r = results[i];
-        if (!r.report.is_object()) continue;
-        if (!baseline.scenarios.contains(r.job.name)) {
-          notes.push_back(r.job.name + " (" + r.job.key + ") is not in the baseline " + a.baseline +
-                          " (add it with --update-baseline)");
-          continue;
-        }
-        regressions[i] = compareToBaseline(r.job.name, baseline.scenarios[r.job.name], r.report,
-                                           baseline.tolerances);
-      }
-      if (!shard) {
-        std::set<std::string> names;
-        for (const auto& e : all) names.insert(e.name);
-        for (const auto& [name, entry] : baseline.scenarios.items())
-          if (!names.count(name))
-            notes.push_back(name + " is in the baseline but not in the suite");
-      }
-    }
+    run.summary_line =
+        suiteSummaryLine(tallyResults(run.results, run.comparison.regressions), run.shard_label,
+                         secondsSince(wall_start), options.jobs);
+    printResults(run);
 
-    // the table, then what went wrong, then one final line
-    std::ostringstream out;
-    out << resultsTable(results, regressions);
-    int code = kOk, ok = 0, not_expected = 0, errors = 0, regressed = 0;
-    for (size_t i = 0; i < results.size(); ++i) {
-      const ScenarioResult& r = results[i];
-      code = std::max(code, outcomeCode(r.outcome));
-      if (!regressions[i].empty()) code = std::max(code, kFailed);
-      ok += r.outcome == Outcome::kAsExpected && regressions[i].empty();
-      not_expected += r.outcome == Outcome::kNotAsExpected;
-      errors += r.outcome == Outcome::kError || r.outcome == Outcome::kBadInput;
-      regressed += !regressions[i].empty();
-      if (r.outcome == Outcome::kNotAsExpected) {
-        out << "NOT AS EXPECTED " << r.job.name << " (" << r.job.file << "):\n";
-        for (const auto& p : verdictProblems(r, true)) out << "  " << p << '\n';
-      } else if (r.outcome != Outcome::kAsExpected) {
-        out << verdictLabel(r) << ' ' << r.job.name << " (" << r.job.file << "): " << r.error
-            << '\n'
-            << lastLines(r.stderr_tail, 5, "  | ");
-      }
-      for (const auto& reg : regressions[i])
-        out << "REGRESSION " << r.job.name << ": " << reg.message << '\n';
-    }
-    for (const auto& n : notes) out << "note: " << n << '\n';
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    char line[256];
-    std::snprintf(line, sizeof(line),
-                  "suite%s: %zu scenarios: %d ok, %zu failed (%d not as expected, %d errors, "
-                  "%d regressions) in %.1f s with -j %d\n",
-                  shard ? (" (shard " + shard->text() + ")").c_str() : "", results.size(), ok,
-                  results.size() - static_cast<size_t>(ok), not_expected, errors, regressed, wall,
-                  options.jobs);
-    out << line;
-    std::cout << out.str() << std::flush;
-
-    // files
-    if (junit_file) {
-      std::vector<JunitCase> cases;
-      const std::string name = suiteName(a.dir);
-      for (size_t i = 0; i < results.size(); ++i)
-        cases.push_back(
-            junitCase(results[i], junitClassName(name, results[i].job.key), regressions[i]));
-      junit_file->stream() << junitXml(name, cases);
-      junit_file->commit();
-    }
-    if (baseline_file) {
-      // a full run states the suite; a shard only refreshes its own scenarios
-      if (!shard) {
-        std::set<std::string> names;
-        for (const auto& e : all) names.insert(e.name);
-        for (auto it = baseline.scenarios.begin(); it != baseline.scenarios.end();)
-          it = names.count(it.key()) ? std::next(it) : baseline.scenarios.erase(it);
-      }
-      for (const auto& r : results)  // a scenario without a report keeps its old entry
-        if (r.report.is_object())
-          baseline.scenarios[r.job.name] = baselineEntry(r.report, r.job.key);
-      baseline_file->stream() << baselineText(baseline);
-      baseline_file->commit();
-      std::cout << "baseline " << a.baseline << " updated (" << baseline.scenarios.size()
-                << " scenarios)\n";
-    }
-
-    // last, as they take the longest: the artefacts of what failed, and the page
-    std::vector<Artefacts> artefacts(results.size());
-    if (!artefact_dir.empty())
-      artefacts =
-          failureArtefacts(a, artefact_dir, results, regressions, options.jobs, work.path());
-    if (html_file) {
-      HtmlPage page;
-      page.title = "rh1bench suite " + a.dir + (shard ? " (shard " + shard->text() + ")" : "");
-      page.summary = line;
-      while (!page.summary.empty() && page.summary.back() == '\n') page.summary.pop_back();
-      page.notes = notes;
-      page.artefact_prefix = artefact_dir.empty() ? "" : relativeUrlPrefix(a.html, artefact_dir);
-      for (size_t i = 0; i < results.size(); ++i) {
-        const ScenarioResult& r = results[i];
-        HtmlScenario h = htmlScenario(r, regressions[i], artefacts[i]);
-        h.compared = compare;
-        if (compare && baseline.scenarios.contains(r.job.name))
-          h.baseline = baseline.scenarios[r.job.name];
-        page.scenarios.push_back(std::move(h));
-      }
-      html_file->stream() << htmlReport(page);
-      html_file->commit();
-      std::cout << "html " << a.html << '\n' << std::flush;
-    }
-    return code;
-  } catch (const InputError& e) {
-    std::cerr << "rh1bench: " << e.what() << std::endl;
-    return kBadInput;
-  } catch (const Interrupted& i) {
-    std::cerr << "rh1bench: interrupted (signal " << i.signal << "); no results written"
-              << std::endl;
-    return 128 + i.signal;
-  } catch (const std::exception& e) {
-    std::cerr << "rh1bench: internal error: " << e.what() << std::endl;
-    return kInternal;
-  }
+    // files; last, as they take the longest, the artefacts of what failed and the page
+    if (outputs.junit) writeJunit(*outputs.junit, a.dir, run);
+    if (outputs.baseline)
+      writeRefreshedBaseline(*outputs.baseline, a.baseline, baseline, run, scenarios.wholeSuite());
+    const std::vector<Artefacts> artefacts =
+        writeFailureArtefacts(a, outputs.artefact_dir, run, options.jobs);
+    if (outputs.html) writeHtmlPage(*outputs.html, a, run, artefacts, outputs.artefact_dir);
+    return suiteExitCode(run);
+  });
 }
 
 }  // namespace rh1
