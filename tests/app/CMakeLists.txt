@@ -33,6 +33,7 @@ add_executable(suite_tests
   suite/discovery_test.cpp
   suite/isolation_test.cpp
   suite/shard_test.cpp
+  suite/suite_baseline_test.cpp
   suite_report/browser_test.cpp
   suite_report/junit_test.cpp
   sweep/envelope_test.cpp
