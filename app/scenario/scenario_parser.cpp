@@ -2,172 +2,22 @@
 
 #include <tinyxml2.h>
 
-#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
-#include <map>
 #include <set>
 #include <sstream>
 
-#include "app/core/shared_files.hpp"
 #include "app/core/errors.hpp"
+#include "app/core/shared_files.hpp"
+#include "app/scenario/attribute_reader.hpp"
+#include "app/scenario/child_elements.hpp"
 
 namespace rh1 {
 namespace {
 
 namespace fs = std::filesystem;
 using tinyxml2::XMLElement;
-
-// Reads the attributes of one element, remembering which were used so that unknown
-// ones can be reported, and checking types and ranges with the element's line.
-class AttributeReader {
- public:
-  AttributeReader(const XMLElement* element, const std::string& file)
-      : element_(element), file_(file) {}
-
-  [[noreturn]] void fail(const std::string& message) const {
-    throw InputError(fileLine(file_, element_->GetLineNum()),
-                     std::string("<") + element_->Name() + "> " + message);
-  }
-
-  bool has(const char* name) const { return element_->Attribute(name) != nullptr; }
-
-  std::optional<std::string> text(const char* name) {
-    used_.insert(name);
-    const char* value = element_->Attribute(name);
-    if (!value) return std::nullopt;
-    return std::string(value);
-  }
-
-  std::string requiredText(const char* name) {
-    auto value = text(name);
-    if (!value) fail(std::string("is missing the required attribute '") + name + "'");
-    return *value;
-  }
-
-  std::string choice(const char* name, const std::set<std::string>& allowed,
-                     const std::string& fallback) {
-    auto value = text(name);
-    if (!value) return fallback;
-    if (!allowed.count(*value)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : "|") + a;
-      fail(std::string("attribute '") + name + "': '" + *value + "' is not one of " + list);
-    }
-    return *value;
-  }
-
-  std::optional<double> number(const char* name, double lo, double hi) {
-    auto value = text(name);
-    if (!value) return std::nullopt;
-    return parseNumber(name, *value, lo, hi);
-  }
-
-  double number(const char* name, double lo, double hi, double fallback) {
-    return number(name, lo, hi).value_or(fallback);
-  }
-
-  double requiredNumber(const char* name, double lo, double hi) {
-    if (!has(name)) fail(std::string("is missing the required attribute '") + name + "'");
-    return *number(name, lo, hi);
-  }
-
-  std::optional<int> integer(const char* name, int lo, int hi) {
-    auto value = text(name);
-    if (!value) return std::nullopt;
-    char* end = nullptr;
-    errno = 0;
-    long v = std::strtol(value->c_str(), &end, 10);
-    if (value->empty() || *end != '\0' || errno == ERANGE)
-      fail(std::string("attribute '") + name + "': expected an integer, got '" + *value + "'");
-    if (v < lo || v > hi)
-      fail(std::string("attribute '") + name + "' = " + *value + " is out of range [" +
-           std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return static_cast<int>(v);
-  }
-
-  Vec3 vector3(const char* name, double lo, double hi, const Vec3& fallback) {
-    auto value = text(name);
-    if (!value) return fallback;
-    std::istringstream in(*value);
-    Vec3 out{};
-    std::string token;
-    int n = 0;
-    while (in >> token) {
-      if (n == 3) fail(std::string("attribute '") + name + "': expected 3 numbers, got more");
-      out[n++] = parseNumber(name, token, lo, hi);
-    }
-    if (n != 3)
-      fail(std::string("attribute '") + name + "': expected 3 numbers, got '" + *value + "'");
-    return out;
-  }
-
-  // the attributes the element writes out
-  std::set<std::string> given() const {
-    std::set<std::string> out;
-    for (const auto* a = element_->FirstAttribute(); a; a = a->Next()) out.insert(a->Name());
-    return out;
-  }
-
-  // Call after reading: any attribute not asked for is an error (catches typos).
-  void rejectUnknown() const {
-    for (const auto* a = element_->FirstAttribute(); a; a = a->Next()) {
-      if (!used_.count(a->Name()))
-        fail(std::string("has an unknown attribute '") + a->Name() + "'");
-    }
-  }
-
- private:
-  double parseNumber(const char* name, const std::string& s, double lo, double hi) const {
-    char* end = nullptr;
-    double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0')
-      fail(std::string("attribute '") + name + "': expected a number, got '" + s + "'");
-    if (!std::isfinite(v))
-      fail(std::string("attribute '") + name + "': '" + s + "' is not a finite number");
-    if (v < lo || v > hi) {
-      std::ostringstream msg;
-      msg << "attribute '" << name << "' = " << s << " is out of range [" << lo << ", " << hi
-          << "]";
-      fail(msg.str());
-    }
-    return v;
-  }
-
-  const XMLElement* element_;
-  const std::string& file_;
-  std::set<std::string> used_;
-};
-
-// Visits the child elements, rejecting names without a handler.
-void forEachChild(const XMLElement* parent, const std::string& file,
-                  const std::map<std::string, std::function<void(const XMLElement*)>>& handlers) {
-  for (const XMLElement* e = parent->FirstChildElement(); e; e = e->NextSiblingElement()) {
-    auto it = handlers.find(e->Name());
-    if (it == handlers.end()) {
-      throw InputError(
-          fileLine(file, e->GetLineNum()),
-          std::string("unknown element <") + e->Name() + "> inside <" + parent->Name() + ">");
-    }
-    it->second(e);
-  }
-}
-
-void onlyOnce(const XMLElement* e, const std::string& file, std::set<std::string>& seen) {
-  if (!seen.insert(e->Name()).second) {
-    throw InputError(fileLine(file, e->GetLineNum()),
-                     std::string("<") + e->Name() + "> may appear only once");
-  }
-}
-
-void noChildren(const XMLElement* e, const std::string& file) {
-  if (const XMLElement* c = e->FirstChildElement()) {
-    throw InputError(fileLine(file, c->GetLineNum()),
-                     std::string("unknown element <") + c->Name() + "> inside <" + e->Name() + ">");
-  }
-}
 
 RampSpec parseRamp(const XMLElement* e, const std::string& file) {
   AttributeReader r(e, file);
