@@ -12,161 +12,15 @@
 #include "app/core/shared_files.hpp"
 #include "app/scenario/attribute_reader.hpp"
 #include "app/scenario/child_elements.hpp"
+#include "app/scenario/event_elements.hpp"
+#include "app/scenario/terrain_elements.hpp"
+#include "app/scenario/walk_elements.hpp"
 
 namespace rh1 {
 namespace {
 
 namespace fs = std::filesystem;
 using tinyxml2::XMLElement;
-
-RampSpec parseRamp(const XMLElement* e, const std::string& file) {
-  AttributeReader r(e, file);
-  RampSpec s;
-  s.x = r.requiredNumber("x", -1e3, 1e3);
-  s.y = r.number("y", -1e3, 1e3, 0.0);
-  s.z = r.number("z", -10, 10, 0.0);
-  s.length = r.requiredNumber("length", 0.01, 100);
-  s.width = r.number("width", 0.1, 100, 1.6);
-  s.angle_deg = r.requiredNumber("angle_deg", -30, 30);
-  s.line = e->GetLineNum();
-  r.rejectUnknown();
-  noChildren(e, file);
-  return s;
-}
-
-StairsSpec parseStairs(const XMLElement* e, const std::string& file) {
-  AttributeReader r(e, file);
-  StairsSpec s;
-  s.x = r.requiredNumber("x", -1e3, 1e3);
-  s.y = r.number("y", -1e3, 1e3, 0.0);
-  s.z = r.number("z", -10, 10, 0.0);
-  if (!r.has("count")) r.fail("is missing the required attribute 'count'");
-  s.count = *r.integer("count", 1, 100);
-  s.rise = r.requiredNumber("rise", -0.5, 0.5);
-  if (s.rise == 0) r.fail("attribute 'rise' must not be 0 (use a box for a flat platform)");
-  s.tread = r.requiredNumber("tread", 0.05, 10);
-  s.width = r.number("width", 0.1, 100, 1.6);
-  s.line = e->GetLineNum();
-  r.rejectUnknown();
-  noChildren(e, file);
-  return s;
-}
-
-BoxSpec parseBox(const XMLElement* e, const std::string& file) {
-  AttributeReader r(e, file);
-  BoxSpec s;
-  if (!r.has("pos")) r.fail("is missing the required attribute 'pos'");
-  if (!r.has("size")) r.fail("is missing the required attribute 'size'");
-  s.pos = r.vector3("pos", -1e3, 1e3, s.pos);
-  s.size = r.vector3("size", 1e-4, 1e3, s.size);
-  s.euler_deg = r.vector3("euler_deg", -360, 360, s.euler_deg);
-  s.line = e->GetLineNum();
-  r.rejectUnknown();
-  noChildren(e, file);
-  return s;
-}
-
-GaitSpec parseGait(const XMLElement* e, const std::string& file) {
-  AttributeReader r(e, file);
-  GaitSpec g;
-  g.step_time = r.number("step_time", 0.2, 5.0, g.step_time);
-  g.double_support = r.number("double_support", 0.0, 5.0, g.double_support);
-  if (g.double_support >= g.step_time)
-    r.fail("attribute 'double_support' must be shorter than 'step_time'");
-  g.com_height = r.number("com_height", 0.3, 1.2);
-  g.com_height_lag = r.number("com_height_lag", 0.0, g.step_time, g.com_height_lag);
-  g.swing_height = r.number("swing_height", 0.0, 0.3, g.swing_height);
-  g.swing_vertical = r.number("swing_vertical", 0.0, 0.45, g.swing_vertical);
-  g.preview = r.number("preview", 0.2, 5.0, g.preview);
-  g.toe_off_deg = r.number("toe_off_deg", 0.0, 45.0, g.toe_off_deg);
-  g.toe_off_peak = r.number("toe_off_peak", 0.05, 1.0, g.toe_off_peak);
-  g.toe_off_end = r.number("toe_off_end", 0.0, 1.0, g.toe_off_end);
-  if (!(g.toe_off_peak < g.toe_off_end))
-    r.fail("attribute 'toe_off_peak' must come before 'toe_off_end' in the swing");
-  g.toe_off_lead = r.number("toe_off_lead", 0.0, 5.0, g.toe_off_lead);
-  if (g.toe_off_lead > g.double_support)
-    r.fail(
-        "attribute 'toe_off_lead' must not be longer than 'double_support' (the heel rises "
-        "while both feet stand)");
-  g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
-  g.toe_off_reversed = r.choice("toe_off_reversed", {"on", "off"}, "off") == "on";
-  g.torso_lean_up = r.number("torso_lean_up", -2.0, 2.0, g.torso_lean_up);
-  g.torso_lean_down = r.number("torso_lean_down", -2.0, 2.0, g.torso_lean_down);
-  g.torso_lean_stairs_deg = r.number("torso_lean_stairs_deg", -30.0, 30.0, g.torso_lean_stairs_deg);
-  g.zmp_correction = r.choice("zmp_correction", {"on", "off"}, "on") == "on";
-  g.shaping_auto = r.choice("shaping", {"auto", "off"}, "auto") == "auto";
-  g.given = r.given();
-  g.line = e->GetLineNum();
-  r.rejectUnknown();
-  noChildren(e, file);
-  return g;
-}
-
-StepSpec parseStep(const XMLElement* e, const std::string& file) {
-  AttributeReader r(e, file);
-  StepSpec s;
-  s.lx = r.number("lx", -1.0, 1.0, s.lx);
-  s.ly = r.number("ly", 0.0, 1.0, s.ly);
-  s.lz = r.number("lz", -0.5, 0.5);
-  s.yaw_deg = r.number("yaw_deg", -90, 90, s.yaw_deg);
-  s.roll_deg = r.number("roll_deg", -45, 45);
-  s.pitch_deg = r.number("pitch_deg", -45, 45);
-  s.repeat = r.integer("repeat", 1, 10000).value_or(1);
-  s.line = e->GetLineNum();
-  r.rejectUnknown();
-  noChildren(e, file);
-  return s;
-}
-
-WalkSpec parseWalk(const XMLElement* e, const std::string& file) {
-  AttributeReader r(e, file);
-  WalkSpec w;
-  w.terrain = r.choice("terrain", {"flat", "follow"}, "flat") == "follow" ? TerrainMode::kFollow
-                                                                          : TerrainMode::kFlat;
-  w.first = r.choice("first", {"left", "right"}, "left") == "right" ? Foot::kRight : Foot::kLeft;
-  w.collision_check = r.choice("collision_check", {"on", "off"}, "on") == "on";
-  w.edge_clearance = r.number("edge_clearance", 0.0, 0.1, w.edge_clearance);
-  w.riser_clearance = r.number("riser_clearance", 0.0, 0.1, w.riser_clearance);
-  w.given = r.given();
-  w.line = e->GetLineNum();
-  r.rejectUnknown();
-  forEachChild(e, file,
-               {{"step", [&](const XMLElement* c) { w.steps.push_back(parseStep(c, file)); }}});
-  if (w.steps.empty()) r.fail("needs at least one <step>");
-  return w;
-}
-
-CommandEvent parseCommand(const XMLElement* e, const std::string& file, double duration) {
-  AttributeReader r(e, file);
-  CommandEvent c;
-  c.at = r.requiredNumber("at", 0.0, duration);
-  c.lx = r.number("lx", -1.0, 1.0);
-  c.ly = r.number("ly", 0.0, 1.0);
-  c.lz = r.number("lz", -0.5, 0.5);
-  c.yaw_deg = r.number("yaw_deg", -90, 90);
-  c.roll_deg = r.number("roll_deg", -45, 45);
-  c.pitch_deg = r.number("pitch_deg", -45, 45);
-  c.line = e->GetLineNum();
-  r.rejectUnknown();
-  noChildren(e, file);
-  if (!c.lx && !c.ly && !c.lz && !c.yaw_deg && !c.roll_deg && !c.pitch_deg)
-    r.fail("changes nothing: give at least one of lx, ly, lz, yaw_deg, roll_deg, pitch_deg");
-  return c;
-}
-
-PushEvent parsePush(const XMLElement* e, const std::string& file, double duration) {
-  AttributeReader r(e, file);
-  PushEvent p;
-  p.at = r.requiredNumber("at", 0.0, duration);
-  p.body = r.requiredText("body");
-  if (!r.has("force")) r.fail("is missing the required attribute 'force'");
-  p.force = r.vector3("force", -1e5, 1e5, p.force);
-  p.duration = r.requiredNumber("duration", 1e-3, 60);
-  p.line = e->GetLineNum();
-  r.rejectUnknown();
-  noChildren(e, file);
-  return p;
-}
 
 Criteria parseCriteria(const XMLElement* e, const std::string& file) {
   AttributeReader r(e, file);
@@ -271,15 +125,7 @@ Scenario parseScenarioText(const std::string& text, const std::string& file) {
        {"terrain",
         [&](const XMLElement* e) {
           onlyOnce(e, file, seen);
-          AttributeReader(e, file).rejectUnknown();
-          forEachChild(
-              e, file,
-              {{"ramp",
-                [&](const XMLElement* c) { s.terrain.ramps.push_back(parseRamp(c, file)); }},
-               {"stairs",
-                [&](const XMLElement* c) { s.terrain.stairs.push_back(parseStairs(c, file)); }},
-               {"box",
-                [&](const XMLElement* c) { s.terrain.boxes.push_back(parseBox(c, file)); }}});
+          s.terrain = parseTerrain(e, file);
         }},
        {"gait",
         [&](const XMLElement* e) {
@@ -294,15 +140,9 @@ Scenario parseScenarioText(const std::string& text, const std::string& file) {
        {"events",
         [&](const XMLElement* e) {
           onlyOnce(e, file, seen);
-          AttributeReader(e, file).rejectUnknown();
-          forEachChild(e, file,
-                       {{"command",
-                         [&](const XMLElement* c) {
-                           s.commands.push_back(parseCommand(c, file, s.duration));
-                         }},
-                        {"push", [&](const XMLElement* c) {
-                           s.pushes.push_back(parsePush(c, file, s.duration));
-                         }}});
+          ScenarioEvents events = parseEvents(e, file, s.duration);
+          s.commands = std::move(events.commands);
+          s.pushes = std::move(events.pushes);
         }},
        {"criteria",
         [&](const XMLElement* e) {
