@@ -22,6 +22,67 @@ namespace {
 namespace fs = std::filesystem;
 using tinyxml2::XMLElement;
 
+// The <scenario> element of `text`, parsed into `doc`.
+const XMLElement* scenarioRoot(tinyxml2::XMLDocument& doc, const std::string& text,
+                               const std::string& file) {
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
+    // tinyxml2's text repeats the error id and line; keep the name and what it saw
+    std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
+    const size_t colon = detail.find(": ", detail.find("Line number="));
+    detail = colon == std::string::npos ? "" : ": " + detail.substr(colon + 2);
+    throw InputError(fileLine(file, doc.ErrorLineNum()),
+                     std::string("malformed XML (") + doc.ErrorName() + ")" + detail);
+  }
+  const XMLElement* root = doc.RootElement();
+  if (!root || std::string(root->Name()) != "scenario") {
+    throw InputError(fileLine(file, root ? root->GetLineNum() : 0),
+                     "the root element must be <scenario>");
+  }
+  return root;
+}
+
+// name, duration, version, expect and expect_reason
+void readScenarioAttributes(const XMLElement* root, const std::string& file, Scenario& s) {
+  AttributeReader r(root, file);
+  s.name = r.requiredText("name");
+  if (s.name.empty() || s.name.find_first_of("/\\ \t\n") != std::string::npos)
+    r.fail("attribute 'name' must be a non-empty word without spaces or slashes");
+  s.duration = r.requiredNumber("duration", 0.01, 3600);
+  const std::string version = r.requiredText("version");
+  if (version != "1")
+    r.fail("attribute 'version': only version 1 is supported, got '" + version + "'");
+  s.expect = r.choice("expect", {"pass", "fail"}, "pass") == "pass" ? Expect::kPass : Expect::kFail;
+  if (auto reason = r.text("expect_reason")) {
+    // every criterion but the simulation's own health, which no walk is written to fail
+    s.expect_reason = criterionNamed(*reason);
+    if (!s.expect_reason || *s.expect_reason == Criterion::kMujoco) {
+      r.fail("attribute 'expect_reason': '" + *reason +
+             "' is not one of joint_limits|fall|zmp_margin|torque|self_collision|final_error");
+    }
+    if (s.expect != Expect::kFail) r.fail("attribute 'expect_reason' needs expect=\"fail\"");
+  }
+  r.rejectUnknown();
+}
+
+std::string parseDescription(const XMLElement* e, const std::string& file) {
+  AttributeReader(e, file).rejectUnknown();
+  noChildren(e, file);
+  return e->GetText() ? e->GetText() : "";
+}
+
+// <robot model="...">: the path relative to the scenario file, and as written for messages
+void readRobot(const XMLElement* e, const std::string& file, Scenario& s) {
+  AttributeReader r(e, file);
+  const std::string model = r.requiredText("model");
+  r.rejectUnknown();
+  noChildren(e, file);
+  const fs::path path(model);
+  const fs::path base = fs::path(file).parent_path();
+  s.robot_model = (path.is_absolute() ? path : base / path).lexically_normal().string();
+  s.robot_model_written = model;
+  s.robot_line = e->GetLineNum();
+}
+
 Criteria parseCriteria(const XMLElement* e, const std::string& file) {
   AttributeReader r(e, file);
   Criteria c;
@@ -53,6 +114,39 @@ VideoSpec parseVideo(const XMLElement* e, const std::string& file) {
   return v;
 }
 
+// The sections in file order, each at most once, each read by its own function.
+void readSections(const XMLElement* root, const std::string& file, Scenario& s) {
+  std::set<std::string> seen;
+  auto once = [&](std::function<void(const XMLElement*)> read) {
+    return [&seen, &file, read](const XMLElement* e) {
+      onlyOnce(e, file, seen);
+      read(e);
+    };
+  };
+  forEachChild(
+      root, file,
+      {{"description", once([&](auto e) { s.description = parseDescription(e, file); })},
+       {"robot", once([&](auto e) { readRobot(e, file, s); })},
+       {"terrain", once([&](auto e) { s.terrain = parseTerrain(e, file); })},
+       {"gait", once([&](auto e) { s.gait = parseGait(e, file); })},
+       {"walk", once([&](auto e) { s.walk = parseWalk(e, file); })},
+       {"events", once([&](auto e) {
+          ScenarioEvents events = parseEvents(e, file, s.duration);
+          s.commands = std::move(events.commands);
+          s.pushes = std::move(events.pushes);
+        })},
+       {"criteria", once([&](auto e) { s.criteria = parseCriteria(e, file); })},
+       {"video", once([&](auto e) { s.video = parseVideo(e, file); })}});
+}
+
+// What no single section can check: a <command> changes the steps of a <walk>.
+void checkAcrossSections(const Scenario& s, const std::string& file) {
+  if (!s.commands.empty() && !s.walk) {
+    throw InputError(fileLine(file, s.commands.front().line),
+                     "<command> changes steps, but the scenario has no <walk>");
+  }
+}
+
 }  // namespace
 
 std::string defaultRobotModelPath() {
@@ -62,102 +156,13 @@ std::string defaultRobotModelPath() {
 
 Scenario parseScenarioText(const std::string& text, const std::string& file) {
   tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-    // tinyxml2's text repeats the error id and line; keep the name and what it saw
-    std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
-    const size_t colon = detail.find(": ", detail.find("Line number="));
-    detail = colon == std::string::npos ? "" : ": " + detail.substr(colon + 2);
-    throw InputError(fileLine(file, doc.ErrorLineNum()),
-                     std::string("malformed XML (") + doc.ErrorName() + ")" + detail);
-  }
-  const XMLElement* root = doc.RootElement();
-  if (!root || std::string(root->Name()) != "scenario") {
-    throw InputError(fileLine(file, root ? root->GetLineNum() : 0),
-                     "the root element must be <scenario>");
-  }
-
+  const XMLElement* root = scenarioRoot(doc, text, file);
   Scenario s;
   s.file = file;
-  AttributeReader r(root, file);
-  s.name = r.requiredText("name");
-  if (s.name.empty() || s.name.find_first_of("/\\ \t\n") != std::string::npos)
-    r.fail("attribute 'name' must be a non-empty word without spaces or slashes");
-  s.duration = r.requiredNumber("duration", 0.01, 3600);
-  const std::string version = r.requiredText("version");
-  if (version != "1")
-    r.fail("attribute 'version': only version 1 is supported, got '" + version + "'");
-  s.expect = r.choice("expect", {"pass", "fail"}, "pass") == "pass" ? Expect::kPass : Expect::kFail;
-  if (auto reason = r.text("expect_reason")) {
-    // every criterion but the simulation's own health, which no walk is written to fail
-    s.expect_reason = criterionNamed(*reason);
-    if (!s.expect_reason || *s.expect_reason == Criterion::kMujoco) {
-      r.fail("attribute 'expect_reason': '" + *reason +
-             "' is not one of joint_limits|fall|zmp_margin|torque|self_collision|final_error");
-    }
-    if (s.expect != Expect::kFail) r.fail("attribute 'expect_reason' needs expect=\"fail\"");
-  }
-  r.rejectUnknown();
-
-  const fs::path base = fs::path(file).parent_path();
-  s.robot_model = defaultRobotModelPath();
-  std::set<std::string> seen;
-  forEachChild(
-      root, file,
-      {{"description",
-        [&](const XMLElement* e) {
-          onlyOnce(e, file, seen);
-          AttributeReader(e, file).rejectUnknown();
-          noChildren(e, file);
-          s.description = e->GetText() ? e->GetText() : "";
-        }},
-       {"robot",
-        [&](const XMLElement* e) {
-          onlyOnce(e, file, seen);
-          AttributeReader a(e, file);
-          const std::string model = a.requiredText("model");
-          a.rejectUnknown();
-          noChildren(e, file);
-          fs::path p(model);
-          s.robot_model = (p.is_absolute() ? p : base / p).lexically_normal().string();
-          s.robot_model_written = model;
-          s.robot_line = e->GetLineNum();
-        }},
-       {"terrain",
-        [&](const XMLElement* e) {
-          onlyOnce(e, file, seen);
-          s.terrain = parseTerrain(e, file);
-        }},
-       {"gait",
-        [&](const XMLElement* e) {
-          onlyOnce(e, file, seen);
-          s.gait = parseGait(e, file);
-        }},
-       {"walk",
-        [&](const XMLElement* e) {
-          onlyOnce(e, file, seen);
-          s.walk = parseWalk(e, file);
-        }},
-       {"events",
-        [&](const XMLElement* e) {
-          onlyOnce(e, file, seen);
-          ScenarioEvents events = parseEvents(e, file, s.duration);
-          s.commands = std::move(events.commands);
-          s.pushes = std::move(events.pushes);
-        }},
-       {"criteria",
-        [&](const XMLElement* e) {
-          onlyOnce(e, file, seen);
-          s.criteria = parseCriteria(e, file);
-        }},
-       {"video", [&](const XMLElement* e) {
-          onlyOnce(e, file, seen);
-          s.video = parseVideo(e, file);
-        }}});
-
-  if (!s.commands.empty() && !s.walk) {
-    throw InputError(fileLine(file, s.commands.front().line),
-                     "<command> changes steps, but the scenario has no <walk>");
-  }
+  readScenarioAttributes(root, file, s);
+  s.robot_model = defaultRobotModelPath();  // until a <robot> names another
+  readSections(root, file, s);
+  checkAcrossSections(s, file);
   return s;
 }
 
