@@ -2,7 +2,7 @@
 # it links here and nothing else (cmake/rh1_folder_library.cmake). Bottom to top:
 #
 #   core        errors, exit codes, atomic files, progress, the controller interface
-#   scenario    the scenario format: types and parser (tinyxml2, no MuJoCo)
+#   scenario    the scenario format: types and parser (tinyxml2, lag's Side; no MuJoCo)
 #   world       the MuJoCo world: MJCF composition, the robot's ids, terrain, lag's model
 #   judge       the pass/fail criteria sampled each tick
 #   control     the controllers, the plan check, gait shaping and its nearest-fit search
@@ -13,7 +13,7 @@
 #   sweep       parameter sweeps and the walking envelope (no MuJoCo)
 #   cli         the rh1bench subcommands
 rh1_folder_library(rh1_core app/core LINKS Eigen3::Eigen)
-rh1_folder_library(rh1_scenario app/scenario LINKS rh1_core tinyxml2::tinyxml2)
+rh1_folder_library(rh1_scenario app/scenario LINKS rh1_core lag_gait tinyxml2::tinyxml2)
 rh1_folder_library(rh1_world app/world
   LINKS rh1_scenario lag_model lag_whole_body mujoco::mujoco tinyxml2::tinyxml2
         nlohmann_json::nlohmann_json)

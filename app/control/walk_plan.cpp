@@ -38,7 +38,7 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
 
   w.request.left0 = solePose(initial, robot.sole_sites[0]);
   w.request.right0 = solePose(initial, robot.sole_sites[1]);
-  w.request.first_swing = s.walk->first == Foot::kLeft ? lag::Side::kLeft : lag::Side::kRight;
+  w.request.first_swing = s.walk->first;
   w.request.p_W_com0 =
       Eigen::Map<const Eigen::Vector3d>(initial->subtree_com + 3 * robot.root_body);
   w.steps = expandSteps(*s.walk);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/scenario/criterion.hpp"
+#include "lag/gait/foot_pose.hpp"
 
 namespace rh1 {
 
@@ -84,11 +85,10 @@ struct StepSpec {
 };
 
 enum class TerrainMode { kFlat, kFollow };
-enum class Foot { kLeft, kRight };
 
 struct WalkSpec {
   TerrainMode terrain = TerrainMode::kFlat;
-  Foot first = Foot::kLeft;
+  lag::Side first = lag::Side::kLeft;  // the foot that swings first
   bool collision_check = true;  // the plan's swing-foot clearance check (off: to watch a strike)
   // [m] terrain following keeps each landing's ZMP point this far inside the ground's support
   double edge_clearance = 0.03;

@@ -68,7 +68,8 @@ WalkSpec parseWalk(const XMLElement* e, const std::string& file) {
   WalkSpec w;
   w.terrain = r.choice("terrain", {"flat", "follow"}, "flat") == "follow" ? TerrainMode::kFollow
                                                                           : TerrainMode::kFlat;
-  w.first = r.choice("first", {"left", "right"}, "left") == "right" ? Foot::kRight : Foot::kLeft;
+  w.first = r.choice("first", {"left", "right"}, "left") == "right" ? lag::Side::kRight
+                                                                    : lag::Side::kLeft;
   w.collision_check = r.choice("collision_check", {"on", "off"}, "on") == "on";
   w.edge_clearance = r.number("edge_clearance", 0.0, 0.1, w.edge_clearance);
   w.riser_clearance = r.number("riser_clearance", 0.0, 0.1, w.riser_clearance);

@@ -82,12 +82,12 @@ std::string vec3(double x, double y, double z) {
 }
 
 // A <walk> with `steps`; `follow`: terrain following.
-double writeWalk(XMLElement* root, const std::vector<Step>& steps, Foot first, bool follow,
+double writeWalk(XMLElement* root, const std::vector<Step>& steps, lag::Side first, bool follow,
                  bool stairs) {
   removeChildren(root, "walk");
   XMLElement* walk = newSection(root, "walk");
   if (follow) walk->SetAttribute("terrain", "follow");
-  if (first == Foot::kRight) walk->SetAttribute("first", "right");
+  if (first == lag::Side::kRight) walk->SetAttribute("first", "right");
   if (stairs) walk->SetAttribute("riser_clearance", "0.025");
   int count = 0;
   for (const Step& s : steps) {
@@ -100,9 +100,9 @@ double writeWalk(XMLElement* root, const std::vector<Step>& steps, Foot first, b
 }
 
 // The foot that swings in step n (1-based) of a walk whose first step is `first`.
-Foot swingFoot(int n, Foot first) {
+lag::Side swingFoot(int n, lag::Side first) {
   const bool odd = n % 2 == 1;
-  return odd ? first : (first == Foot::kLeft ? Foot::kRight : Foot::kLeft);
+  return odd ? first : lag::opposite(first);
 }
 
 }  // namespace
@@ -187,8 +187,8 @@ BaseWalk baseWalk(const Scenario& base) {
   w.push_step = std::max(1, w.steps / 2 - 1);
   const double single = w.step_time - w.double_support;
   w.push_at = w.step_time * w.push_step + 0.5 * single - 0.5 * kPushDuration;
-  const Foot swing = swingFoot(w.push_step, w.first);
-  w.push_stance = swing == Foot::kLeft ? "right" : "left";
+  const lag::Side swing = swingFoot(w.push_step, w.first);
+  w.push_stance = swing == lag::Side::kLeft ? "right" : "left";
   return w;
 }
 
@@ -220,7 +220,7 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
     // moves the body d sideways, so d = 2 |v sin| T for a mean lateral speed of v sin
     const double d = std::fabs(s) * 2 * T;
     const bool lateral = d > 1e-9;
-    const Foot first = !lateral ? w.first : (s > 0 ? Foot::kLeft : Foot::kRight);
+    const lag::Side first = !lateral ? w.first : (s > 0 ? lag::Side::kLeft : lag::Side::kRight);
     if (std::fabs(lx) < 1e-12) lx = 0;
     std::vector<Step> steps;
     const int n = std::max(2, options.walk_steps);
@@ -326,7 +326,8 @@ std::string envelopeVariantXml(const std::string& base_file, const Scenario& bas
         steps.push_back({0, w.ly});
       }
     }
-    const double count = writeWalk(root, steps, Foot::kLeft, true, q.kind == QuantityKind::kStairs);
+    const double count =
+        writeWalk(root, steps, lag::Side::kLeft, true, q.kind == QuantityKind::kStairs);
     duration = T * (count + 1) + 4;
   }
   root->SetAttribute("duration", envelopeNumber(std::ceil(duration)).c_str());

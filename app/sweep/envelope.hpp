@@ -13,6 +13,7 @@
 
 #include "app/scenario/scenario.hpp"
 #include "app/suite/shard.hpp"
+#include "lag/gait/foot_pose.hpp"
 
 namespace rh1 {
 
@@ -46,7 +47,7 @@ struct BaseWalk {
   double ly = 0.18;                              // [m] nominal feet distance (of the cruise step)
   double cruise_lx = 0;  // [m] |lx| of the most repeated step (>= 0.04; else 0.08)
   int steps = 0;         // steps of the base walk, repeats expanded
-  Foot first = Foot::kLeft;
+  lag::Side first = lag::Side::kLeft;
   // the push: centred on mid single support of step `push_step` (1-based)
   int push_step = 0;
   double push_at = 0;       // [s] start of the 0.1 s push

@@ -56,7 +56,7 @@ TEST(ScenarioParser, ParsesTheDesignExample) {
   EXPECT_DOUBLE_EQ(*s.gait.com_height, 0.72);
   ASSERT_TRUE(s.walk.has_value());
   EXPECT_EQ(s.walk->terrain, TerrainMode::kFollow);
-  EXPECT_EQ(s.walk->first, Foot::kRight);
+  EXPECT_EQ(s.walk->first, lag::Side::kRight);
   ASSERT_EQ(s.walk->steps.size(), 3u);
   EXPECT_EQ(s.walk->steps[1].repeat, 15);
   EXPECT_DOUBLE_EQ(s.walk->steps[1].yaw_deg, 6);

@@ -149,7 +149,7 @@ TEST(Envelope, SpeedVariantsWalkAtTheSpeedInTheirDirection) {
   // to the left, 0.36 km/h = 0.1 m/s: the left foot steps out by 2 * 0.1 * 0.8, the right
   // closes; a pair of steps (1.6 s) moves 0.16 m
   s = variant(kWalkSlow, "speed_90", 0.36, 6);
-  EXPECT_EQ(s.walk->first, Foot::kLeft);
+  EXPECT_EQ(s.walk->first, lag::Side::kLeft);
   steps = expanded(s);
   for (size_t i = 0; i + 1 < steps.size(); ++i) {
     EXPECT_NEAR(steps[i].lx, 0, 1e-12);
@@ -157,11 +157,11 @@ TEST(Envelope, SpeedVariantsWalkAtTheSpeedInTheirDirection) {
   }
   EXPECT_NEAR(steps.back().ly, 0.18, 1e-12);
   // to the right: the right foot steps first
-  EXPECT_EQ(variant(kWalkSlow, "speed_270", 0.36, 6).walk->first, Foot::kRight);
+  EXPECT_EQ(variant(kWalkSlow, "speed_270", 0.36, 6).walk->first, lag::Side::kRight);
 
   // diagonally forward-right: both components
   s = variant(kWalkSlow, "speed_315", 0.72, 6);
-  EXPECT_EQ(s.walk->first, Foot::kRight);
+  EXPECT_EQ(s.walk->first, lag::Side::kRight);
   steps = expanded(s);
   const double c = 0.2 * std::cos(M_PI / 4);
   EXPECT_NEAR(steps[1].lx, c * 0.8, 1e-6);
