@@ -14,7 +14,9 @@ void AttributeReader::fail(const std::string& message) const {
                    std::string("<") + element_->Name() + "> " + message);
 }
 
-bool AttributeReader::has(const char* name) const { return element_->Attribute(name) != nullptr; }
+bool AttributeReader::has(const char* name) const {
+  return element_->Attribute(name) != nullptr;
+}
 
 std::optional<std::string> AttributeReader::text(const char* name) {
   used_.insert(name);
@@ -109,8 +111,7 @@ double AttributeReader::parseNumber(const char* name, const std::string& s, doub
   // a stream, not to_string: the bounds print short ("1000", not "1000.000000")
   if (v < lo || v > hi) {
     std::ostringstream msg;
-    msg << "attribute '" << name << "' = " << s << " is out of range [" << lo << ", " << hi
-        << "]";
+    msg << "attribute '" << name << "' = " << s << " is out of range [" << lo << ", " << hi << "]";
     fail(msg.str());
   }
   return v;

@@ -18,8 +18,7 @@ void forEachChild(const tinyxml2::XMLElement* parent, const std::string& file,
                   const ChildHandlers& handlers);
 
 // Rejects a second element of the same name; `seen` holds the names met so far.
-void onlyOnce(const tinyxml2::XMLElement* e, const std::string& file,
-              std::set<std::string>& seen);
+void onlyOnce(const tinyxml2::XMLElement* e, const std::string& file, std::set<std::string>& seen);
 
 // Rejects any child element of `e`.
 void noChildren(const tinyxml2::XMLElement* e, const std::string& file);

@@ -45,14 +45,12 @@ PushEvent parsePush(const XMLElement* e, const std::string& file, double duratio
 ScenarioEvents parseEvents(const XMLElement* e, const std::string& file, double duration) {
   AttributeReader(e, file).rejectUnknown();
   ScenarioEvents events;
-  forEachChild(e, file,
-               {{"command",
-                 [&](const XMLElement* c) {
-                   events.commands.push_back(parseCommand(c, file, duration));
-                 }},
-                {"push", [&](const XMLElement* c) {
-                   events.pushes.push_back(parsePush(c, file, duration));
-                 }}});
+  forEachChild(
+      e, file,
+      {{"command",
+        [&](const XMLElement* c) { events.commands.push_back(parseCommand(c, file, duration)); }},
+       {"push",
+        [&](const XMLElement* c) { events.pushes.push_back(parsePush(c, file, duration)); }}});
   return events;
 }
 

@@ -17,7 +17,6 @@ struct ScenarioEvents {
 };
 
 // `duration` [s] is the scenario's: an event's time must fall within it.
-ScenarioEvents parseEvents(const tinyxml2::XMLElement* e, const std::string& file,
-                           double duration);
+ScenarioEvents parseEvents(const tinyxml2::XMLElement* e, const std::string& file, double duration);
 
 }  // namespace rh1

@@ -123,20 +123,19 @@ void readSections(const XMLElement* root, const std::string& file, Scenario& s) 
       read(e);
     };
   };
-  forEachChild(
-      root, file,
-      {{"description", once([&](auto e) { s.description = parseDescription(e, file); })},
-       {"robot", once([&](auto e) { readRobot(e, file, s); })},
-       {"terrain", once([&](auto e) { s.terrain = parseTerrain(e, file); })},
-       {"gait", once([&](auto e) { s.gait = parseGait(e, file); })},
-       {"walk", once([&](auto e) { s.walk = parseWalk(e, file); })},
-       {"events", once([&](auto e) {
-          ScenarioEvents events = parseEvents(e, file, s.duration);
-          s.commands = std::move(events.commands);
-          s.pushes = std::move(events.pushes);
-        })},
-       {"criteria", once([&](auto e) { s.criteria = parseCriteria(e, file); })},
-       {"video", once([&](auto e) { s.video = parseVideo(e, file); })}});
+  forEachChild(root, file,
+               {{"description", once([&](auto e) { s.description = parseDescription(e, file); })},
+                {"robot", once([&](auto e) { readRobot(e, file, s); })},
+                {"terrain", once([&](auto e) { s.terrain = parseTerrain(e, file); })},
+                {"gait", once([&](auto e) { s.gait = parseGait(e, file); })},
+                {"walk", once([&](auto e) { s.walk = parseWalk(e, file); })},
+                {"events", once([&](auto e) {
+                   ScenarioEvents events = parseEvents(e, file, s.duration);
+                   s.commands = std::move(events.commands);
+                   s.pushes = std::move(events.pushes);
+                 })},
+                {"criteria", once([&](auto e) { s.criteria = parseCriteria(e, file); })},
+                {"video", once([&](auto e) { s.video = parseVideo(e, file); })}});
 }
 
 // What no single section can check: a <command> changes the steps of a <walk>.
