@@ -1,4 +1,4 @@
-// A scenario file (format v1, DESIGN.md) as plain data, after parsing and validation.
+// A scenario file (format v1, docs/scenario-format.md) as plain data, after parsing and validation.
 // Every element keeps its source line so later checks (unknown body, impossible step)
 // can still point at the file and line.
 #pragma once
@@ -66,7 +66,7 @@ struct GaitSpec {
   double torso_lean_down = 0;  // share of a downhill slope the pelvis pitches back (0: upright)
   double torso_lean_stairs_deg = 0;  // [deg] forward pitch while the feet stand on two levels
   // <gait shaping="auto">: the planner chooses every shaping quantity not written in the file
-  // (app/gait_shaper.hpp); "off" keeps the defaults above, the paper's fixed gait
+  // (app/control/gait_shaper.hpp); "off" keeps the defaults above, the paper's fixed gait
   bool shaping_auto = true;
   std::set<std::string> given;  // the attributes the file writes out, kept exactly
   int line = 0;
