@@ -10,7 +10,7 @@
 #include "app/cli/suite_command.hpp"
 #include "app/core/atomic_file.hpp"
 #include "app/suite/failure_artefacts.hpp"
-#include "app/suite/suite_baseline.hpp"
+#include "app/suite_report/suite_baseline.hpp"
 #include "app/suite/suite_runner.hpp"
 
 namespace rh1 {

@@ -1,4 +1,4 @@
-// A scenario file (format v1, DESIGN.md) as plain data, after parsing and validation.
+// A scenario file (format v1, docs/scenario-format.md) as plain data, after parsing and validation.
 // Every element keeps its source line so later checks (unknown body, impossible step)
 // can still point at the file and line.
 #pragma once
@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/scenario/criterion.hpp"
+#include "lag/gait/foot_pose.hpp"
 
 namespace rh1 {
 
@@ -65,7 +66,7 @@ struct GaitSpec {
   double torso_lean_down = 0;  // share of a downhill slope the pelvis pitches back (0: upright)
   double torso_lean_stairs_deg = 0;  // [deg] forward pitch while the feet stand on two levels
   // <gait shaping="auto">: the planner chooses every shaping quantity not written in the file
-  // (app/gait_shaper.hpp); "off" keeps the defaults above, the paper's fixed gait
+  // (app/control/gait_shaper.hpp); "off" keeps the defaults above, the paper's fixed gait
   bool shaping_auto = true;
   std::set<std::string> given;  // the attributes the file writes out, kept exactly
   int line = 0;
@@ -84,11 +85,10 @@ struct StepSpec {
 };
 
 enum class TerrainMode { kFlat, kFollow };
-enum class Foot { kLeft, kRight };
 
 struct WalkSpec {
   TerrainMode terrain = TerrainMode::kFlat;
-  Foot first = Foot::kLeft;
+  lag::Side first = lag::Side::kLeft;  // the foot that swings first
   bool collision_check = true;  // the plan's swing-foot clearance check (off: to watch a strike)
   // [m] terrain following keeps each landing's ZMP point this far inside the ground's support
   double edge_clearance = 0.03;

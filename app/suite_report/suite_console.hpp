@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "app/suite/baseline.hpp"
+#include "app/suite_report/baseline.hpp"
 #include "app/suite/suite_runner.hpp"
 
 namespace rh1 {

@@ -10,7 +10,7 @@
 
 #include "lag/math/angles.hpp"
 #include "app/core/errors.hpp"
-#include "app/scenario/model_errors.hpp"
+#include "app/world/model_errors.hpp"
 
 namespace rh1 {
 namespace {

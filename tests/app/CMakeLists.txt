@@ -29,11 +29,11 @@ target_compile_definitions(fake_rh1bench PRIVATE RH1BENCH="$<TARGET_FILE:rh1benc
 add_executable(suite_tests
   core/progress_bar_test.cpp
   suite/artefacts_test.cpp
-  suite/baseline_test.cpp
+  suite_report/baseline_test.cpp
   suite/discovery_test.cpp
   suite/isolation_test.cpp
   suite/shard_test.cpp
-  suite/suite_baseline_test.cpp
+  suite_report/suite_baseline_test.cpp
   suite_report/browser_test.cpp
   suite_report/junit_test.cpp
   sweep/envelope_test.cpp

@@ -1,4 +1,4 @@
-#include "app/scenario/model_errors.hpp"
+#include "app/world/model_errors.hpp"
 
 #include <filesystem>
 

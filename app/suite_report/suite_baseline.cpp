@@ -1,4 +1,4 @@
-#include "app/suite/suite_baseline.hpp"
+#include "app/suite_report/suite_baseline.hpp"
 
 #include <iterator>
 

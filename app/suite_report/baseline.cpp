@@ -1,4 +1,4 @@
-#include "app/suite/baseline.hpp"
+#include "app/suite_report/baseline.hpp"
 
 #include <algorithm>
 #include <cmath>

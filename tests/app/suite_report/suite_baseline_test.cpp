@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "app/suite/suite_baseline.hpp"
+#include "app/suite_report/suite_baseline.hpp"
 
 namespace rh1 {
 namespace {

@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "app/suite/baseline.hpp"
+#include "app/suite_report/baseline.hpp"
 #include "app/core/errors.hpp"
 #include "tests/app/suite/suite_test_util.hpp"
 
