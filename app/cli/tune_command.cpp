@@ -65,7 +65,7 @@ int tuneCommand(const TuneArgs& args) {
 
     // before: the walk as the file writes it, without shaping (shaping="off")
     const lag::PlanUsage before =
-        planUsage(planWalk(m, robot, s, d, lag_model), robot, lag_model);
+        planUsage(planScenarioWalk(m, robot, s, d, lag_model), robot, lag_model);
     s.gait.shaping_auto = true;
 
     ShapingOptions options;
@@ -87,7 +87,7 @@ int tuneCommand(const TuneArgs& args) {
     bar.finish();
 
     // the tuned values, checked at the model's own tick as `run` will plan them
-    const WalkPlan plan = planWalk(m, robot, s, d, lag_model);
+    const WalkPlan plan = planScenarioWalk(m, robot, s, d, lag_model);
     AtomicFile out(args.out);
     out.stream() << writeShapedScenario(s, after);
     out.commit();

@@ -164,7 +164,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     apply(x, trial);
     lag::PlanUsage usage;
     try {
-      usage = planUsage(planWalk(m, robot, trial, initial, lag_model, dt), robot, lag_model);
+      usage = planUsage(planScenarioWalk(m, robot, trial, initial, lag_model, dt), robot, lag_model);
     } catch (const InputError&) {
       usage.complete = false;  // a gait the planner refuses
     } catch (const std::exception&) {

@@ -20,7 +20,7 @@ bool fits(Scenario candidate, const mjModel* m, const RobotModel& robot, const m
     ShapingOptions options;
     options.budget = kShapingBudget;
     shapeScenario(candidate, m, robot, initial, lag_model, options);
-    const WalkPlan plan = planWalk(m, robot, candidate, initial, lag_model);
+    const WalkPlan plan = planScenarioWalk(m, robot, candidate, initial, lag_model);
     return !plan.joints.empty() && !plan.unreachable && plan.violations.empty();
   } catch (const std::exception&) {
     return false;  // a candidate the planner refuses outright does not fit

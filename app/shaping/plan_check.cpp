@@ -10,7 +10,7 @@ PlanCheck checkPlan(Scenario& scenario, const Scenario& as_written, const mjMode
   PlanCheck check;
   check.shaping = shapeScenario(scenario, m, robot, initial, lag_model);
   check.setup = prepareWalk(m, robot, scenario, initial, lag_model);
-  check.plan = planWalk(m, robot, scenario, check.setup, lag_model);
+  check.plan = planScenarioWalk(m, robot, scenario, check.setup, lag_model);
   check.failures = planFailures(check.plan);
   // refused before physics: say what would fit (the planner's own search, not a hint)
   if (check.refused() && suggest_fit)

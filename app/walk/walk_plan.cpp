@@ -43,12 +43,12 @@ double plannedSupportMargin(const lag::GaitSample& sample, const Eigen::Vector2d
 
 }  // namespace
 
-WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
+WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
                   const mjData* initial, const LagModel& lag_model, double plan_dt_s) {
-  return planWalk(m, robot, s, prepareWalk(m, robot, s, initial, lag_model, plan_dt_s), lag_model);
+  return planScenarioWalk(m, robot, s, prepareWalk(m, robot, s, initial, lag_model, plan_dt_s), lag_model);
 }
 
-WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
+WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
                   const WalkSetup& setup, const LagModel& lag_model) {
   std::unique_ptr<lag::TwoStagePlanner> planner = makePlanner(setup, s, lag_model);
   StepChanges changes(setup, s);

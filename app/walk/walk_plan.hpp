@@ -43,11 +43,12 @@ struct WalkPlan {
   std::vector<std::string> violations_where;
 };
 
-// Plans until the walk is finished or the scenario's duration, whichever comes first.
-WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+// Plans until the walk is finished or the scenario's duration, whichever comes first: the
+// whole-body plan of a scenario (lag::planWalk is the first stage's alone, footsteps and COM).
+WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
                   const WalkSetup& setup, const LagModel& lag_model);
 // The same from the placed state; plan_dt_s > 0: at that tick instead of the model's timestep.
-WalkPlan planWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
+WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
                   const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0);
 
 }  // namespace rh1

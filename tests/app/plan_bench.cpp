@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       const ShapingReport report = shapeScenario(s, m, robot, d, lag_model);
       const auto t1 = std::chrono::steady_clock::now();
-      const WalkPlan plan = planWalk(m, robot, s, d, lag_model);
+      const WalkPlan plan = planScenarioWalk(m, robot, s, d, lag_model);
       const auto t2 = std::chrono::steady_clock::now();
       best_shape = std::min(best_shape, std::chrono::duration<double>(t1 - t0).count());
       best_plan = std::min(best_plan, std::chrono::duration<double>(t2 - t1).count());

@@ -50,7 +50,7 @@ Planned planScenario(const std::string& path) {
   out.shaped = parseScenarioFile(path);
   const PlacedScenario w = placeScenario(out.shaped);
   out.report = shapeScenario(out.shaped, w.m(), w.robot, w.data.get(), w.lag_model);
-  out.plan = planWalk(w.m(), w.robot, out.shaped, w.data.get(), w.lag_model);
+  out.plan = planScenarioWalk(w.m(), w.robot, out.shaped, w.data.get(), w.lag_model);
   return out;
 }
 

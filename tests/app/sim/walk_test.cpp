@@ -36,7 +36,7 @@ WalkPlan planOf(const Scenario& as_written) {
   placeRobot(m.get(), d.get(), robot);
   const LagModel lag_model = buildLagModel(m.get(), s.robot_model);
   shapeScenario(s, m.get(), robot, d.get(), lag_model);
-  return planWalk(m.get(), robot, s, d.get(), lag_model);
+  return planScenarioWalk(m.get(), robot, s, d.get(), lag_model);
 }
 
 // push_lateral's walk with its one push (0.1 s at mid single support) of another force
@@ -122,7 +122,7 @@ TEST_F(WalkTest, PlanCsvHasTheContractColumnsAndOneRowPerTick) {
   const RobotModel robot = readRobotModel(m.get(), s.robot_model);
   DataPtr d = makeData(m.get());
   placeRobot(m.get(), d.get(), robot);
-  const WalkPlan plan = planWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+  const WalkPlan plan = planScenarioWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
   const std::string path = ::testing::TempDir() + "plan.csv";
   writePlanCsv(path, plan, robot, {{"toe_off_deg", 12.5}, {"zmp_offset_x", -0.045}});
   std::ifstream in(path);
