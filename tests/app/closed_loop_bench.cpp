@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -76,7 +77,11 @@ int main(int argc, char** argv) {
   // does not land on one part
   TickParts best;
   best.seconds.fill(1e9);
-  const std::string telemetry = "/tmp/closed_loop_bench_" + std::to_string(getpid()) + ".csv";
+  // the system's temporary folder (TMPDIR), not a fixed path
+  const std::string telemetry =
+      (std::filesystem::temp_directory_path() /
+       ("closed_loop_bench_" + std::to_string(getpid()) + ".csv"))
+          .string();
   for (int r = 0; r < repeats; ++r) {
     TickParts parts;
     RunOptions options;
