@@ -51,11 +51,11 @@ const char* warningName(int i) {
   }
 }
 
-// [m] a height no point of the terrain (the geoms terrainHeight()'s ray sees) rises above: the
+// [m] a height no point of the terrain (the geoms TerrainProbe's ray sees) rises above: the
 // world's horizontal planes at their height, any other geom its bounding sphere's top; +inf
 // when a tilted plane or a terrain geom on a moving body leaves no bound
 double terrainTop(const mjModel* m) {
-  double top = 0.0;  // terrainHeight() reads 0 where its ray hits nothing
+  double top = 0.0;  // TerrainProbe reads 0 where its ray hits nothing
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_group[g] != kTerrainGroup) continue;
     if (m->geom_bodyid[g] != 0) return std::numeric_limits<double>::infinity();
@@ -219,7 +219,7 @@ void Judges::checkFall(const mjModel* m, const mjData* d) {
   // terrain under it is no higher than terrain_top_, so a base higher than the fall height
   // above that has not fallen (the same verdict as with the ray, rounding included)
   if (base[2] - terrain_top_ >= kFallHeightFraction * standing_base_height_) return;
-  const double height = base[2] - terrainHeight(m, d, base[0], base[1]);
+  const double height = base[2] - TerrainProbe(m, d).height(base[0], base[1]);
   if (height < kFallHeightFraction * standing_base_height_) {
     metrics_.fell = true;
     metrics_.fall_time = d->time;

@@ -24,9 +24,10 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
   WalkSetup w;
   // the terrain as the robot's "humanoid sensors" would see it: a private copy of the world
   // for ray casts (static geoms only, so its state never matters)
-  auto probe = std::make_shared<DataPtr>(makeData(m));
-  mj_copyData(probe->get(), m, initial);
-  w.terrain = [m, probe](double x, double y) { return terrainHeight(m, probe->get(), x, y); };
+  auto world = std::make_shared<DataPtr>(makeData(m));
+  mj_copyData(world->get(), m, initial);
+  auto probe = std::make_shared<const TerrainProbe>(m, world->get());
+  w.terrain = [world, probe](double x, double y) { return probe->height(x, y); };
 
   w.request.left0 = solePose(initial, robot.sole_sites[0]);
   w.request.right0 = solePose(initial, robot.sole_sites[1]);

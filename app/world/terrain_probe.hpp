@@ -1,11 +1,34 @@
-// Height of the floor and terrain under a point, by a vertical ray cast that sees only the
-// terrain geom group (never the robot).
+// Height of the floor and terrain under a point: a vertical ray that sees only what
+// mj_ray(…, terrain group only, static geoms included, no body excluded) sees, never the
+// robot. The geoms that ray could ever hit are listed once, so a query tests those few
+// instead of every geom of the world: planning a walk asks millions of heights, and mj_ray
+// in MuJoCo 2.2 walks the whole geom list for each.
 #pragma once
 
 #include <mujoco/mujoco.h>
 
+#include <vector>
+
 namespace rh1 {
 
-double terrainHeight(const mjModel* m, const mjData* d, double x, double y);
+class TerrainProbe {
+ public:
+  // `d` holds the geoms' world poses (after mj_kinematics); it is read at every query and
+  // must outlive the probe
+  TerrainProbe(const mjModel* m, const mjData* d);
+
+  // [m] the highest terrain surface a downward ray from high above (x, y) meets; 0 where it
+  // meets none. Equal to the mj_ray cast it replaces, bit for bit (same geoms, same order,
+  // same per-geom intersection functions).
+  double height(double x, double y) const;
+
+  // the geoms a query tests, in MuJoCo's order
+  const std::vector<int>& geoms() const { return geoms_; }
+
+ private:
+  const mjModel* m_;
+  const mjData* d_;
+  std::vector<int> geoms_;
+};
 
 }  // namespace rh1

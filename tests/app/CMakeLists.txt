@@ -13,6 +13,7 @@ add_executable(app_tests
   sim/stand_test.cpp
   sim/walk_test.cpp
   world/model_test.cpp
+  world/terrain_probe_test.cpp
 )
 target_link_libraries(app_tests PRIVATE rh1_cli rh1_test_support GTest::gtest_main)
 target_compile_definitions(app_tests PRIVATE RH1BENCH="$<TARGET_FILE:rh1bench>")
