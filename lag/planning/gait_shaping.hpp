@@ -43,6 +43,11 @@ struct LegGeometry {
   double ankle_pitch_limit_rad = 0.436;  // [rad] |ankle pitch| bound (Table I: 25°)
 };
 
+// [s] a single support shorter than this is a quick swing: walking forwards, its toe-off
+// turns and levels out sooner (shapingRules). Below the 0.5 s swing of 0.6 s steps, where the
+// paper's timing still fits 0.175 m steps (1.0 km/h) and keeps a wider ZMP margin at the stop.
+inline constexpr double kShortSwing_s = 0.48;
+
 // One shaping quantity, named as the scenario attribute that would set it explicitly
 // (`<gait toe_off_deg=…>`), in that attribute's unit.
 struct ShapingVariable {

@@ -52,6 +52,29 @@ TEST(ShapingRulesTest, ToeOffGrowsWithTheStrideAndStaysWithinItsBound) {
   EXPECT_DOUBLE_EQ(find(shapingRules(huge, leg, in), "toe_off_deg").value, 30.0);
 }
 
+TEST(ShapingRulesTest, AQuickSwingForwardsTurnsItsToeSoonerOnOneLevel) {
+  LegGeometry leg;
+  ShapingInputs slow, quick;
+  slow.step_time_s = 0.8;
+  slow.double_support_s = 0.2;  // 0.6 s swing
+  quick.step_time_s = 0.5;
+  quick.double_support_s = 0.08;  // 0.42 s swing
+  WalkGeometry flat;
+  flat.max_forward_m = 0.175;
+  EXPECT_DOUBLE_EQ(find(shapingRules(flat, leg, slow), "toe_off_peak").value, 0.4);
+  EXPECT_DOUBLE_EQ(find(shapingRules(flat, leg, slow), "toe_off_end").value, 0.85);
+  const ShapingVariable peak = find(shapingRules(flat, leg, quick), "toe_off_peak");
+  EXPECT_DOUBLE_EQ(peak.value, 0.3);
+  EXPECT_EQ(peak.lo, peak.hi);  // still fixed on one level
+  EXPECT_DOUBLE_EQ(find(shapingRules(flat, leg, quick), "toe_off_end").value, 0.7);
+  WalkGeometry backwards;
+  backwards.max_backward_m = 0.13;  // the lifting foot is ahead of the hip: the paper's timing
+  EXPECT_DOUBLE_EQ(find(shapingRules(backwards, leg, quick), "toe_off_peak").value, 0.4);
+  WalkGeometry stairs = flat;
+  stairs.max_rise_m = 0.06;  // between levels the stairs' own timing, searched
+  EXPECT_DOUBLE_EQ(find(shapingRules(stairs, leg, quick), "toe_off_end").value, 0.95);
+}
+
 TEST(ShapingRulesTest, ZmpPointSitsUnderTheAnkleAxis) {
   LegGeometry leg;
   leg.ankle_ahead_of_sole_centre_m = -0.045;
