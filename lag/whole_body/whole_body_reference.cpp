@@ -1,5 +1,6 @@
 #include "lag/whole_body/whole_body_reference.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -43,7 +44,18 @@ WholeBodyReferenceSolver::WholeBodyReferenceSolver(const KinematicTree& tree,
   c.X_WB.setIdentity();
   TreeKinematics kin;
   forwardKinematics(tree_, c, kin, /*with_screws=*/false);
-  p_BC_guess_ = centerOfMass(tree_, kin) - kin.X_WB.translation();
+  p_BC_last_.fill(centerOfMass(tree_, kin) - kin.X_WB.translation());
+}
+
+Eigen::Vector3d WholeBodyReferenceSolver::predictedComInPelvis() const {
+  // the COM drifts in the pelvis frame as smoothly as the legs move: the cubic through the
+  // last four solutions lands within the tolerance more often than not, where the last
+  // solution alone is a step behind (a change of posture far from the last ones, after a
+  // jump of the sampled time, falls back to the last)
+  constexpr double kMaxPrediction_m = 0.002;
+  const auto& h = p_BC_last_;
+  const Eigen::Vector3d cubic = 4.0 * h[0] - 6.0 * h[1] + 4.0 * h[2] - h[3];
+  return (cubic - h[0]).norm() < kMaxPrediction_m ? cubic : h[0];
 }
 
 Eigen::Vector3d WholeBodyReferenceSolver::comWithPelvisAt(const Eigen::Vector3d& p_WB,
@@ -94,8 +106,8 @@ void WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com, const FootP
   ref.config.q[layout_.r_shoulder_pitch] += params_.arm_swing_rad_per_m * ahead_m;
   com_.setPosture(ref.config.q);
 
-  // pelvis position: chord-Newton on the model's COM
-  Eigen::Vector3d p = p_W_com - ref.config.X_WB.linear() * p_BC_guess_;
+  // pelvis position: chord-Newton on the model's COM, from the predicted COM offset
+  Eigen::Vector3d p = p_W_com - ref.config.X_WB.linear() * predictedComInPelvis();
   Eigen::Vector3d c = comWithPelvisAt(p, ref);
   double error = (p_W_com - c).norm();
   while (error > params_.com_tolerance_m && ref.iterations < params_.max_iterations) {
@@ -105,6 +117,12 @@ void WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com, const FootP
     const double error_next = (p_W_com - c_next).norm();
     ++ref.iterations;
     if (error_next > 0.5 * error) have_chord_ = false;  // slow: refresh K at the next step
+    // Broyden's update of K⁻¹ along the step just taken (Sherman–Morrison): K follows the
+    // posture between refreshes for free, and the iteration keeps contracting fast
+    const Eigen::Vector3d dp = p_next - p, K_inv_dc = K_inv_ * (c_next - c);
+    const double along = dp.dot(K_inv_dc);
+    if (std::abs(along) > 1e-30)
+      K_inv_ += (dp - K_inv_dc) * (dp.transpose() * K_inv_) / along;
     p = p_next;
     c = c_next;
     error = error_next;
@@ -117,7 +135,8 @@ void WholeBodyReferenceSolver::solve(const Eigen::Vector3d& p_W_com, const FootP
   ref.p_W_com = c;
   ref.com_error_m = error;
   ref.converged = error <= params_.com_tolerance_m;
-  p_BC_guess_ = ref.config.X_WB.linear().transpose() * (c - p);
+  for (size_t i = p_BC_last_.size() - 1; i > 0; --i) p_BC_last_[i] = p_BC_last_[i - 1];
+  p_BC_last_[0] = ref.config.X_WB.linear().transpose() * (c - p);
 }
 
 }  // namespace lag

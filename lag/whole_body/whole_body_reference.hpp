@@ -7,7 +7,9 @@
 // - Legs: analytic leg IK (leg_ik.hpp) from the pelvis to each planned sole pose.
 // - Pelvis position: chord-Newton iterations on c(p) = COM of the tree with the pelvis at p
 //   and the legs re-solved: p ← p + K⁻¹·(c* − c(p)), K ≈ ∂c/∂p from finite differences,
-//   kept from call to call and refreshed when an iteration fails to halve the error. Only the
+//   kept from call to call, updated along each step (Broyden) and refreshed when an iteration
+//   fails to halve the error. The first p puts the COM where the last four solutions'
+//   pelvis-frame COM extrapolates to, so most solves take one iteration. Only the
 //   legs are re-posed in an iteration (moving_part_com.hpp), from their joints' cosines and
 //   sines (legJointCosSin): the upper body's share of the COM is summed once per solve, and the
 //   leg angles are solved once, at the final pelvis position.
@@ -16,6 +18,7 @@
 //   separation (left arm forward when the right foot is ahead).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -78,6 +81,7 @@ class WholeBodyReferenceSolver {
 
  private:
   Eigen::Vector3d comWithPelvisAt(const Eigen::Vector3d& p_WB, WholeBodyReference& ref);
+  Eigen::Vector3d predictedComInPelvis() const;
   void refreshChord(const Eigen::Vector3d& p_WB, const Eigen::Vector3d& c, WholeBodyReference& ref);
 
   const KinematicTree& tree_;
@@ -86,7 +90,8 @@ class WholeBodyReferenceSolver {
   MovingPartCom com_;  // the legs move in the iteration; torso, waist and arms hold still
   std::vector<Eigen::Vector2d> leg_cos_sin_;  // per tree joint: (cos, sin) of its leg angle
   LegIkTarget target_left_, target_right_;    // the planned soles, prepared once per solve
-  Eigen::Vector3d p_BC_guess_ = Eigen::Vector3d::Zero();  // [m] COM in the pelvis frame, last time
+  // [m] the COM in the pelvis frame at the last four solutions, the newest first
+  std::array<Eigen::Vector3d, 4> p_BC_last_;
   Eigen::Matrix3d K_inv_ = Eigen::Matrix3d::Identity();   // chord: (∂c/∂p)⁻¹
   bool have_chord_ = false;
 };

@@ -255,5 +255,40 @@ TEST_F(WholeBody, PlannedWalkIsWithinTheRobotsLimits) {
   EXPECT_LT(peak, limits.nominal_torque[knee]);
 }
 
+// The controller's tolerance, 1 nm, along a walk: the predicted first guess (the cubic through
+// the last solutions) and Broyden's updates of the chord make most solves one iteration, and
+// the pose found is the one a solver without history finds, to within the tolerance.
+TEST_F(WholeBody, SmoothWalkSolvesInAboutOneIterationWithTheSamePose) {
+  lag::GaitParams gait;
+  gait.com_height_m = 0.76;
+  gait.dt_s = 0.001;
+  lag::WalkRequest walk;
+  walk.left0 = foot(0, 0.09, 0, 0);
+  walk.right0 = foot(0, -0.09, 0, 0);
+  walk.p_W_com0 = {0.0, 0.0, gait.com_height_m};
+  walk.steps.assign(6, lag::StepParams{0.12, 0.18, 0.0, 0.0, 0.0, 0.0});
+  const std::vector<lag::GaitSample> plan = lag::planWalk(gait, walk);
+
+  params_.com_tolerance_m = 1e-9;
+  lag::WholeBodyReferenceSolver along(tree(), lag::WholeBodyLayout::fromTree(tree()), params_);
+  long iterations = 0;
+  double worst_angle_gap = 0;
+  for (size_t k = 0; k < plan.size(); ++k) {
+    const lag::WholeBodyReference ref = along.solve(plan[k]);
+    ASSERT_TRUE(ref.converged) << "t = " << plan[k].t_s;
+    iterations += ref.iterations;
+    if (k % 97 == 0) {  // a solver without history, now and then
+      lag::WholeBodyReferenceSolver fresh(tree(), lag::WholeBodyLayout::fromTree(tree()), params_);
+      const lag::WholeBodyReference alone = fresh.solve(plan[k]);
+      ASSERT_TRUE(alone.converged);
+      EXPECT_LT((alone.config.X_WB.translation() - ref.config.X_WB.translation()).norm(), 1e-8);
+      worst_angle_gap = std::max(worst_angle_gap, (alone.config.q - ref.config.q).cwiseAbs().maxCoeff());
+    }
+  }
+  const double mean = static_cast<double>(iterations) / static_cast<double>(plan.size());
+  EXPECT_LT(mean, 1.2) << "iterations per solve";
+  EXPECT_LT(worst_angle_gap, 1e-7);  // [rad]
+}
+
 }  // namespace
 }  // namespace rh1
