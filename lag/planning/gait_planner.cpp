@@ -198,7 +198,7 @@ GaitSample GaitPlanner::step() {
   sample.pelvis_pitch_rad = pelvis_pitch_.at(t).pos;
 
   // advance the controller and slide the window one tick on
-  controller_.update(window_.xs(), window_.ys());
+  controller_.update(window_);
   ++tick_;
   window_.push(zmp_.at(static_cast<double>(tick_ + window_.size() - 1) * params_.dt_s));
   return sample;

@@ -78,6 +78,9 @@ PreviewController::PreviewController(const CartTable& model, const PreviewGains&
   ff_weights_(0) = -gains.Gp(0);
   for (Eigen::Index j = 1; j < n; ++j) ff_weights_(j) = gains.Gp(j - 1) - gains.Gp(j);
   ff_weights_(n) = gains.Gp(n - 1);
+  gp_prefix_.assign(static_cast<size_t>(n) + 1, 0.0);
+  for (Eigen::Index j = 1; j <= n; ++j)
+    gp_prefix_[static_cast<size_t>(j)] = gp_prefix_[static_cast<size_t>(j - 1)] + gains.Gp(j - 1);
   reset(Eigen::Vector2d::Zero());
 }
 
@@ -93,11 +96,23 @@ void PreviewController::update(const Eigen::Ref<const Eigen::VectorXd>& p_ref_x,
   if (p_ref_x.size() != ff_weights_.size() || p_ref_y.size() != ff_weights_.size()) {
     throw std::invalid_argument("PreviewController::update: window must hold N + 1 samples");
   }
+  advance(Eigen::Vector2d(p_ref_x(0), p_ref_y(0)),
+          Eigen::Vector2d(ff_weights_.dot(p_ref_x), ff_weights_.dot(p_ref_y)));
+}
 
+void PreviewController::update(const PreviewWindow& p_ref) {
+  if (p_ref.size() != ff_weights_.size()) {
+    throw std::invalid_argument("PreviewController::update: window must hold N + 1 samples");
+  }
+  // the same feed-forward summed run by run: equal to the dot product but for rounding
+  advance(p_ref.front(), p_ref.changeSum(gp_prefix_));
+}
+
+void PreviewController::advance(const Eigen::Vector2d& p_ref_now,
+                                const Eigen::Vector2d& feedforward) {
   // change of jerk from the ZMP error, the state change and the coming reference changes
-  const Eigen::Vector2d e(c_.dot(x_.col(0)) - p_ref_x(0), c_.dot(x_.col(1)) - p_ref_y(0));
+  const Eigen::Vector2d e(c_.dot(x_.col(0)) - p_ref_now.x(), c_.dot(x_.col(1)) - p_ref_now.y());
   const Eigen::Matrix<double, 1, 2> gx_dx = Gx_ * (x_ - x_prev_);
-  const Eigen::Vector2d feedforward(ff_weights_.dot(p_ref_x), ff_weights_.dot(p_ref_y));
   const Eigen::Vector2d u = u_prev_ - Gi_ * e - gx_dx.transpose() - feedforward;
 
   // integrate the cart under that jerk

@@ -1,7 +1,11 @@
 // COG by preview control of the cart-table model (paper eqs. 16-17; Kajita et al., ICRA 2003).
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
+
+#include "lag/planning/preview_window.hpp"
 
 namespace lag {
 
@@ -57,6 +61,9 @@ class PreviewController {
   // Moves one sample ahead. p_ref_x and p_ref_y hold p_ref(k), ..., p_ref(k+N): N + 1 values.
   void update(const Eigen::Ref<const Eigen::VectorXd>& p_ref_x,
               const Eigen::Ref<const Eigen::VectorXd>& p_ref_y);
+  // The same from a window of N + 1 samples, its feed-forward summed over the window's runs
+  // of equal change (the planner's tick: a few hundred terms instead of 2·(N + 1)).
+  void update(const PreviewWindow& p_ref);
 
   Eigen::Vector2d position() const { return x_.row(0).transpose(); }      // [m]
   Eigen::Vector2d velocity() const { return x_.row(1).transpose(); }      // [m/s]
@@ -64,6 +71,9 @@ class PreviewController {
   Eigen::Vector2d zmp() const { return (c_ * x_).transpose(); }           // [m] cart-table ZMP
 
  private:
+  // one sample on, given p_ref(k) and Σ_j Gp(j)·(p_ref(k+j) − p_ref(k+j−1))
+  void advance(const Eigen::Vector2d& p_ref_now, const Eigen::Vector2d& feedforward);
+
   CartTable model_;
   Eigen::Matrix3d A_;
   Eigen::Vector3d b_;
@@ -72,6 +82,7 @@ class PreviewController {
   Eigen::RowVector3d Gx_;
   // Σ_j Gp(j)·(p_ref(k+j) − p_ref(k+j−1)) rewritten as one dot product with p_ref(k..k+N)
   Eigen::VectorXd ff_weights_;
+  std::vector<double> gp_prefix_;  // Gp(1) + … + Gp(j) at j = 0 … N
   Eigen::Matrix<double, 3, 2> x_;       // columns: x axis, y axis
   Eigen::Matrix<double, 3, 2> x_prev_;  // the state one sample ago
   Eigen::Vector2d u_prev_;              // [m/s³] the jerk applied over the last sample

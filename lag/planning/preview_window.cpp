@@ -1,25 +1,93 @@
 #include "lag/planning/preview_window.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace lag {
 
-PreviewWindow::PreviewWindow(int size) : size_(size), x_(2 * size, 0.0), y_(2 * size, 0.0) {
+PreviewWindow::PreviewWindow(int size)
+    : size_(size), x_(2 * size, 0.0), y_(2 * size, 0.0), dx_(size, 0.0), dy_(size, 0.0) {
   if (size < 1) throw std::invalid_argument("PreviewWindow: size must be >= 1");
 }
 
+void PreviewWindow::storeChange(int i, const Eigen::Vector2d& change) {
+  const int s = slot(i);
+  dx_[s] = change.x();
+  dy_[s] = change.y();
+}
+
+void PreviewWindow::appendRun(std::deque<Run>& runs, long index, const Eigen::Vector2d& change) {
+  if (change.x() == 0.0 && change.y() == 0.0) return;
+  if (!runs.empty() && runs.back().end == index && runs.back().change == change) {
+    ++runs.back().end;
+  } else {
+    runs.push_back({index, index + 1, change});
+  }
+}
+
 void PreviewWindow::push(const Eigen::Vector2d& p_W) {
+  const int last = slot(size_ - 1);
+  push(p_W, p_W - Eigen::Vector2d(x_[last], y_[last]));
+}
+
+void PreviewWindow::push(const Eigen::Vector2d& p_W, const Eigen::Vector2d& change) {
   // the oldest slot becomes the newest: the span starting one further on ends there
   x_[head_] = x_[head_ + size_] = p_W.x();
   y_[head_] = y_[head_ + size_] = p_W.y();
+  dx_[head_] = change.x();
+  dy_[head_] = change.y();
   head_ = head_ + 1 == size_ ? 0 : head_ + 1;
+  ++front_;
+  if (!runs_valid_) return;
+  // sample 0's change is not in the sum: runs start at sample 1
+  while (!runs_.empty() && runs_.front().end <= front_ + 1) runs_.pop_front();
+  if (!runs_.empty()) runs_.front().begin = std::max(runs_.front().begin, front_ + 1);
+  appendRun(runs_, front_ + size_ - 1, change);
 }
 
 void PreviewWindow::set(int i, const Eigen::Vector2d& p_W) {
-  int slot = head_ + i;
-  if (slot >= size_) slot -= size_;
-  x_[slot] = x_[slot + size_] = p_W.x();
-  y_[slot] = y_[slot + size_] = p_W.y();
+  const int s = slot(i);
+  x_[s] = x_[s + size_] = p_W.x();
+  y_[s] = y_[s + size_] = p_W.y();
+  if (i > 0) {
+    const int before = slot(i - 1);
+    storeChange(i, p_W - Eigen::Vector2d(x_[before], y_[before]));
+  }
+  if (i + 1 < size_) {
+    const int after = slot(i + 1);
+    storeChange(i + 1, Eigen::Vector2d(x_[after], y_[after]) - p_W);
+  }
+  runs_valid_ = false;
+}
+
+void PreviewWindow::set(int i, const Eigen::Vector2d& p_W, const Eigen::Vector2d& change) {
+  const int s = slot(i);
+  x_[s] = x_[s + size_] = p_W.x();
+  y_[s] = y_[s + size_] = p_W.y();
+  storeChange(i, change);
+  runs_valid_ = false;
+}
+
+void PreviewWindow::rebuildRuns() const {
+  runs_.clear();
+  for (int j = 1; j < size_; ++j) {
+    const int s = slot(j);
+    appendRun(runs_, front_ + j, Eigen::Vector2d(dx_[s], dy_[s]));
+  }
+  runs_valid_ = true;
+}
+
+Eigen::Vector2d PreviewWindow::changeSum(const std::vector<double>& W) const {
+  if (static_cast<int>(W.size()) != size_)
+    throw std::invalid_argument("PreviewWindow::changeSum: one prefix sum per sample needed");
+  if (!runs_valid_) rebuildRuns();
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  for (const Run& r : runs_) {
+    // samples j = begin − front … end − 1 − front take w(j); their sum is W[hi] − W[lo − 1]
+    const long lo = r.begin - front_, hi = r.end - 1 - front_;
+    sum += r.change * (W[static_cast<size_t>(hi)] - W[static_cast<size_t>(lo - 1)]);
+  }
+  return sum;
 }
 
 }  // namespace lag

@@ -91,14 +91,19 @@ struct TwoStagePlanner::Lookahead {
     config[newest] = solve(s);
     if (++solved < 3) return;
     const Eigen::Vector2d e = middleError();
+    const Eigen::Vector2d slope = (e - last_error) / kEvery;  // per tick
     for (int j = 1; j <= kEvery; ++j)
-      pending.push_back(last_error + (e - last_error) * (static_cast<double>(j) / kEvery));
+      pending.push_back({last_error + (e - last_error) * (static_cast<double>(j) / kEvery), slope});
     last_error = e;
   }
 
-  Eigen::Vector2d next() {
+  // the next tick's error, and its change from the tick before (the stretch's slope)
+  struct Error {
+    Eigen::Vector2d e, change;
+  };
+  Error next() {
     while (pending.empty()) tick();
-    const Eigen::Vector2d e = pending.front();
+    const Error e = pending.front();
     pending.pop_front();
     return e;
   }
@@ -108,7 +113,7 @@ struct TwoStagePlanner::Lookahead {
   WholeBodyReferenceSolver solver;
   PreviewController second;
   PreviewWindow errors;                 // e(k), ..., e(k + N)
-  std::deque<Eigen::Vector2d> pending;  // errors of the ticks after the window, in order
+  std::deque<Error> pending;  // errors of the ticks after the window, in order
   // the first stage's samples from the planner's time() on, as `ahead` computed them: what
   // TwoStagePlanner::now_ would compute next (see there)
   std::deque<GaitSample> upcoming;
@@ -157,12 +162,18 @@ void TwoStagePlanner::restartLookahead() {
     const Eigen::Vector2d e0 = la.errorOf(first, c);
     la.anchorAt(first, e0);
     la.errors.set(0, e0);
-    for (int i = 1; i < size; ++i) la.errors.set(i, la.next());
+    for (int i = 1; i < size; ++i) {
+      const Lookahead::Error next = la.next();
+      la.errors.set(i, next.e, next.change);
+    }
     return;
   }
   // from the last sample given out (tick k − 1), its error taken as the window's front
   la.anchorAt(last_, la.errors.front());
-  for (int i = 0; i < size; ++i) la.errors.set(i, la.next());
+  for (int i = 0; i < size; ++i) {
+    const Lookahead::Error next = la.next();
+    la.errors.set(i, next.e, next.change);
+  }
 }
 
 GaitSample TwoStagePlanner::step() {
@@ -186,8 +197,9 @@ GaitSample TwoStagePlanner::step() {
   s.p_W_com.head<2>() += la.second.position();
   s.v_W_com.head<2>() += la.second.velocity();
   s.a_W_com.head<2>() += la.second.acceleration();
-  la.second.update(la.errors.xs(), la.errors.ys());
-  la.errors.push(la.next());
+  la.second.update(la.errors);
+  const Lookahead::Error next = la.next();
+  la.errors.push(next.e, next.change);
   return s;
 }
 

@@ -1,6 +1,8 @@
 #include "lag/planning/preview_control.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -132,6 +134,53 @@ TEST(PreviewControllerTest, RejectsAWindowOfTheWrongLength) {
   PreviewController controller(model, computePreviewGains(model, {1.0, 1e-6}, 20));
   EXPECT_THROW(controller.update(Eigen::VectorXd::Zero(20), Eigen::VectorXd::Zero(20)),
                std::invalid_argument);
+}
+
+// A walk-like reference: holds, ramps of 20 samples, a refill mid-way (steps replaced), and
+// pushes with a declared slope. The window's run-by-run feed-forward and the dense dot product
+// of the same samples drive two controllers the same way, to rounding, tick after tick.
+TEST(PreviewControllerTest, RunByRunFeedForwardEqualsTheDotProduct) {
+  const CartTable model{0.005, 0.814, 9.8};
+  const int n = 320;
+  const PreviewGains gains = computePreviewGains(model, {1.0, 1e-6}, n);
+  PreviewController dense(model, gains), by_runs(model, gains);
+  auto zmp = [](long i, double shift) {  // 0.3 m steps every 100 samples, 20-sample ramps
+    const long step = i / 100, into = i % 100;
+    const double x = 0.3 * static_cast<double>(step) + (into < 20 ? 0.3 * into / 20.0 - 0.3 : 0.0);
+    return Eigen::Vector2d(x + shift, (step % 2 ? 0.09 : -0.09) + shift);
+  };
+  PreviewWindow window(n + 1);
+  for (int j = 0; j <= n; ++j) window.set(j, zmp(j, 0.0));
+  double shift = 0.0, worst = 0.0;
+  for (long k = 0; k < 1500; ++k) {
+    if (k == 700) {  // a refill, as when the future steps change
+      shift = 0.02;
+      for (int j = 0; j <= n; ++j) window.set(j, zmp(k + j, shift));
+    }
+    dense.update(window.xs(), window.ys());
+    by_runs.update(window);
+    worst = std::max(worst, (dense.position() - by_runs.position()).norm());
+    if (k % 3 == 0) {
+      window.push(zmp(k + n + 1, shift));
+    } else {  // a caller that knows the change
+      window.push(zmp(k + n + 1, shift), zmp(k + n + 1, shift) - zmp(k + n, shift));
+    }
+  }
+  EXPECT_LT(worst, 1e-12);  // [m], the COM moved metres
+  EXPECT_GT(dense.position().x(), 4.0);
+}
+
+TEST(PreviewWindowTest, ChangeSumIsTheWeightedSumOfDifferences) {
+  PreviewWindow w(6);
+  const double values[] = {1.0, 1.0, 2.0, 2.0, 2.5, 3.0};
+  for (int j = 0; j < 6; ++j) w.set(j, Eigen::Vector2d(values[j], -values[j]));
+  // w(j) = j: W = 0, 1, 3, 6, 10, 15; differences of samples 1..5: 0, 1, 0, 0.5, 0.5
+  const std::vector<double> W = {0, 1, 3, 6, 10, 15};
+  EXPECT_DOUBLE_EQ(w.changeSum(W).x(), 2 * 1.0 + 4 * 0.5 + 5 * 0.5);
+  EXPECT_DOUBLE_EQ(w.changeSum(W).y(), -(2 * 1.0 + 4 * 0.5 + 5 * 0.5));
+  w.push(Eigen::Vector2d(3.0, -3.0));  // now 1, 2, 2, 2.5, 3, 3: changes 1, 0, 0.5, 0.5, 0
+  EXPECT_DOUBLE_EQ(w.changeSum(W).x(), 1 * 1.0 + 3 * 0.5 + 4 * 0.5);
+  EXPECT_THROW(w.changeSum({0, 1}), std::invalid_argument);
 }
 
 }  // namespace
