@@ -2,11 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <deque>
 #include <stdexcept>
 #include <utility>
 
 #include "lag/model/motion_rates.hpp"
+#include "lag/whole_body/ring_queue.hpp"
 
 namespace lag {
 namespace {
@@ -113,10 +113,10 @@ struct TwoStagePlanner::Lookahead {
   WholeBodyReferenceSolver solver;
   PreviewController second;
   PreviewWindow errors;                 // e(k), ..., e(k + N)
-  std::deque<Error> pending;  // errors of the ticks after the window, in order
+  RingQueue<Error> pending;  // errors of the ticks after the window, in order
   // the first stage's samples from the planner's time() on, as `ahead` computed them: what
   // TwoStagePlanner::now_ would compute next (see there)
-  std::deque<GaitSample> upcoming;
+  RingQueue<GaitSample> upcoming;
   Eigen::Vector2d last_error = Eigen::Vector2d::Zero();
   GaitSample sample[3];  // the last three solved samples, kEvery ticks apart
   Configuration config[3];

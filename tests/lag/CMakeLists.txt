@@ -14,6 +14,7 @@ add_executable(lag_tests
   planning/preview_control_test.cpp
   planning/zmp_reference_test.cpp
   whole_body/foot_reach_test.cpp
+  whole_body/ring_queue_test.cpp
 )
 target_link_libraries(lag_tests PRIVATE lag GTest::gtest_main)
 gtest_discover_tests(lag_tests)
