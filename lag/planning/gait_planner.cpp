@@ -82,8 +82,30 @@ void GaitPlanner::rebuild() {
                             params_.com_height_lag_s);
   pelvis_pitch_ = torsoLeanProfile(queue_.footsteps(), schedule_, params_.torso_lean);
   for (int j = 0; j < window_.size(); ++j) {
-    window_.set(j, zmp_.at(static_cast<double>(tick_ + j) * params_.dt_s));
+    const Phase phase = schedule_.at(static_cast<double>(tick_ + j) * params_.dt_s);
+    const Eigen::Vector2d p = zmp_.at(phase);
+    const std::optional<Eigen::Vector2d> rate =
+        j > 0 ? zmp_.rampRateBetween(far_phase_, phase) : std::nullopt;
+    if (rate) {
+      window_.set(j, p, *rate * params_.dt_s);
+    } else {
+      window_.set(j, p);
+    }
+    far_phase_ = phase;
   }
+}
+
+void GaitPlanner::pushFarSample() {
+  // inside a double support's move the change is its rate times dt, so the window holds the
+  // move as one run of equal change (PreviewWindow) instead of one per sample
+  const Phase phase = schedule_.at(static_cast<double>(tick_ + window_.size() - 1) * params_.dt_s);
+  const Eigen::Vector2d p = zmp_.at(phase);
+  if (const std::optional<Eigen::Vector2d> rate = zmp_.rampRateBetween(far_phase_, phase)) {
+    window_.push(p, *rate * params_.dt_s);
+  } else {
+    window_.push(p);
+  }
+  far_phase_ = phase;
 }
 
 void GaitPlanner::replaceFutureSteps(const StepCommand& command) {
@@ -200,7 +222,7 @@ GaitSample GaitPlanner::step() {
   // advance the controller and slide the window one tick on
   controller_.update(window_);
   ++tick_;
-  window_.push(zmp_.at(static_cast<double>(tick_ + window_.size() - 1) * params_.dt_s));
+  pushFarSample();
   return sample;
 }
 

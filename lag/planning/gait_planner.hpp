@@ -131,6 +131,7 @@ class GaitPlanner {
 
  private:
   void rebuild();
+  void pushFarSample();  // slides the preview window one tick on
   FootState swingFoot(int step, double t_s);
 
   GaitParams params_;
@@ -143,6 +144,7 @@ class GaitPlanner {
   PreviewGains gains_;
   PreviewController controller_;
   PreviewWindow window_;
+  Phase far_phase_;  // the phase of the window's farthest sample
   long tick_ = 0;
   Phase last_phase_;                      // of the last sample given out (kStart before the first)
   std::optional<SwingTrajectory> swing_;  // of step swing_step_

@@ -51,4 +51,31 @@ Eigen::Vector2d ZmpReference::at(const Phase& phase) const {
   return p_final_W_;
 }
 
+std::optional<Eigen::Vector2d> ZmpReference::rampRate(const Phase& phase) const {
+  const int n = phase.step;
+  switch (phase.kind) {
+    case PhaseKind::kStart: {
+      const double ds = schedule_.doubleSupportTime();
+      const double s = (phase.t_s - (schedule_.startDuration() - ds)) / ds;
+      if (!(s > 0.0 && s < 1.0)) return std::nullopt;
+      return (p_W_feet_[1] - p_start_W_) / ds;
+    }
+    case PhaseKind::kDouble: {
+      const double s = phase.t_s / phase.duration_s;
+      if (!(s > 0.0 && s < 1.0)) return std::nullopt;
+      const Eigen::Vector2d& p_to = n == schedule_.numSteps() ? p_final_W_ : p_W_feet_[n + 1];
+      return (p_to - p_W_feet_[n]) / phase.duration_s;
+    }
+    default:
+      return std::nullopt;
+  }
+}
+
+std::optional<Eigen::Vector2d> ZmpReference::rampRateBetween(const Phase& before,
+                                                             const Phase& after) const {
+  if (before.kind != after.kind || before.step != after.step) return std::nullopt;
+  const std::optional<Eigen::Vector2d> rate = rampRate(after);
+  return rate && rampRate(before) ? rate : std::nullopt;
+}
+
 }  // namespace lag

@@ -1,6 +1,7 @@
 // ZMP reference of the walk (paper §III, eq. 15 as fixed in DESIGN.md).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,6 +30,13 @@ class ZmpReference {
 
   Eigen::Vector2d at(double t_s) const { return at(schedule_.at(t_s)); }
   Eigen::Vector2d at(const Phase& phase) const;
+
+  // [m/s] the reference's rate at `phase` when it is strictly inside one of the linear moves
+  // (the start's shift or a double support), else nothing: at a move's ends and where the
+  // reference holds, a change between two samples is not one rate times the sample time
+  std::optional<Eigen::Vector2d> rampRate(const Phase& phase) const;
+  // the same for two consecutive samples: the rate when both lie inside the same move
+  std::optional<Eigen::Vector2d> rampRateBetween(const Phase& before, const Phase& after) const;
 
   // ZMP̄ of step n = P^{n-1} + Rz(θz^n)·(L^n / 2), which eq. 14 makes the midpoint of P^{n-1}, P^n
   Eigen::Vector2d medianPoint(int step) const;

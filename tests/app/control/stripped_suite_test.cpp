@@ -82,8 +82,8 @@ TEST_P(StrippedSuite, PassesWithTheGaitOfFormatV1Alone) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, StrippedSuite, ::testing::ValuesIn(passingScenarios()),
-                         [](const auto& info) {
-                           std::string name = fs::path(info.param).stem().string();
+                         [](const ::testing::TestParamInfo<std::string>& file) {
+                           std::string name = fs::path(file.param).stem().string();
                            for (char& c : name)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;

@@ -86,5 +86,31 @@ TEST(ZmpReferenceNoStepsTest, StaysWhereTheRobotStands) {
   EXPECT_LT((zmp.at(3.0) - Eigen::Vector2d(0.01, 0.0)).norm(), 1e-12);
 }
 
+// Inside the start's shift and every double support the change between consecutive ticks is
+// the move's rate times the tick; holds, and ticks across a move's ends, have no rate.
+TEST_F(ZmpReferenceTest, RampRateIsTheChangeBetweenTicksInsideAMove) {
+  int inside = 0, outside = 0;
+  Phase before = schedule.at(0.0);
+  for (int k = 1; k * kDt_s < schedule.endBegin() + 0.5; ++k) {
+    const Phase after = schedule.at(k * kDt_s);
+    const std::optional<Eigen::Vector2d> rate = zmp.rampRateBetween(before, after);
+    const Eigen::Vector2d change = zmp.at(after) - zmp.at(before);
+    if (rate) {
+      ++inside;
+      EXPECT_LT((*rate * kDt_s - change).norm(), 1e-12) << "t = " << k * kDt_s;
+      EXPECT_GT(rate->norm(), 0.0);
+    } else {
+      ++outside;
+      if (after.kind == PhaseKind::kSingle && before.kind == PhaseKind::kSingle) {
+        EXPECT_EQ(change.norm(), 0.0);
+      }
+    }
+    before = after;
+  }
+  // 7 moves (the start's and 6 double supports) of 200 ticks, less their ends
+  EXPECT_GT(inside, 7 * 190);
+  EXPECT_GT(outside, 6 * 590);
+}
+
 }  // namespace
 }  // namespace lag
