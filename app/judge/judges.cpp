@@ -219,7 +219,11 @@ void Judges::checkFall(const mjModel* m, const mjData* d) {
   // terrain under it is no higher than terrain_top_, so a base higher than the fall height
   // above that has not fallen (the same verdict as with the ray, rounding included)
   if (base[2] - terrain_top_ >= kFallHeightFraction * standing_base_height_) return;
-  const double height = base[2] - TerrainProbe(m, d).height(base[0], base[1]);
+  if (!terrain_ || terrain_data_ != d) {  // the geoms the ray can hit, listed once per world
+    terrain_.emplace(m, d);
+    terrain_data_ = d;
+  }
+  const double height = base[2] - terrain_->height(base[0], base[1]);
   if (height < kFallHeightFraction * standing_base_height_) {
     metrics_.fell = true;
     metrics_.fall_time = d->time;

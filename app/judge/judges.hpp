@@ -14,6 +14,7 @@
 #include "app/core/controller.hpp"
 #include "app/judge/metrics.hpp"
 #include "app/world/robot_model.hpp"
+#include "app/world/terrain_probe.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/judge/support_polygon.hpp"
 
@@ -72,6 +73,8 @@ class Judges {
   double weight_;  // [N]
   double standing_base_height_;
   double terrain_top_;  // [m] no terrain point is higher (+inf: unknown)
+  std::optional<TerrainProbe> terrain_;  // the fall check's ground, for the data it was made on
+  const mjData* terrain_data_ = nullptr;
   Eigen::Vector2d start_base_xy_;
   std::array<int, mjNWARNING> warnings_seen_{};
   TickSample last_;
