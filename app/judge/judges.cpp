@@ -20,6 +20,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // first riser, before its swing lifted first: 90°). The suite's toe-off pivots (at most 27°)
 // and landings on its 10° ramps all pass under it.
 constexpr double kMaxSoleContactAngle_deg = 45.0;
+// cos 43.9°: a sole contact whose normal is this close to the sole's is inside the limit
+constexpr double kFlatSoleContactCos = 0.72;
 
 std::string fmt(double v, int precision = 4) {
   std::ostringstream out;
@@ -175,7 +177,10 @@ void Judges::checkContacts(const mjModel* m, const mjData* d, std::vector<PointC
       const Eigen::Vector3d bottom(-r[2], -r[5], -r[8]);
       Eigen::Vector3d out(c.frame[0], c.frame[1], c.frame[2]);  // from geom1 to geom2
       if (!robot1) out = -out;
-      const double angle_deg = std::acos(std::clamp(out.dot(bottom), -1.0, 1.0)) * kRadToDeg;
+      // (the acos only when the cosine is near or past the limit's: most contacts are flat)
+      const double cos_angle = std::clamp(out.dot(bottom), -1.0, 1.0);
+      const double angle_deg =
+          cos_angle > kFlatSoleContactCos ? 0.0 : std::acos(cos_angle) * kRadToDeg;
       if (angle_deg > kMaxSoleContactAngle_deg) {
         metrics_.fell = true;
         metrics_.fall_time = d->time;
