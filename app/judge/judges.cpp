@@ -8,7 +8,6 @@
 #include "lag/math/angles.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/world/terrain_probe.hpp"
-#include "app/world/world_builder.hpp"
 
 namespace rh1 {
 namespace {
@@ -53,13 +52,12 @@ const char* warningName(int i) {
   }
 }
 
-// [m] a height no point of the terrain (the geoms TerrainProbe's ray sees) rises above: the
+// [m] a height no point of the terrain (the geoms the probe's ray sees) rises above: the
 // world's horizontal planes at their height, any other geom its bounding sphere's top; +inf
 // when a tilted plane or a terrain geom on a moving body leaves no bound
-double terrainTop(const mjModel* m) {
+double terrainTop(const mjModel* m, const TerrainProbe& terrain) {
   double top = 0.0;  // TerrainProbe reads 0 where its ray hits nothing
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_group[g] != kTerrainGroup) continue;
+  for (const int g : terrain.geoms()) {
     if (m->geom_bodyid[g] != 0) return std::numeric_limits<double>::infinity();
     const double* q = m->geom_quat + 4 * g;
     const double z = m->geom_pos[3 * g + 2];
@@ -89,7 +87,8 @@ Judges::Judges(const mjModel* m, const RobotModel& robot, const Criteria& criter
       criteria_(criteria),
       weight_(robot.mass * std::abs(m->opt.gravity[2])),
       standing_base_height_(standing_base_height),
-      terrain_top_(terrainTop(m)),
+      terrain_(m),
+      terrain_top_(terrainTop(m, terrain_)),
       start_base_xy_(start_base_xy),
       torque_sq_sum_(robot.joints.size(), 0.0),
       torque_peak_(robot.joints.size(), 0.0) {
@@ -209,7 +208,7 @@ void Judges::checkContacts(const mjModel* m, const mjData* d, std::vector<PointC
   last_.support = l && r ? 'D' : l ? 'L' : r ? 'R' : '-';
 }
 
-void Judges::checkFall(const mjModel* m, const mjData* d) {
+void Judges::checkFall(const mjData* d) {
   if (metrics_.fell) return;
   const double tilt_deg =
       std::acos(std::clamp(d->xmat[9 * robot_.torso_body + 8], -1.0, 1.0)) * kRadToDeg;
@@ -224,11 +223,7 @@ void Judges::checkFall(const mjModel* m, const mjData* d) {
   // terrain under it is no higher than terrain_top_, so a base higher than the fall height
   // above that has not fallen (the same verdict as with the ray, rounding included)
   if (base[2] - terrain_top_ >= kFallHeightFraction * standing_base_height_) return;
-  if (!terrain_ || terrain_data_ != d) {  // the geoms the ray can hit, listed once per world
-    terrain_.emplace(m, d);
-    terrain_data_ = d;
-  }
-  const double height = base[2] - terrain_->height(base[0], base[1]);
+  const double height = base[2] - terrain_.height(d, base[0], base[1]);
   if (height < kFallHeightFraction * standing_base_height_) {
     metrics_.fell = true;
     metrics_.fall_time = d->time;
@@ -307,7 +302,7 @@ void Judges::sample(const mjModel* m, const mjData* d, const ControlReference& r
   // before the contacts: a non-sole contact or a sole's side strike is a fall found there
   const bool fell_before = metrics_.fell;
   checkContacts(m, d, contacts_);
-  checkFall(m, d);
+  checkFall(d);
   if (metrics_.fell && !fell_before && criteria_.fall == Rule::kForbid)
     fail(Criterion::kFall, metrics_.fall_time, 0, metrics_.fall_time, fall_detail_);
   checkJoints(m, d);

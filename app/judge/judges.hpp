@@ -65,16 +65,15 @@ class Judges {
   bool hasFailed(Criterion criterion) const;
   void checkHealth(const mjModel* m, const mjData* d);
   void checkContacts(const mjModel* m, const mjData* d, std::vector<PointContact>& world);
-  void checkFall(const mjModel* m, const mjData* d);
+  void checkFall(const mjData* d);
   void checkJoints(const mjModel* m, const mjData* d);
 
   const RobotModel& robot_;
   Criteria criteria_;
   double weight_;  // [N]
   double standing_base_height_;
-  double terrain_top_;  // [m] no terrain point is higher (+inf: unknown)
-  std::optional<TerrainProbe> terrain_;  // the fall check's ground, for the data it was made on
-  const mjData* terrain_data_ = nullptr;
+  TerrainProbe terrain_;  // the fall check's ground
+  double terrain_top_;    // [m] no point of it is higher (+inf: unknown)
   Eigen::Vector2d start_base_xy_;
   std::array<int, mjNWARNING> warnings_seen_{};
   TickSample last_;

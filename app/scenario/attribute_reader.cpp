@@ -25,10 +25,13 @@ std::optional<std::string> AttributeReader::text(const char* name) {
   return std::string(value);
 }
 
+void AttributeReader::require(const char* name) const {
+  if (!has(name)) fail(std::string("is missing the required attribute '") + name + "'");
+}
+
 std::string AttributeReader::requiredText(const char* name) {
-  auto value = text(name);
-  if (!value) fail(std::string("is missing the required attribute '") + name + "'");
-  return *value;
+  require(name);
+  return *text(name);
 }
 
 std::string AttributeReader::choice(const char* name, const std::set<std::string>& allowed,
@@ -54,8 +57,18 @@ double AttributeReader::number(const char* name, double lo, double hi, double fa
 }
 
 double AttributeReader::requiredNumber(const char* name, double lo, double hi) {
-  if (!has(name)) fail(std::string("is missing the required attribute '") + name + "'");
+  require(name);
   return *number(name, lo, hi);
+}
+
+int AttributeReader::requiredInteger(const char* name, int lo, int hi) {
+  require(name);
+  return *integer(name, lo, hi);
+}
+
+Vec3 AttributeReader::requiredVector3(const char* name, double lo, double hi) {
+  require(name);
+  return vector3(name, lo, hi, Vec3{});
 }
 
 std::optional<int> AttributeReader::integer(const char* name, int lo, int hi) {

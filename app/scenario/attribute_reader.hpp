@@ -35,8 +35,10 @@ class AttributeReader {
   double number(const char* name, double lo, double hi, double fallback);
   double requiredNumber(const char* name, double lo, double hi);
   std::optional<int> integer(const char* name, int lo, int hi);
+  int requiredInteger(const char* name, int lo, int hi);
   // three numbers separated by spaces, each in [lo, hi]
   Vec3 vector3(const char* name, double lo, double hi, const Vec3& fallback);
+  Vec3 requiredVector3(const char* name, double lo, double hi);
 
   // the attributes the element writes out
   std::set<std::string> given() const;
@@ -45,6 +47,8 @@ class AttributeReader {
   void rejectUnknown() const;
 
  private:
+  // fails unless the element writes `name`
+  void require(const char* name) const;
   double parseNumber(const char* name, const std::string& s, double lo, double hi) const;
 
   const tinyxml2::XMLElement* element_;

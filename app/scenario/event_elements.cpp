@@ -31,8 +31,7 @@ PushEvent parsePush(const XMLElement* e, const std::string& file, double duratio
   PushEvent p;
   p.at = r.requiredNumber("at", 0.0, duration);
   p.body = r.requiredText("body");
-  if (!r.has("force")) r.fail("is missing the required attribute 'force'");
-  p.force = r.vector3("force", -1e5, 1e5, p.force);
+  p.force = r.requiredVector3("force", -1e5, 1e5);
   p.duration = r.requiredNumber("duration", 1e-3, 60);
   p.line = e->GetLineNum();
   r.rejectUnknown();

@@ -29,8 +29,7 @@ StairsSpec parseStairs(const XMLElement* e, const std::string& file) {
   s.x = r.requiredNumber("x", -1e3, 1e3);
   s.y = r.number("y", -1e3, 1e3, 0.0);
   s.z = r.number("z", -10, 10, 0.0);
-  if (!r.has("count")) r.fail("is missing the required attribute 'count'");
-  s.count = *r.integer("count", 1, 100);
+  s.count = r.requiredInteger("count", 1, 100);
   s.rise = r.requiredNumber("rise", -0.5, 0.5);
   if (s.rise == 0) r.fail("attribute 'rise' must not be 0 (use a box for a flat platform)");
   s.tread = r.requiredNumber("tread", 0.05, 10);
@@ -44,10 +43,8 @@ StairsSpec parseStairs(const XMLElement* e, const std::string& file) {
 BoxSpec parseBox(const XMLElement* e, const std::string& file) {
   AttributeReader r(e, file);
   BoxSpec s;
-  if (!r.has("pos")) r.fail("is missing the required attribute 'pos'");
-  if (!r.has("size")) r.fail("is missing the required attribute 'size'");
-  s.pos = r.vector3("pos", -1e3, 1e3, s.pos);
-  s.size = r.vector3("size", 1e-4, 1e3, s.size);
+  s.pos = r.requiredVector3("pos", -1e3, 1e3);
+  s.size = r.requiredVector3("size", 1e-4, 1e3);
   s.euler_deg = r.vector3("euler_deg", -360, 360, s.euler_deg);
   s.line = e->GetLineNum();
   r.rejectUnknown();

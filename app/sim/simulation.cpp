@@ -69,10 +69,10 @@ void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot) {
   mj_resetDataKeyframe(m, d, robot.home_key);
   mj_forward(m, d);
   double lift = -1e9;
-  const TerrainProbe terrain(m, d);
+  const TerrainProbe terrain(m);
   for (int s = 0; s < 2; ++s) {
     const double* p = d->site_xpos + 3 * robot.sole_sites[s];
-    lift = std::max(lift, terrain.height(p[0], p[1]) - p[2]);
+    lift = std::max(lift, terrain.height(d, p[0], p[1]) - p[2]);
   }
   const int root_qpos = m->jnt_qposadr[m->body_jntadr[robot.root_body]];
   d->qpos[root_qpos + 2] += lift;
@@ -149,7 +149,7 @@ void buildRunWorld(const Scenario& as_written, RunWorld& w) {
   placeRobot(w.m, w.d, w.robot);
   const double* base = w.d->xpos + 3 * w.robot.root_body;
   w.start_xy = Eigen::Vector2d(base[0], base[1]);
-  w.standing_height = base[2] - TerrainProbe(w.m, w.d).height(base[0], base[1]);
+  w.standing_height = base[2] - TerrainProbe(w.m).height(w.d, base[0], base[1]);
 }
 
 // A walk is planned and checked whole before any physics: a plan that breaks a joint range,

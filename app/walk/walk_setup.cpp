@@ -26,8 +26,8 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
   // for ray casts (static geoms only, so its state never matters)
   auto world = std::make_shared<DataPtr>(makeData(m));
   mj_copyData(world->get(), m, initial);
-  auto probe = std::make_shared<const TerrainProbe>(m, world->get());
-  w.terrain = [world, probe](double x, double y) { return probe->height(x, y); };
+  auto probe = std::make_shared<const TerrainProbe>(m);
+  w.terrain = [world, probe](double x, double y) { return probe->height(world->get(), x, y); };
 
   w.request.left0 = solePose(initial, robot.sole_sites[0]);
   w.request.right0 = solePose(initial, robot.sole_sites[1]);

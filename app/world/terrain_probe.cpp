@@ -22,12 +22,12 @@ bool rayTests(const mjModel* m, int g) {
 
 }  // namespace
 
-TerrainProbe::TerrainProbe(const mjModel* m, const mjData* d) : m_(m), d_(d) {
+TerrainProbe::TerrainProbe(const mjModel* m) : m_(m) {
   for (int g = 0; g < m->ngeom; ++g)
     if (rayTests(m, g)) geoms_.push_back(g);
 }
 
-double TerrainProbe::height(double x, double y) const {
+double TerrainProbe::height(const mjData* d, double x, double y) const {
   const mjtNum start[3] = {x, y, kTop};
   const mjtNum down[3] = {0, 0, -1};
   // mj_ray's loop over the listed geoms: the nearest hit, the first of equal ones
@@ -35,11 +35,11 @@ double TerrainProbe::height(double x, double y) const {
   for (const int g : geoms_) {
     mjtNum hit;
     if (m_->geom_type[g] == mjGEOM_MESH)
-      hit = mj_rayMesh(m_, d_, g, start, down);
+      hit = mj_rayMesh(m_, d, g, start, down);
     else if (m_->geom_type[g] == mjGEOM_HFIELD)
-      hit = mj_rayHfield(m_, d_, g, start, down);
+      hit = mj_rayHfield(m_, d, g, start, down);
     else
-      hit = mju_rayGeom(d_->geom_xpos + 3 * g, d_->geom_xmat + 9 * g, m_->geom_size + 3 * g,
+      hit = mju_rayGeom(d->geom_xpos + 3 * g, d->geom_xmat + 9 * g, m_->geom_size + 3 * g,
                         start, down, m_->geom_type[g]);
     if (hit >= 0 && (hit < dist || dist < 0)) dist = hit;
   }

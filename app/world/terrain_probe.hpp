@@ -13,21 +13,20 @@ namespace rh1 {
 
 class TerrainProbe {
  public:
-  // `d` holds the geoms' world poses (after mj_kinematics); it is read at every query and
-  // must outlive the probe
-  TerrainProbe(const mjModel* m, const mjData* d);
+  // the geoms are the model's: `m` must outlive the probe
+  explicit TerrainProbe(const mjModel* m);
 
-  // [m] the highest terrain surface a downward ray from high above (x, y) meets; 0 where it
-  // meets none. Equal to the mj_ray cast it replaces, bit for bit (same geoms, same order,
-  // same per-geom intersection functions).
-  double height(double x, double y) const;
+  // [m] the highest terrain surface a downward ray from high above (x, y) meets, with the
+  // geoms where `d` puts them (after mj_kinematics); 0 where it meets none. Equal to the
+  // mj_ray cast it replaces, bit for bit (same geoms, same order, same per-geom intersection
+  // functions).
+  double height(const mjData* d, double x, double y) const;
 
   // the geoms a query tests, in MuJoCo's order
   const std::vector<int>& geoms() const { return geoms_; }
 
  private:
   const mjModel* m_;
-  const mjData* d_;
   std::vector<int> geoms_;
 };
 

@@ -89,7 +89,8 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
                                toe - 10.0)});
 
   // When in the swing the toe-off peaks and the foot is level again: (0.4, 0.85) on one
-  // level, (0.3, 0.7) on one level for a quick swing; between levels (0.3, 0.95), the toe kept down over the nosing until the landing.
+  // level, (0.3, 0.7) on one level for a quick swing; between levels (0.3, 0.95), the toe
+  // kept down over the nosing until the landing.
   // (searched between levels only: on one level the angle alone does it, and two fewer
   // dimensions let a short search converge)
   if (stairs) {
@@ -100,8 +101,8 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
     // A quick swing forwards folds the trailing knee fast right after lift-off: a toe turned
     // down by 0.4 of the swing lags the shank and the trailing ankle passes -25° there (0.5 s
     // steps, 0.08 s double support, of 0.175 m: 1.2 km/h); the foot level again by 0.7, before
-    // the knee straightens for the landing. (0.3, 0.7): the hand-tuned 1.0 km/h gait's timing before there was
-    // shaping. Walking backwards the foot lifts from ahead of the hip, its ankle is not the
+    // the knee straightens for the landing. (0.3, 0.7): the hand-tuned 1.0 km/h gait's timing
+    // before there was shaping. Walking backwards the foot lifts from ahead of the hip, its ankle is not the
     // bound, and the earlier turn only moved the closed loop's ZMP to the heel edge (0.6 s
     // steps of 0.13 m backwards: 0 mm instead of 19 mm).
     v.push_back(fixed("toe_off_peak", 0.3, "a quick swing: peaks at 0.3 of the swing"));

@@ -6,14 +6,10 @@
 namespace lag {
 
 PreviewWindow::PreviewWindow(int size)
-    : size_(size), x_(2 * size, 0.0), y_(2 * size, 0.0), dx_(size, 0.0), dy_(size, 0.0) {
+    : size_(size),
+      p_(static_cast<size_t>(std::max(size, 1)), Eigen::Vector2d::Zero()),
+      change_(p_.size(), Eigen::Vector2d::Zero()) {
   if (size < 1) throw std::invalid_argument("PreviewWindow: size must be >= 1");
-}
-
-void PreviewWindow::storeChange(int i, const Eigen::Vector2d& change) {
-  const int s = slot(i);
-  dx_[s] = change.x();
-  dy_[s] = change.y();
 }
 
 void PreviewWindow::appendRun(std::deque<Run>& runs, long index, const Eigen::Vector2d& change) {
@@ -25,17 +21,12 @@ void PreviewWindow::appendRun(std::deque<Run>& runs, long index, const Eigen::Ve
   }
 }
 
-void PreviewWindow::push(const Eigen::Vector2d& p_W) {
-  const int last = slot(size_ - 1);
-  push(p_W, p_W - Eigen::Vector2d(x_[last], y_[last]));
-}
+void PreviewWindow::push(const Eigen::Vector2d& p_W) { push(p_W, p_W - p_[slot(size_ - 1)]); }
 
 void PreviewWindow::push(const Eigen::Vector2d& p_W, const Eigen::Vector2d& change) {
-  // the oldest slot becomes the newest: the span starting one further on ends there
-  x_[head_] = x_[head_ + size_] = p_W.x();
-  y_[head_] = y_[head_ + size_] = p_W.y();
-  dx_[head_] = change.x();
-  dy_[head_] = change.y();
+  // the oldest slot becomes the newest
+  p_[static_cast<size_t>(head_)] = p_W;
+  change_[static_cast<size_t>(head_)] = change;
   head_ = head_ + 1 == size_ ? 0 : head_ + 1;
   ++front_;
   if (!runs_valid_) return;
@@ -46,34 +37,21 @@ void PreviewWindow::push(const Eigen::Vector2d& p_W, const Eigen::Vector2d& chan
 }
 
 void PreviewWindow::set(int i, const Eigen::Vector2d& p_W) {
-  const int s = slot(i);
-  x_[s] = x_[s + size_] = p_W.x();
-  y_[s] = y_[s + size_] = p_W.y();
-  if (i > 0) {
-    const int before = slot(i - 1);
-    storeChange(i, p_W - Eigen::Vector2d(x_[before], y_[before]));
-  }
-  if (i + 1 < size_) {
-    const int after = slot(i + 1);
-    storeChange(i + 1, Eigen::Vector2d(x_[after], y_[after]) - p_W);
-  }
+  p_[slot(i)] = p_W;
+  if (i > 0) change_[slot(i)] = p_W - p_[slot(i - 1)];
+  if (i + 1 < size_) change_[slot(i + 1)] = p_[slot(i + 1)] - p_W;
   runs_valid_ = false;
 }
 
 void PreviewWindow::set(int i, const Eigen::Vector2d& p_W, const Eigen::Vector2d& change) {
-  const int s = slot(i);
-  x_[s] = x_[s + size_] = p_W.x();
-  y_[s] = y_[s + size_] = p_W.y();
-  storeChange(i, change);
+  p_[slot(i)] = p_W;
+  change_[slot(i)] = change;
   runs_valid_ = false;
 }
 
 void PreviewWindow::rebuildRuns() const {
   runs_.clear();
-  for (int j = 1; j < size_; ++j) {
-    const int s = slot(j);
-    appendRun(runs_, front_ + j, Eigen::Vector2d(dx_[s], dy_[s]));
-  }
+  for (int j = 1; j < size_; ++j) appendRun(runs_, front_ + j, change_[slot(j)]);
   runs_valid_ = true;
 }
 

@@ -9,12 +9,9 @@
 
 namespace lag {
 
-// Holds p_ref(k), ..., p_ref(k+N) for the two axes. Sliding by one sample costs O(1): every
-// value is stored twice, at i and i + size, so the window is always one contiguous span the
-// preview controller can take a dot product over.
-//
-// The window also keeps each sample's change from the one before, Δp(k+j), as runs of equal
-// change. The preview feed-forward Σ_j Gp(j)·Δp(k+j) then costs one term per run instead of
+// Holds p_ref(k), ..., p_ref(k+N) for the two axes in a ring: sliding by one sample costs
+// O(1). The window also keeps each sample's change from the one before, Δp(k+j), as runs of
+// equal change. The preview feed-forward Σ_j Gp(j)·Δp(k+j) then costs one term per run instead of
 // one per sample: a walk's ZMP reference holds still through every single support (no run)
 // and ramps only in double support, and the second stage's errors change by one slope per
 // 10-sample stretch, so a window of 1601 samples holds a few hundred runs.
@@ -34,9 +31,7 @@ class PreviewWindow {
   void set(int i, const Eigen::Vector2d& p_W);
   void set(int i, const Eigen::Vector2d& p_W, const Eigen::Vector2d& change);
 
-  Eigen::Vector2d front() const { return {x_[head_], y_[head_]}; }
-  Eigen::Map<const Eigen::VectorXd> xs() const { return {x_.data() + head_, size_}; }
-  Eigen::Map<const Eigen::VectorXd> ys() const { return {y_.data() + head_, size_}; }
+  Eigen::Vector2d front() const { return p_[static_cast<size_t>(head_)]; }
 
   // Σ_{j=1}^{size−1} w(j)·Δp(k+j), given the prefix sums W[j] = w(1) + … + w(j), W[0] = 0
   // (size entries)
@@ -47,16 +42,17 @@ class PreviewWindow {
     long begin, end;  // the samples' absolute indices, [begin, end)
     Eigen::Vector2d change;
   };
-  int slot(int i) const { return head_ + i >= size_ ? head_ + i - size_ : head_ + i; }
-  void storeChange(int i, const Eigen::Vector2d& change);
+  size_t slot(int i) const {
+    return static_cast<size_t>(head_ + i >= size_ ? head_ + i - size_ : head_ + i);
+  }
   static void appendRun(std::deque<Run>& runs, long index, const Eigen::Vector2d& change);
   void rebuildRuns() const;
 
   int size_;
   int head_ = 0;     // storage index of sample 0, in [0, size)
   long front_ = 0;   // absolute index of sample 0 (pushes so far)
-  std::vector<double> x_, y_;    // the values, twice
-  std::vector<double> dx_, dy_;  // the changes, once, by storage index
+  std::vector<Eigen::Vector2d> p_;       // the values, by storage index
+  std::vector<Eigen::Vector2d> change_;  // each value's change from the one before
   // the runs of equal nonzero change of samples 1 … size − 1, oldest first; rebuilt from the
   // changes after a refill
   mutable std::deque<Run> runs_;

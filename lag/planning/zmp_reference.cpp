@@ -30,45 +30,33 @@ Eigen::Vector2d ZmpReference::medianPoint(int step) const {
   return 0.5 * (p_W_feet_[step] + p_W_feet_[step + 1]);
 }
 
-Eigen::Vector2d ZmpReference::at(const Phase& phase) const {
+std::optional<ZmpReference::Move> ZmpReference::moveAt(const Phase& phase) const {
   const int n = phase.step;
   switch (phase.kind) {
     case PhaseKind::kStart: {
       // hold, then shift onto the first support foot feet[1] during the last double support
-      const double hold_s = schedule_.startDuration() - schedule_.doubleSupportTime();
-      const double s = (phase.t_s - hold_s) / schedule_.doubleSupportTime();
-      return lerp(p_start_W_, p_W_feet_[1], s);
-    }
-    case PhaseKind::kSingle:
-      return p_W_feet_[n];
-    case PhaseKind::kDouble: {
-      const Eigen::Vector2d& p_to = n == schedule_.numSteps() ? p_final_W_ : p_W_feet_[n + 1];
-      return lerp(p_W_feet_[n], p_to, phase.t_s / phase.duration_s);
-    }
-    case PhaseKind::kEnd:
-      break;
-  }
-  return p_final_W_;
-}
-
-std::optional<Eigen::Vector2d> ZmpReference::rampRate(const Phase& phase) const {
-  const int n = phase.step;
-  switch (phase.kind) {
-    case PhaseKind::kStart: {
       const double ds = schedule_.doubleSupportTime();
-      const double s = (phase.t_s - (schedule_.startDuration() - ds)) / ds;
-      if (!(s > 0.0 && s < 1.0)) return std::nullopt;
-      return (p_W_feet_[1] - p_start_W_) / ds;
+      const double hold_s = schedule_.startDuration() - ds;
+      return Move{&p_start_W_, &p_W_feet_[1], (phase.t_s - hold_s) / ds, ds};
     }
     case PhaseKind::kDouble: {
-      const double s = phase.t_s / phase.duration_s;
-      if (!(s > 0.0 && s < 1.0)) return std::nullopt;
-      const Eigen::Vector2d& p_to = n == schedule_.numSteps() ? p_final_W_ : p_W_feet_[n + 1];
-      return (p_to - p_W_feet_[n]) / phase.duration_s;
+      const Eigen::Vector2d* p_to = n == schedule_.numSteps() ? &p_final_W_ : &p_W_feet_[n + 1];
+      return Move{&p_W_feet_[n], p_to, phase.t_s / phase.duration_s, phase.duration_s};
     }
     default:
       return std::nullopt;
   }
+}
+
+Eigen::Vector2d ZmpReference::at(const Phase& phase) const {
+  if (const std::optional<Move> move = moveAt(phase)) return lerp(*move->from, *move->to, move->s);
+  return phase.kind == PhaseKind::kSingle ? p_W_feet_[phase.step] : p_final_W_;
+}
+
+std::optional<Eigen::Vector2d> ZmpReference::rampRate(const Phase& phase) const {
+  const std::optional<Move> move = moveAt(phase);
+  if (!move || !(move->s > 0.0 && move->s < 1.0)) return std::nullopt;
+  return (*move->to - *move->from) / move->duration_s;
 }
 
 std::optional<Eigen::Vector2d> ZmpReference::rampRateBetween(const Phase& before,

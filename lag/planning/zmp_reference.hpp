@@ -46,6 +46,18 @@ class ZmpReference {
   Eigen::Vector2d footPoint(int i) const { return p_W_feet_.at(i); }
 
  private:
+  // a linear move of the reference: from `from` to `to` over duration_s, s of the way along
+  // (not clamped: before or past the move's ends outside [0, 1])
+  struct Move {
+    const Eigen::Vector2d* from;
+    const Eigen::Vector2d* to;
+    double s;
+    double duration_s;
+  };
+  // the start's shift (its hold included, at s ≤ 0) or a double support's move; none in
+  // single support and at the end
+  std::optional<Move> moveAt(const Phase& phase) const;
+
   GaitSchedule schedule_;
   std::vector<Eigen::Vector2d> p_W_feet_;  // feet[i] sole centres, projected
   Eigen::Vector2d p_start_W_;

@@ -32,14 +32,14 @@ TEST_P(TerrainProbeTest, EqualsMujocoRayBitForBit) {
   const mjModel* m = model.get();
   const DataPtr data = makeData(m);
   mj_forward(m, data.get());
-  const TerrainProbe probe(m, data.get());
+  const TerrainProbe probe(m);
   ASSERT_LT(probe.geoms().size(), static_cast<size_t>(m->ngeom));  // the robot is left out
 
   int off_floor = 0;
   // a 5 mm grid over the walking area, and the robot's feet and base right above
   for (double x = -1.0; x <= 4.5; x += 0.005) {
     for (double y = -1.5; y <= 1.5; y += 0.05) {
-      const double h = probe.height(x, y);
+      const double h = probe.height(data.get(), x, y);
       ASSERT_EQ(h, rayHeight(m, data.get(), x, y)) << "at (" << x << ", " << y << ")";
       off_floor += h != 0.0;
     }

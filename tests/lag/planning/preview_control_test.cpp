@@ -157,7 +157,13 @@ TEST(PreviewControllerTest, RunByRunFeedForwardEqualsTheDotProduct) {
       shift = 0.02;
       for (int j = 0; j <= n; ++j) window.set(j, zmp(k + j, shift));
     }
-    dense.update(window.xs(), window.ys());
+    Eigen::VectorXd x_ref(n + 1), y_ref(n + 1);  // the same samples, for the dot product
+    for (int j = 0; j <= n; ++j) {
+      x_ref(j) = zmp(k + j, shift).x();
+      y_ref(j) = zmp(k + j, shift).y();
+    }
+    ASSERT_EQ(window.front(), Eigen::Vector2d(x_ref(0), y_ref(0)));
+    dense.update(x_ref, y_ref);
     by_runs.update(window);
     worst = std::max(worst, (dense.position() - by_runs.position()).norm());
     if (k % 3 == 0) {

@@ -41,6 +41,15 @@ class WholeBody : public ::testing::Test {
   Eigen::Vector3d mujocoCom() const {
     return Eigen::Vector3d(data_->subtree_com + 3 * robot_.root_body);
   }
+  // a straight walk of `steps` steps of lx from the feet 0.18 m apart, the COM over them
+  static lag::WalkRequest straightWalk(int steps, double lx, double com_height_m) {
+    lag::WalkRequest walk;
+    walk.left0 = foot(0, 0.09, 0, 0);
+    walk.right0 = foot(0, -0.09, 0, 0);
+    walk.p_W_com0 = {0.0, 0.0, com_height_m};
+    walk.steps.assign(static_cast<size_t>(steps), lag::StepParams{lx, 0.18, 0.0, 0.0, 0.0, 0.0});
+    return walk;
+  }
   static lag::FootPose foot(double x, double y, double z, double yaw_deg, double pitch_deg = 0) {
     lag::FootPose f;
     f.p_W = {x, y, z};
@@ -213,12 +222,8 @@ TEST_F(WholeBody, PlannedWalkIsWithinTheRobotsLimits) {
   lag::GaitParams gait;
   gait.com_height_m = 0.76;
   gait.swing_height_m = 0.02;
-  lag::WalkRequest walk;
-  walk.left0 = foot(0, 0.09, 0, 0);
-  walk.right0 = foot(0, -0.09, 0, 0);
-  walk.p_W_com0 = {0.0, 0.0, gait.com_height_m};  // over the soles' centres
-  walk.steps.assign(4, lag::StepParams{0.06, 0.18, 0.0, 0.0, 0.0, 0.0});
-  const std::vector<lag::GaitSample> plan = lag::planWalk(gait, walk);
+  const std::vector<lag::GaitSample> plan =
+      lag::planWalk(gait, straightWalk(4, 0.06, gait.com_height_m));
 
   std::vector<lag::Configuration> motion;
   std::vector<lag::SupportPhase> support;
@@ -262,12 +267,8 @@ TEST_F(WholeBody, SmoothWalkSolvesInAboutOneIterationWithTheSamePose) {
   lag::GaitParams gait;
   gait.com_height_m = 0.76;
   gait.dt_s = 0.001;
-  lag::WalkRequest walk;
-  walk.left0 = foot(0, 0.09, 0, 0);
-  walk.right0 = foot(0, -0.09, 0, 0);
-  walk.p_W_com0 = {0.0, 0.0, gait.com_height_m};
-  walk.steps.assign(6, lag::StepParams{0.12, 0.18, 0.0, 0.0, 0.0, 0.0});
-  const std::vector<lag::GaitSample> plan = lag::planWalk(gait, walk);
+  const std::vector<lag::GaitSample> plan =
+      lag::planWalk(gait, straightWalk(6, 0.12, gait.com_height_m));
 
   params_.com_tolerance_m = 1e-9;
   lag::WholeBodyReferenceSolver along(tree(), lag::WholeBodyLayout::fromTree(tree()), params_);
