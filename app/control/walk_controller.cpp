@@ -143,9 +143,9 @@ void WalkController::refitAtLanding(const SensorState& state) {
 
 void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading) {
   const lag::GaitSample& plan = sample_[1];
-  // stepping: a DCM error that the ankles cannot absorb before touchdown moves the landing
-  // (not on followed terrain: a moved landing would need the terrain under it fitted again)
-  if (plan.phase.kind == lag::PhaseKind::kSingle && !setup_.follow_terrain) {
+  // stepping: a DCM error that the ankles cannot absorb before touchdown moves the landing;
+  // on followed terrain onto the ground at the moved spot, if the sole rests there as planned
+  if (plan.phase.kind == lag::PhaseKind::kSingle) {
     if (adjusted_step_ != plan.phase.step) {
       adjusted_step_ = plan.phase.step;
       landing_shift_.setZero();
@@ -153,11 +153,15 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
     const Eigen::Vector2d dcm_error =
         (est.p_W_com + est.v_W_com / omega_ - plan.p_W_com - plan.v_W_com / omega_).head<2>();
     const bool left_flies = plan.support == lag::SupportPhase::kRight;
-    if (const auto change =
-            lag::landingAdjustment(step_gains_, omega_, dcm_error, planner_->timeToLanding(),
-                                   heading, landing_shift_, left_flies)) {
-      planner_->shiftSwingLanding(*change);
+    const auto change = lag::landingAdjustment(step_gains_, omega_, dcm_error,
+                                               planner_->timeToLanding(), heading, landing_shift_,
+                                               left_flies);
+    if (!change) return;
+    if (!setup_.follow_terrain) {
+      planner_->shiftSwingLanding(Eigen::Vector3d(change->x(), change->y(), 0.0));
       landing_shift_ += *change;
+    } else if (const auto moved = changes_->moveLanding(plan.phase.step, *change, *planner_)) {
+      landing_shift_ += *moved;
     }
   }
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "lag/planning/foothold.hpp"
+
 #include "app/core/errors.hpp"
 
 namespace rh1 {
@@ -41,6 +43,41 @@ void StepChanges::landed(const Eigen::Vector2d& drift, lag::TwoStagePlanner& pla
   if (!setup_.follow_terrain) return;  // flat ground: a drift changes nothing
   drift_ = drift;
   refit(planner);
+}
+
+std::optional<Eigen::Vector2d> StepChanges::moveLanding(int step, const Eigen::Vector2d& change,
+                                                        lag::TwoStagePlanner& planner) {
+  constexpr double kSameSlope = 0.005;  // [rise per metre] about 0.3 deg
+  // a copy: moving the landing lays the footsteps out anew
+  const lag::Footstep landing = planner.footsteps().at(static_cast<size_t>(step) + 1);
+  const lag::FootPose& planned = landing.pose;
+  const double rise_fwd = -std::tan(planned.rpy.y()), rise_left = std::tan(planned.rpy.x());
+  for (const double share : {1.0, 0.75, 0.5, 0.25}) {
+    const Eigen::Vector2d move = share * change;
+    const lag::SoleGround ground = lag::groundUnderSole(planned.p_W.head<2>() + move,
+                                                        planned.yaw(), setup_.terrain, setup_.sole);
+    const lag::RestingPlane& plane = ground.plane;
+    if (plane.unevenness_m > lag::kMaxFootholdUnevenness_m) continue;
+    if (std::abs(plane.rise_fwd - rise_fwd) > kSameSlope ||
+        std::abs(plane.rise_left - rise_left) > kSameSlope)
+      continue;
+    if (setup_.sole.keep_zmp_from_edges &&
+        (ground.support_clearance_m < setup_.sole.edge_clearance_m || ground.riser_ahead))
+      continue;
+    const double dz = plane.height_m - planned.p_W.z();
+    planner.shiftSwingLanding(Eigen::Vector3d(move.x(), move.y(), dz));
+
+    // the step as re-fits lay it out: its offset, in the landing's heading frame, moved too
+    lag::StepParams& p = setup_.steps.at(static_cast<size_t>(step) - 1).params;
+    const double c = std::cos(planned.yaw()), s = std::sin(planned.yaw());
+    const double lateral_sign = landing.side == lag::Side::kLeft ? 1.0 : -1.0;
+    p.lx += c * move.x() + s * move.y();
+    p.ly += lateral_sign * (-s * move.x() + c * move.y());
+    p.lz += dz;
+    refit(planner);
+    return move;
+  }
+  return std::nullopt;
 }
 
 void StepChanges::refit(lag::TwoStagePlanner& planner) {

@@ -21,7 +21,7 @@ std::vector<Footstep> planFootsteps(const FootPose& left0, const FootPose& right
 
 std::vector<Footstep> planFootsteps(const FootPose& left0, const FootPose& right0, Side first_swing,
                                     const std::vector<StepParams>& steps,
-                                    const std::vector<Eigen::Vector2d>& landing_shifts) {
+                                    const std::vector<Eigen::Vector3d>& landing_shifts) {
   std::vector<Footstep> feet;
   feet.reserve(steps.size() + 2);
 
@@ -35,7 +35,7 @@ std::vector<Footstep> planFootsteps(const FootPose& left0, const FootPose& right
     const Footstep& support = feet.back();
     const Side landing_side = opposite(support.side);
     FootPose landing = landingPose(support.pose, steps[n], landing_side);
-    if (n < landing_shifts.size()) landing.p_W.head<2>() += landing_shifts[n];
+    if (n < landing_shifts.size()) landing.p_W += landing_shifts[n];
     feet.push_back({landing_side, landing});
   }
   return feet;

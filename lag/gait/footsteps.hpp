@@ -36,10 +36,11 @@ FootPose landingPose(const FootPose& support, const StepParams& step, Side landi
 // first_swing.
 std::vector<Footstep> planFootsteps(const FootPose& left0, const FootPose& right0, Side first_swing,
                                     const std::vector<StepParams>& steps);
-// As above, with landing n moved horizontally by landing_shifts[n - 1] (missing: none) before
-// the later landings are placed from it: a landing moved to catch the robot after a push.
+// As above, with landing n moved by landing_shifts[n - 1] (world; missing: none) before the
+// later landings are placed from it: a landing moved to catch the robot after a push (and, on
+// uneven ground, raised or lowered onto the ground at the moved spot).
 std::vector<Footstep> planFootsteps(const FootPose& left0, const FootPose& right0, Side first_swing,
                                     const std::vector<StepParams>& steps,
-                                    const std::vector<Eigen::Vector2d>& landing_shifts);
+                                    const std::vector<Eigen::Vector3d>& landing_shifts);
 
 }  // namespace lag

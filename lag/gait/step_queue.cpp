@@ -43,11 +43,11 @@ void StepQueue::replaceFuture(std::vector<StepParams> steps) {
   replan();
 }
 
-void StepQueue::shiftLanding(int step, const Eigen::Vector2d& shift) {
+void StepQueue::shiftLanding(int step, const Eigen::Vector3d& shift) {
   if (step < 1 || step > numSteps())
     throw std::out_of_range("StepQueue::shiftLanding: no such step");
   if (landing_shifts_.size() < static_cast<size_t>(step))
-    landing_shifts_.resize(static_cast<size_t>(step), Eigen::Vector2d::Zero());
+    landing_shifts_.resize(static_cast<size_t>(step), Eigen::Vector3d::Zero());
   landing_shifts_[static_cast<size_t>(step - 1)] += shift;
   replan();
 }

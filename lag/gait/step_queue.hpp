@@ -44,9 +44,9 @@ class StepQueue {
 
   // replaces the steps not yet started by steps (which may be more or fewer)
   void replaceFuture(std::vector<StepParams> steps);
-  // moves the landing of `step` (started or not) horizontally by `shift`, and every later
-  // landing with it (they are placed from it)
-  void shiftLanding(int step, const Eigen::Vector2d& shift);
+  // moves the landing of `step` (started or not) by `shift` (world), and every later landing
+  // with it (they are placed from it)
+  void shiftLanding(int step, const Eigen::Vector3d& shift);
 
  private:
   void replan();
@@ -56,7 +56,7 @@ class StepQueue {
   Side first_swing_;
   std::vector<StepParams> steps_;
   int num_started_ = 0;
-  std::vector<Eigen::Vector2d> landing_shifts_;  // per step, from shiftLanding()
+  std::vector<Eigen::Vector3d> landing_shifts_;  // per step, from shiftLanding()
   std::vector<Footstep> feet_;
 };
 

@@ -215,4 +215,15 @@ Foothold fitFoothold(const FootPose& support, const StepParams& level, Side side
   return out;
 }
 
+SoleGround groundUnderSole(const Eigen::Vector2d& centre, double heading_rad,
+                           const GroundHeight& ground, const FootholdOptions& options) {
+  const Eigen::Vector2d fwd(std::cos(heading_rad), std::sin(heading_rad));
+  const Ground g = groundUnder(centre, fwd, ground, options);
+  SoleGround out;
+  out.plane = g.plane;
+  out.support_clearance_m = supportClearance(g, centre, fwd, ground, options);
+  out.riser_ahead = options.riser_clearance_m > 0 && riserAhead(g, centre, fwd, ground, options);
+  return out;
+}
+
 }  // namespace lag

@@ -54,4 +54,17 @@ struct Foothold {
 Foothold fitFoothold(const FootPose& support, const StepParams& level, Side side,
                      const GroundHeight& ground, const FootholdOptions& options);
 
+// The ground under a sole centred at `centre` [m] heading `heading_rad`, as a landing fitted
+// there would meet it: the plane it rests on, and how far its ZMP point
+// (options.support_point_x_m) lies from where that support ends (a change of slope, or the end
+// of the face it rests on) [m]. For a landing moved after it was fitted (a step that catches a
+// push).
+struct SoleGround {
+  RestingPlane plane;
+  double support_clearance_m = 0;
+  bool riser_ahead = false;  // a riser within options.riser_clearance_m of the toe (0: unchecked)
+};
+SoleGround groundUnderSole(const Eigen::Vector2d& centre, double heading_rad,
+                           const GroundHeight& ground, const FootholdOptions& options);
+
 }  // namespace lag

@@ -78,8 +78,14 @@ void GaitPlanner::rebuild() {
   for (Footstep& f : zmp_points)
     f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(params_.zmp_offset_x_m, 0, 0);
   zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>());
+  const double now = time();
+  const QuinticState before = comHeightAt(now);
   com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m,
                             params_.com_height_lag_s);
+  const QuinticState after = com_z_.at(now);
+  const QuinticState jump{before.pos - after.pos, before.vel - after.vel, before.acc - after.acc};
+  if (jump.pos != 0.0 || jump.vel != 0.0 || jump.acc != 0.0)
+    com_z_blend_ = HeightBlend{now, Quintic(params_.step_time_s, jump, {0.0, 0.0, 0.0})};
   pelvis_pitch_ = torsoLeanProfile(queue_.footsteps(), schedule_, params_.torso_lean);
   for (int j = 0; j < window_.size(); ++j) {
     const Phase phase = schedule_.at(static_cast<double>(tick_ + j) * params_.dt_s);
@@ -93,6 +99,17 @@ void GaitPlanner::rebuild() {
     }
     far_phase_ = phase;
   }
+}
+
+QuinticState GaitPlanner::comHeightAt(double t_s) const {
+  QuinticState z = com_z_.at(t_s);
+  if (com_z_blend_ && t_s >= com_z_blend_->from_s) {
+    const QuinticState b = com_z_blend_->share.evaluate(t_s - com_z_blend_->from_s);
+    z.pos += b.pos;
+    z.vel += b.vel;
+    z.acc += b.acc;
+  }
+  return z;
 }
 
 void GaitPlanner::pushFarSample() {
@@ -138,13 +155,13 @@ FootState GaitPlanner::swingFoot(int step, double t_s) {
   const double T = schedule_.singleSupportTime();
   for (const LandingBlend& b : blends_) {
     const QuinticState s = b.share.evaluate(t_s - b.from_s);
-    flat.pose.p_W.head<2>() += s.pos * b.shift;
-    flat.v_W.head<2>() += s.vel * b.shift;
+    flat.pose.p_W += s.pos * b.shift;
+    flat.v_W += s.vel * b.shift;
   }
   return applyToeOff(flat, t_s, T, params_.toe_off);
 }
 
-void GaitPlanner::shiftSwingLanding(const Eigen::Vector2d& shift) {
+void GaitPlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
   if (last_phase_.kind != PhaseKind::kSingle || timeToLanding() <= 0)
     throw std::logic_error("shiftSwingLanding: no foot is flying");
   const int step = last_phase_.step;
@@ -212,7 +229,7 @@ GaitSample GaitPlanner::step() {
   }
 
   // the COM: x, y from the preview controller, z following the support
-  const QuinticState z = com_z_.at(t);
+  const QuinticState z = comHeightAt(t);
   sample.zmp_ref_W = window_.front();
   sample.p_W_com << controller_.position(), z.pos;
   sample.v_W_com << controller_.velocity(), z.vel;
@@ -233,7 +250,7 @@ bool GaitPlanner::finished() const {
   return (controller_.position() - zmp_.finalPoint()).norm() < kRestPosition_m &&
          controller_.velocity().norm() < kRestVelocity_mps &&
          controller_.acceleration().norm() < kRestAcceleration_mps2 &&
-         std::abs(com_z_.at(t).vel) < kRestVelocity_mps;
+         std::abs(comHeightAt(t).vel) < kRestVelocity_mps;
 }
 
 std::vector<GaitSample> planWalk(const GaitParams& params, const WalkRequest& walk,

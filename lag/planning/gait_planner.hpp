@@ -98,11 +98,12 @@ class GaitPlanner {
   // the sample at time(), then moves one tick on
   GaitSample step();
 
-  // In single support: moves the flying foot's landing horizontally by `shift` (and the
-  // steps after it with it); the swing foot blends onto the new landing from where it is,
-  // with its velocity and acceleration continuous. A step that catches a push. Throws
-  // std::logic_error outside single support.
-  void shiftSwingLanding(const Eigen::Vector2d& shift);
+  // In single support: moves the flying foot's landing by `shift` (world; and the steps after
+  // it with it); the swing foot blends onto the new landing from where it is, with its
+  // velocity and acceleration continuous. A step that catches a push; shift.z() lets it land
+  // on ground of another height at the moved spot. Throws std::logic_error outside single
+  // support.
+  void shiftSwingLanding(const Eigen::Vector3d& shift);
   // [s] time left until the flying foot lands; 0 outside single support
   double timeToLanding() const;
 
@@ -132,6 +133,7 @@ class GaitPlanner {
  private:
   void rebuild();
   void pushFarSample();  // slides the preview window one tick on
+  QuinticState comHeightAt(double t_s) const;  // com_z_ with com_z_blend_
   FootState swingFoot(int step, double t_s);
 
   GaitParams params_;
@@ -151,10 +153,18 @@ class GaitPlanner {
   int swing_step_ = 0;
   struct LandingBlend {
     double from_s;          // [s] local swing time the blend starts at
-    Eigen::Vector2d shift;  // [m]
+    Eigen::Vector3d shift;  // [m]
     Quintic share;          // of the shift, 0 -> 1 from from_s to landing
   };
   std::vector<LandingBlend> blends_;  // of swing_step_
+  // A landing moved in height while the COM is already changing level towards it would make
+  // the rebuilt height profile jump: the jump (height, rate, acceleration at the rebuild) is
+  // added back and blended out over a step time.
+  struct HeightBlend {
+    double from_s;  // [s] walk time of the rebuild
+    Quintic share;  // [m] of the COM height added, from the jump to 0
+  };
+  std::optional<HeightBlend> com_z_blend_;
 };
 
 // The whole plan (for `rh1bench plan`): step() until finished(), plus the final resting sample.

@@ -209,7 +209,7 @@ void TwoStagePlanner::replaceFutureSteps(std::vector<StepParams> steps) {
   if (lookahead_) restartLookahead();
 }
 
-void TwoStagePlanner::shiftSwingLanding(const Eigen::Vector2d& shift) {
+void TwoStagePlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
   catchUp();
   now_.shiftSwingLanding(shift);
   if (lookahead_) restartLookahead();

@@ -51,7 +51,7 @@ class TwoStagePlanner {
   // GaitPlanner::replaceFutureSteps, then the look-ahead again from now
   void replaceFutureSteps(std::vector<StepParams> steps);
   // GaitPlanner::shiftSwingLanding, then the look-ahead again from now
-  void shiftSwingLanding(const Eigen::Vector2d& shift);
+  void shiftSwingLanding(const Eigen::Vector3d& shift);
   double timeToLanding() const;
   // the first stage at rest and the correction settled
   bool finished() const;

@@ -294,3 +294,69 @@ TEST_F(WalkTest, LandingRefitsTheStepsNotYetStartedToWhereTheFeetAre) {
 
 }  // namespace
 }  // namespace rh1
+
+namespace rh1 {
+namespace {
+
+// Stepping on followed terrain: a landing moved up a ramp rises with the ground there and the
+// steps after it are fitted again from it; a move that would put the sole across the ramp's
+// top edge is cut back to a spot on the slope, or refused.
+TEST_F(WalkTest, ALandingMovedOnARampRestsOnTheGroundThere) {
+  const Scenario s = parseScenarioFile(kScenarios + "ramp_up_5deg.xml");
+  ModelPtr m = buildWorld(s);
+  const RobotModel robot = readRobotModel(m.get(), s.robot_model);
+  DataPtr d = makeData(m.get());
+  placeRobot(m.get(), d.get(), robot);
+  const LagModel lag_model = buildLagModel(m.get(), s.robot_model);
+  struct Moved {
+    std::optional<Eigen::Vector2d> move;
+    lag::Footstep before, after;
+  };
+  // mid swing of `step`, then the landing asked to move by `change`
+  auto moveAt = [&](int step, const Eigen::Vector2d& change) {
+    WalkSetup setup = makeWalkSetup(m.get(), robot, s, d.get());
+    auto planner = makePlanner(setup, s, lag_model);
+    StepChanges changes(setup, s);
+    lag::GaitSample sample = planner->step();
+    while (!(sample.phase.kind == lag::PhaseKind::kSingle && sample.phase.step == step &&
+             planner->timeToLanding() < 0.35))
+      sample = planner->step();
+    Moved out;
+    out.before = planner->footsteps()[static_cast<size_t>(step) + 1];
+    out.move = changes.moveLanding(step, change, *planner);
+    out.after = planner->footsteps()[static_cast<size_t>(step) + 1];
+    return std::make_pair(out, setup.terrain);
+  };
+  const double slope = std::tan(5 * lag::kPi / 180);
+  // step 10 lands about 0.85 m along the floor, a quarter of the way up the 1.6 m slope
+  const auto [up, terrain] = moveAt(10, {0.05, 0.01});
+  ASSERT_TRUE(up.move.has_value());
+  EXPECT_LT((*up.move - Eigen::Vector2d(0.05, 0.01)).norm(), 1e-12);
+  const Eigen::Vector3d moved = up.after.pose.p_W - up.before.pose.p_W;
+  EXPECT_LT((moved.head<2>() - *up.move).norm(), 1e-9);
+  EXPECT_NEAR(moved.z(), 0.05 * slope, 1e-6);
+  EXPECT_NEAR(up.after.pose.p_W.z(), terrain(up.after.pose.p_W.x(), up.after.pose.p_W.y()), 1e-6);
+
+  // the last landing wholly on the slope (its top edge at x = 2.2), asked 20 cm further on:
+  // the move is cut back (to a quarter) so that, as the plan's own landings across the edge,
+  // the sole rests on the slope with its ZMP point the edge clearance inside it
+  WalkSetup setup = makeWalkSetup(m.get(), robot, s, d.get());
+  ASSERT_TRUE(setup.sole.keep_zmp_from_edges);
+  const std::vector<lag::Footstep> feet = lag::planFootsteps(
+      setup.request.left0, setup.request.right0, setup.request.first_swing, setup.request.steps);
+  int last_on_slope = 0;
+  for (size_t i = 2; i < feet.size(); ++i)
+    if (feet[i].pose.p_W.x() + 0.11 < 2.2) last_on_slope = static_cast<int>(i) - 1;
+  const Moved edge = moveAt(last_on_slope, {0.20, 0.0}).first;
+  const lag::FootPose& p = edge.after.pose;
+  ASSERT_TRUE(edge.move.has_value());
+  EXPECT_LT(edge.move->norm(), 0.20 - 1e-9);
+  EXPECT_GT(edge.move->norm(), 0.0);
+  EXPECT_NEAR(p.rpy.y(), edge.before.pose.rpy.y(), 1e-12);  // on the slope still
+  const double zmp_point_x = p.p_W.x() + setup.sole.support_point_x_m * std::cos(p.rpy.y());
+  EXPECT_LT(zmp_point_x, 2.2 - setup.sole.edge_clearance_m + 0.006);  // edges on a grid
+  EXPECT_NEAR(p.p_W.z(), edge.before.pose.p_W.z() + slope * edge.move->x(), 1e-6);
+}
+
+}  // namespace
+}  // namespace rh1

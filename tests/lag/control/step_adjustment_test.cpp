@@ -60,7 +60,7 @@ TEST(StepAdjustment, PlannerBlendsTheFlyingFootOntoTheMovedLanding) {
   ASSERT_EQ(last.phase.kind, PhaseKind::kSingle);
   EXPECT_NEAR(planner.timeToLanding(), 0.3, 2e-3);
   const Eigen::Vector2d shift(0.03, -0.02);
-  planner.shiftSwingLanding(shift);
+  planner.shiftSwingLanding(Eigen::Vector3d(shift.x(), shift.y(), 0.0));
   // the landing and every later footstep moved; earlier ones did not
   const std::vector<Footstep>& after = planner.footsteps();
   EXPECT_LT((after[2].pose.p_W - before[2].pose.p_W).norm(), 1e-12);
@@ -79,7 +79,7 @@ TEST(StepAdjustment, PlannerBlendsTheFlyingFootOntoTheMovedLanding) {
   EXPECT_LT(worst_jump, 2e-3);  // [m] a tick; the swing moves ~1 mm a tick at mid swing
   EXPECT_LT((s.right.pose.p_W - after[3].pose.p_W).norm(), 1e-9);
   // outside single support it refuses
-  EXPECT_THROW(planner.shiftSwingLanding(shift), std::logic_error);
+  EXPECT_THROW(planner.shiftSwingLanding(Eigen::Vector3d(shift.x(), shift.y(), 0.0)), std::logic_error);
 }
 
 }  // namespace

@@ -65,3 +65,34 @@ TEST(Foothold, TheShiftKeepsTheZmpPointClearOfAChangeOfSlope) {
 
 }  // namespace
 }  // namespace lag
+
+namespace lag {
+namespace {
+
+// The ground under a sole placed anywhere (a landing moved to catch a push): a plane's own
+// height and slopes, a ZMP point's distance to a change of slope, a riser ahead of the toe.
+TEST(Foothold, GroundUnderASoleGivesThePlaneTheClearanceAndARiserAhead) {
+  const double t = std::tan(degToRad(5));
+  const GroundHeight ramp = [&](double x, double) { return 0.02 + x * t; };
+  FootholdOptions options;
+  const SoleGround on_ramp = groundUnderSole({0.5, 0.1}, 0.0, ramp, options);
+  EXPECT_NEAR(on_ramp.plane.height_m, 0.02 + 0.5 * t, 1e-12);
+  EXPECT_NEAR(on_ramp.plane.rise_fwd, t, 1e-12);
+  EXPECT_GT(on_ramp.support_clearance_m, 1.0);  // no change of slope anywhere under it
+  EXPECT_FALSE(on_ramp.riser_ahead);            // not asked for
+
+  // flat, then 5° up from x = 0.2: a ZMP point 1 cm before the kink is 1 cm from it
+  const GroundHeight kink = [&](double x, double) { return x > 0.2 ? (x - 0.2) * t : 0.0; };
+  options.support_point_x_m = -0.03;
+  const SoleGround near_kink = groundUnderSole({0.22, 0.0}, 0.0, kink, options);
+  EXPECT_NEAR(near_kink.support_clearance_m, 0.01, 0.006);  // the edges are found on a grid
+
+  // a 5 cm riser 2 cm ahead of the toe (sole half length 0.11)
+  options.riser_clearance_m = 0.025;
+  const GroundHeight riser = [](double x, double) { return x > 0.13 ? 0.05 : 0.0; };
+  EXPECT_TRUE(groundUnderSole({0.0, 0.0}, 0.0, riser, options).riser_ahead);
+  EXPECT_FALSE(groundUnderSole({-0.05, 0.0}, 0.0, riser, options).riser_ahead);
+}
+
+}  // namespace
+}  // namespace lag

@@ -361,3 +361,56 @@ TEST(GaitPlannerTest, RightShareMovesContinuouslyAndIsWholeWhenAFootLifts) {
 
 }  // namespace
 }  // namespace lag
+
+namespace lag {
+namespace {
+
+// A landing moved up while the COM is already climbing towards it (past mid single support,
+// where the level change begins): the swing foot lands on the raised spot, the later feet
+// rise with it, and the COM height carries on without a jump, reaching Zc above the new
+// levels once the blend is over.
+TEST(GaitPlannerTest, ALandingRaisedMidLevelChangeKeepsTheComHeightSmooth) {
+  GaitParams params;
+  std::vector<StepParams> steps(6, {0.25, 0.18, 0.05});
+  steps.push_back({0.0, 0.18, 0.0});
+  GaitPlanner planner(params, standingWalk(steps));
+  const std::vector<Footstep> before = planner.footsteps();
+  std::vector<GaitSample> samples;
+  // step 3 is mid-swing at 0.8 + 2·0.8 + 0.45: its COM rise began at 0.3 s into the swing
+  while (planner.time() < 2.85 - 1e-9) samples.push_back(planner.step());
+  ASSERT_EQ(samples.back().phase.kind, PhaseKind::kSingle);
+  ASSERT_EQ(samples.back().phase.step, 3);
+  const Eigen::Vector3d shift(0.02, 0.0, 0.01);
+  planner.shiftSwingLanding(shift);
+  const std::vector<Footstep>& after = planner.footsteps();
+  for (size_t i = 4; i < after.size(); ++i)
+    EXPECT_LT((after[i].pose.p_W - before[i].pose.p_W - shift).norm(), 1e-12) << i;
+  while (!planner.finished()) samples.push_back(planner.step());
+
+  // the swing foot (step 3 moves the left foot, feet[4]) lands on the moved spot
+  const auto landed = std::find_if(samples.begin(), samples.end(), [](const GaitSample& s) {
+    return s.phase.kind == PhaseKind::kDouble && s.phase.step == 3;
+  });
+  ASSERT_NE(landed, samples.end());
+  EXPECT_LT((landed->left.pose.p_W - after[4].pose.p_W).norm(), 1e-9);
+  // nothing jumps: the same bounds as the unmoved climb's
+  const auto z = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.p_W_com.z()); };
+  const auto vz = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.v_W_com.z()); };
+  EXPECT_LT(maxTickChange(samples, z), 0.3 * params.dt_s);
+  EXPECT_LT(maxTickChange(samples, vz), 1.0 * params.dt_s);
+  double max_az = 0.0;
+  for (const GaitSample& s : samples) max_az = std::max(max_az, std::abs(s.a_W_com.z()));
+  EXPECT_LT(max_az, 1.0);
+  // once the blend is over (a step time after the move: from step 5's single support on) and
+  // at the end, the COM is Zc above the raised levels in mid single support
+  for (const GaitSample& s : samples) {
+    if (s.phase.kind != PhaseKind::kSingle || s.phase.step < 5) continue;
+    if (std::abs(s.phase.t_s - 0.5 * s.phase.duration_s) > 0.5 * params.dt_s) continue;
+    EXPECT_NEAR(s.p_W_com.z(), after[s.phase.step].pose.p_W.z() + params.com_height_m, 1e-6)
+        << "step " << s.phase.step;
+  }
+  EXPECT_NEAR(samples.back().p_W_com.z(), 0.31 + params.com_height_m, 1e-9);
+}
+
+}  // namespace
+}  // namespace lag
