@@ -12,6 +12,11 @@ namespace {
 // the ankle stabilizer may take an ankle up to this share of its nominal torque
 constexpr double kAnkleTorqueShare = 0.9;
 
+// [m] the stance sole's centre of pressure is kept this far inside its edges: twice the ZMP
+// criterion's 5 mm, for the measured force a tick old and the foot's own motion left out
+// (the 5 N·s push up the 5° ramp kept 7.0 mm with 8 mm here, 8.7 mm with 10, 10.4 with 12)
+constexpr double kSoleBearingMargin_m = 0.010;
+
 // [m] sideways ZMP shifts of the stabilizer up to this leave the planned load split alone
 constexpr double kSplitDeadband_m = 0.02;
 
@@ -46,6 +51,16 @@ WalkController::WalkController(const mjModel* m, const RobotModel& robot, const 
   estimator_ = std::make_unique<lag::BaseEstimator>(lag_.tree, lag_.tree.requireBody("torso"),
                                                     sites_.left, sites_.right, dt_);
   omega_ = std::sqrt(planner_->params().gravity_mps2 / planner_->params().com_height_m);
+  // the left foot's sole as the sole-bearing limit sees it: the sole site under its ankle
+  const lag::Site& sole_site = lag_.tree.site(sites_.left);
+  const Eigen::Vector3d sole_centre = sole_site.frame.X_LF.translation();
+  sole_.ankle_height_m = -sole_centre.z();
+  sole_.heel_m = stabilizer_gains_.sole_half_length - sole_centre.x();
+  sole_.toe_m = stabilizer_gains_.sole_half_length + sole_centre.x();
+  sole_.half_width_m = stabilizer_gains_.sole_half_width;
+  const lag::SpatialInertia& foot = lag_.tree.body(sole_site.frame.body).inertia;
+  sole_.foot_mass_kg = foot.mass;
+  sole_.foot_com_F = foot.p_LC;
   const char* prefix[2] = {"l_", "r_"};
   for (int f = 0; f < 2; ++f) {
     ankle_pitch_[f] = robot.jointIndex(std::string(prefix[f]) + "ankle_pitch");
@@ -226,6 +241,35 @@ void WalkController::jointTorques(const SensorState& state, const lag::Stabilize
     addWithin(ankle_pitch_[f], (*ankle[f])[0]);
     addWithin(ankle_roll_[f], (*ankle[f])[1]);
   }
+  bearOnStanceSole(state, stab, tau);
+}
+
+// In single support the stance ankle's torque is kept to what its sole bears with its centre of
+// pressure kSoleBearingMargin_m inside the edges (lag/control/sole_bearing): a larger torque
+// rolls the foot onto an edge, and the ZMP criterion counts that as no margin. The ankle's
+// joint feedback, not the stabiliser (which aims 15 mm inside), is what pushes past it: on a
+// slope the ground's shear moves the centre of pressure back for the same torque. When the
+// balance feedback's wanted ZMP lies past the sole's edge along an axis, the ankle cannot
+// catch the divergent component anyway, and that axis keeps its full torque: the foot's edge
+// is the last resort until the stepping lands (limited there, a 10 N·s push fell).
+void WalkController::bearOnStanceSole(const SensorState& state, const lag::StabilizerOutput& stab,
+                                      Eigen::Ref<Eigen::VectorXd> tau) const {
+  const lag::GaitSample& plan = sample_[1];
+  if (plan.support == lag::SupportPhase::kDouble) return;
+  const int f = plan.support == lag::SupportPhase::kLeft ? 0 : 1;
+  const lag::FootPose& stance = (f == 0 ? plan.left : plan.right).pose;
+  const Eigen::Matrix3d R_W_foot = stance.R_W();
+  const lag::AnkleTorqueBounds b = lag::soleBearingBounds(
+      sole_, state.foot_force[f], R_W_foot.transpose() * Eigen::Vector3d(0, 0, -planner_->params().gravity_mps2),
+      kSoleBearingMargin_m);
+  // the wanted ZMP in the sole's heading frame, from its centre
+  const double c = std::cos(stance.yaw()), s = std::sin(stance.yaw());
+  const Eigen::Vector2d d = stab.zmp_wanted - stance.p_W.head<2>();
+  const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
+  if (std::abs(along) <= stabilizer_gains_.sole_half_length)
+    tau[ankle_pitch_[f]] = std::clamp(tau[ankle_pitch_[f]], b.pitch_lo, b.pitch_hi);
+  if (std::abs(across) <= stabilizer_gains_.sole_half_width)
+    tau[ankle_roll_[f]] = std::clamp(tau[ankle_roll_[f]], b.roll_lo, b.roll_hi);
 }
 
 // what the judges, the telemetry and the video read of this tick

@@ -21,6 +21,7 @@
 #include "lag/control/base_estimator.hpp"
 #include "lag/control/dcm_stabilizer.hpp"
 #include "lag/control/foot_force_control.hpp"
+#include "lag/control/sole_bearing.hpp"
 #include "lag/control/step_adjustment.hpp"
 #include "lag/whole_body/support_torques.hpp"
 #include "lag/whole_body/two_stage_planner.hpp"
@@ -52,6 +53,8 @@ class WalkController : public Controller {
   void solveLegs(const lag::StabilizerOutput& stab, double dz);
   void jointTorques(const SensorState& state, const lag::StabilizerOutput& stab,
                     Eigen::Ref<Eigen::VectorXd> tau);
+  void bearOnStanceSole(const SensorState& state, const lag::StabilizerOutput& stab,
+                        Eigen::Ref<Eigen::VectorXd> tau) const;
   void publishReference(const lag::BaseEstimate& est, double dz);
   // ends a lap of planner work: the look-ahead inside it is charged apart (by the planner)
   void markPlanner();
@@ -79,6 +82,7 @@ class WalkController : public Controller {
   std::unique_ptr<lag::BaseEstimator> estimator_;
   lag::StabilizerGains stabilizer_gains_;
   lag::StepAdjustmentGains step_gains_;
+  lag::SoleGeometry sole_;  // of either foot (the model is symmetric)
   lag::FootForceDifferenceControl force_split_;              // both feet down: the weight's split
   int adjusted_step_ = 0;                                    // the step whose landing was moved
   Eigen::Vector2d landing_shift_ = Eigen::Vector2d::Zero();  // [m] and by how much

@@ -39,6 +39,7 @@ StabilizerOutput stabilize(const StabilizerGains& g, double omega, const Eigen::
   const Eigen::Vector2d xi = (p_com + v_com / omega).head<2>();
   const Eigen::Vector2d xi_ref = (p_com_ref + v_com_ref / omega).head<2>();
   Eigen::Vector2d p_d = zmp_ref + g.k_dcm * (xi - xi_ref);
+  out.zmp_wanted = p_d;
 
   // in single support the ZMP must stay on the supporting sole; in double support it is left
   // unclamped (the shift is split over both ankles, each limited by its own sole in physics)

@@ -26,6 +26,8 @@ struct StabilizerGains {
 
 struct StabilizerOutput {
   Eigen::Vector2d zmp_desired = Eigen::Vector2d::Zero();  // [m] world
+  // [m] world: p_ref + k_dcm·(ξ − ξ_ref) before it is kept on the supporting sole
+  Eigen::Vector2d zmp_wanted = Eigen::Vector2d::Zero();
   // [N m] extra ankle pitch and roll torques, left and right (joint sign: pitch toe-down +,
   // roll right-edge-down +)
   Eigen::Vector2d ankle_left = Eigen::Vector2d::Zero(), ankle_right = Eigen::Vector2d::Zero();

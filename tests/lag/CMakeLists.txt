@@ -1,6 +1,7 @@
 # tests of lag/: the algorithm alone, with no simulator
 add_executable(lag_tests
   control/foot_force_control_test.cpp
+  control/sole_bearing_test.cpp
   control/step_adjustment_test.cpp
   gait/footsteps_test.cpp
   gait/step_queue_test.cpp
