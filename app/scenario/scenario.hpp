@@ -60,8 +60,10 @@ struct GaitSpec {
   double toe_off_lead = 0;        // [s] heel rise before lift-off, within the double support
   double com_height_lag = 0;      // [s] COM rises this much later, descends earlier (stairs)
   bool toe_off_reversed = false;  // the toe-off in reverse time (backwards down stairs)
+  bool stance_heel_rise = false;  // reversed: the heel still rises before lift-off (forwards down)
   bool zmp_correction = true;     // Kajita's second preview stage on the multibody ZMP
   double zmp_offset_x = 0;     // [m] ZMP reference point in each foot, forward of the sole centre
+  double zmp_shift_step_down = 0;  // [m] further forward under a foot whose swing steps down ahead
   double torso_lean_up = 0;    // share of an uphill slope the pelvis pitches forward (0: upright)
   double torso_lean_down = 0;  // share of a downhill slope the pelvis pitches back (0: upright)
   double torso_lean_stairs_deg = 0;  // [deg] forward pitch while the feet stand on two levels

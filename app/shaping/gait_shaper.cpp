@@ -22,6 +22,7 @@ bool isWalkAttribute(const std::string& name) { return name == "riser_clearance"
 double getAttribute(const Scenario& s, const std::string& name) {
   const GaitSpec& g = s.gait;
   if (name == "zmp_offset_x") return g.zmp_offset_x;
+  if (name == "zmp_shift_step_down") return g.zmp_shift_step_down;
   if (name == "toe_off_deg") return g.toe_off_deg;
   if (name == "toe_off_lead") return g.toe_off_lead;
   if (name == "toe_off_peak") return g.toe_off_peak;
@@ -34,6 +35,7 @@ double getAttribute(const Scenario& s, const std::string& name) {
   if (name == "torso_lean_up") return g.torso_lean_up;
   if (name == "torso_lean_down") return g.torso_lean_down;
   if (name == "toe_off_reversed") return g.toe_off_reversed ? 1.0 : 0.0;
+  if (name == "stance_heel_rise") return g.stance_heel_rise ? 1.0 : 0.0;
   if (name == "riser_clearance") return s.walk ? s.walk->riser_clearance : 0.0;
   throw std::logic_error("unknown shaping attribute " + name);
 }
@@ -41,6 +43,7 @@ double getAttribute(const Scenario& s, const std::string& name) {
 void setAttribute(Scenario& s, const std::string& name, double v) {
   GaitSpec& g = s.gait;
   if (name == "zmp_offset_x") g.zmp_offset_x = v;
+  else if (name == "zmp_shift_step_down") g.zmp_shift_step_down = v;
   else if (name == "toe_off_deg") g.toe_off_deg = v;
   else if (name == "toe_off_lead") g.toe_off_lead = std::min(v, g.double_support);
   // the peak comes before the level-out, whichever of the two the file sets
@@ -54,6 +57,7 @@ void setAttribute(Scenario& s, const std::string& name, double v) {
   else if (name == "torso_lean_up") g.torso_lean_up = v;
   else if (name == "torso_lean_down") g.torso_lean_down = v;
   else if (name == "toe_off_reversed") g.toe_off_reversed = v > 0.5;
+  else if (name == "stance_heel_rise") g.stance_heel_rise = v > 0.5;
   else if (name == "riser_clearance") {
     if (s.walk) s.walk->riser_clearance = v;
   } else
@@ -289,8 +293,8 @@ std::string writeShapedScenario(const Scenario& s, const ShapingReport& report) 
     if (v.given) continue;
     char buf[64];
     std::snprintf(buf, sizeof(buf), "%.5g", v.value);
-    if (v.attribute == "toe_off_reversed")
-      gait->SetAttribute("toe_off_reversed", v.value > 0.5 ? "on" : "off");
+    if (v.attribute == "toe_off_reversed" || v.attribute == "stance_heel_rise")
+      gait->SetAttribute(v.attribute.c_str(), v.value > 0.5 ? "on" : "off");
     else if (isWalkAttribute(v.attribute) && walk)
       walk->SetAttribute(v.attribute.c_str(), buf);
     else if (!isWalkAttribute(v.attribute))

@@ -42,7 +42,11 @@ FootState applyToeOff(const FootState& flat, double t_s, double T_s, const ToeOf
   if (p.max_pitch_rad == 0 || T_s <= 0) return flat;
   const double s0 = -std::max(p.lead_s, 0.0) / T_s;
   auto theta = [&](double t) {
-    return p.max_pitch_rad * bump((p.reversed ? T_s - t : t) / T_s, s0, p);
+    const double lift = bump(t / T_s, s0, p), landing = bump((T_s - t) / T_s, s0, p);
+    if (!p.reversed) return p.max_pitch_rad * lift;
+    if (!p.stance_heel_rise) return p.max_pitch_rad * landing;
+    // both: smooth, either share where the other is 0, never past the peak
+    return p.max_pitch_rad * (1.0 - (1.0 - lift) * (1.0 - landing));
   };
   FootState out = flat;
   out.pose = turnAboutToe(flat.pose, theta(t_s), p.toe_offset_m);

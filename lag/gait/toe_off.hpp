@@ -25,11 +25,20 @@ struct ToeOff {
   // of climbing them forwards): the swing foot turns toe-down late, lands on its toe and
   // lowers its heel in the first lead_s of the double support; it lifts flat.
   bool reversed = false;
+  // With reversed: the foot also lifts as the forward profile has it, its heel rising over
+  // the last lead_s before lift-off, so that the swing is turned toe-down at both ends and the
+  // foot lands on its toe all the same. For stepping down stairs facing forward: the trailing
+  // foot on the higher tread rolls onto its toe while the body lowers over the lead foot
+  // below, which a flat trailing foot cannot follow within the ankle's 25°. The heel rises
+  // only while both feet stand (the double support's last lead_s), never in single support,
+  // where a heel off the ground would leave the ZMP only the toe's line.
+  bool stance_heel_rise = false;
 };
 
 // The swing foot's state at t_s of a swing of T_s, turned about its toe. t_s in [−lead_s, 0)
 // is the heel rise before lift-off (`flat` is then the standing foot); reversed, t_s in
-// (T_s, T_s + lead_s] is the heel coming down after the landing.
+// (T_s, T_s + lead_s] is the heel coming down after the landing. Reversed with
+// stance_heel_rise, the pitch share is 1 − (1 − lift)(1 − landing) of the two profiles'.
 FootState applyToeOff(const FootState& flat, double t_s, double T_s, const ToeOff& toe_off);
 
 }  // namespace lag

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lag/gait/step_down.hpp"
+
 namespace lag {
 namespace {
 
@@ -74,9 +76,16 @@ GaitPlanner::GaitPlanner(const GaitParams& params, const WalkRequest& walk)
 void GaitPlanner::rebuild() {
   // the schedule, references and preview window all follow from the footsteps
   schedule_ = GaitSchedule(params_.step_time_s, params_.double_support_s, queue_.numSteps());
-  std::vector<Footstep> zmp_points = queue_.footsteps();
-  for (Footstep& f : zmp_points)
-    f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(params_.zmp_offset_x_m, 0, 0);
+  const std::vector<Footstep>& feet = queue_.footsteps();
+  std::vector<Footstep> zmp_points = feet;
+  for (size_t i = 0; i < zmp_points.size(); ++i) {
+    Footstep& f = zmp_points[i];
+    const double x = params_.zmp_offset_x_m +
+                     (i + 1 < feet.size() && stepsDownAhead(feet[i].pose, feet[i + 1].pose)
+                          ? params_.zmp_shift_step_down_m
+                          : 0.0);
+    f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(x, 0, 0);
+  }
   zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>());
   com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m,
                             params_.com_height_lag_s);
@@ -190,7 +199,9 @@ GaitSample GaitPlanner::step() {
   const bool before_lift = phase.kind == PhaseKind::kStart || phase.kind == PhaseKind::kDouble;
   const double to_lift_s = phase.duration_s - phase.t_s;
   const ToeOff& toe = params_.toe_off;
-  if (!toe.reversed && before_lift && older + 1 <= schedule_.numSteps() && toe.lead_s > 0 &&
+  // (reversed, only with stance_heel_rise: a foot that lands on its toe lifts flat otherwise)
+  const bool heel_rises = !toe.reversed || toe.stance_heel_rise;
+  if (heel_rises && before_lift && older + 1 <= schedule_.numSteps() && toe.lead_s > 0 &&
       to_lift_s < toe.lead_s) {
     standing_foot = applyToeOff(stance, -to_lift_s, schedule_.singleSupportTime(), toe);
   }

@@ -40,6 +40,12 @@ struct GaitParams {
   // centre (the paper's P^n is the foot frame's origin; 0 keeps it at the sole centre). A
   // point nearer the ankle keeps the trailing ankle within the legs' reach on long steps.
   double zmp_offset_x_m = 0.0;
+  // [m] further along the foot's x axis (positive: towards the toe) for a support foot whose
+  // swing lands ahead of it on a lower level, as a stair facing down: the COM then moves
+  // over the stance toe, nearer the tread below, so that the lead leg reaches down to it.
+  // The other feet keep zmp_offset_x_m: the lead foot, once down, carries the COM back
+  // nearer the trailing foot still on the tread above.
+  double zmp_shift_step_down_m = 0.0;
   // [s] a rise of the COM height starts this much later, a descent this much earlier, than
   // centred on the double support (ComHeightProfile)
   double com_height_lag_s = 0.0;

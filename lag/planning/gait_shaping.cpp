@@ -43,6 +43,8 @@ WalkGeometry walkGeometry(const std::vector<Footstep>& feet, const std::vector<S
     const size_t step = i - 1;  // steps[step] lands feet[i + 1]
     if (-dz > kLevelChange_m && step < steps.size() && steps[step].lx < 0.0)
       g.descends_backwards = true;
+    if (-dz > kLevelChange_m && step < steps.size() && steps[step].lx > 0.0)
+      g.descends_forwards = true;
   }
   for (const Footstep& f : feet) {
     const double slope = slopeUnder(f.pose);
@@ -74,6 +76,19 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
   v.push_back({"zmp_offset_x", std::max(zmp_x, zmp_lo), zmp_lo, std::min(0.03, zmp_reach),
                stairs ? format("2.5 cm behind the ankle axis (%.3f m from the sole centre)", zmp_x)
                       : format("under the ankle axis, %.3f m from the sole centre", zmp_x)});
+  // Facing down a stair, the lead leg must reach the tread below from a hip that the stance
+  // foot's ZMP holds back: with the ZMP point behind the ankle the lead foot ran 1.4 mm out of
+  // reach on 5 cm stairs. Under the foot that stands while the other steps down ahead, the
+  // point moves 10 cm towards the toe (at most to 3.5 cm inside it, the closed loop's room),
+  // so the COM passes over the stance toe; the lead foot, once down, keeps the point behind
+  // its ankle and holds the COM back nearer the trailing foot still on the tread above (the
+  // point at the toe under every foot bent that trailing ankle to -45°).
+  const double shift_hi = std::max(0.0, zmp_reach - std::max(zmp_x, zmp_lo));
+  if (walk.descends_forwards)
+    v.push_back({"zmp_shift_step_down", std::min(0.10, shift_hi), 0.0, shift_hi,
+                 "stepping down ahead: the stance foot's ZMP point 10 cm towards its toe"});
+  else
+    v.push_back(fixed("zmp_shift_step_down", 0.0, "no step down facing forward"));
 
   // Toe-off relieves the trailing ankle by its own angle (toe_off.hpp). Lifting a flat foot
   // from the home crouch already needs about 10° more than the ankle has; a stride adds the
@@ -121,10 +136,24 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
 
   // Where the user's (or the home) COM height is, within what the legs reach: higher
   // straightens the knees (less torque) until the trailing leg runs out of reach.
-  v.push_back({"com_height", in.com_height_m,
-               std::min(in.com_height_m, leg.home_com_height_m) - 0.04,
-               std::max(in.com_height_m, leg.home_com_height_m) + 0.01,
-               format("the file's com_height or the home posture's, %.4f m", in.com_height_m)});
+  // Facing down a stair, a quarter of the descent lower: the lead leg reaches the tread below
+  // from a lower hip (on 5 cm stairs, with the stance ZMP at its toe, the lead foot ran 1 mm
+  // out of reach at the home height and 0.2 mm at 1.3 cm lower); lower still, the stance knee
+  // bends and its shank leans past the ankle's 25°, so the search has only a few centimetres.
+  if (walk.descends_forwards) {
+    const double lowered = in.com_height_m - 0.25 * walk.max_descent_m;
+    v.push_back({"com_height", lowered,
+                 std::min(lowered, leg.home_com_height_m) - 0.04,
+                 std::max(in.com_height_m, leg.home_com_height_m) + 0.01,
+                 format("facing down %.3f m: a quarter of it below the file's or the home "
+                        "posture's com_height, %.4f m",
+                        walk.max_descent_m, lowered)});
+  } else {
+    v.push_back({"com_height", in.com_height_m,
+                 std::min(in.com_height_m, leg.home_com_height_m) - 0.04,
+                 std::max(in.com_height_m, leg.home_com_height_m) + 0.01,
+                 format("the file's com_height or the home posture's, %.4f m", in.com_height_m)});
+  }
 
   v.push_back({"swing_height", in.swing_height_m, std::max(0.01, in.swing_height_m - 0.015),
                in.swing_height_m + 0.03,
@@ -172,6 +201,15 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
                     down_only || walk.descends_backwards
                         ? "down a level: toe-first landing, the heel lowered after"
                         : "heel-first landing"));
+  // Facing down a stair, once the lead foot stands on the tread below, the body lowers over
+  // it while the trailing foot is still on the tread above, behind: kept flat, that foot's
+  // ankle would have to bend twice its 25° (-56° on 5 cm stairs). Rolling onto its toe before
+  // it lifts, as a person does, leaves the ankle its range. Only in the double support: a heel
+  // up in single support would leave the ZMP the toe's line, no margin inside it.
+  v.push_back(fixed("stance_heel_rise", walk.descends_forwards ? 1.0 : 0.0,
+                    walk.descends_forwards
+                        ? "down a level facing forward: the trailing heel rises before lift-off"
+                        : "no step down facing forward"));
   return v;
 }
 

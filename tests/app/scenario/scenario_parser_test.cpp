@@ -116,6 +116,21 @@ TEST(ScenarioParser, TorsoLeanAndEdgeClearance) {
   EXPECT_DOUBLE_EQ(s.walk->edge_clearance, 0.05);
 }
 
+TEST(ScenarioParser, ForwardDescentShapingAttributes) {
+  const Scenario plain = parseScenarioText(
+      R"(<scenario name="a" duration="2" version="1"><walk><step/></walk></scenario>)", "a.xml");
+  EXPECT_FALSE(plain.gait.stance_heel_rise);  // the paper's flat trailing foot unless asked
+  EXPECT_EQ(plain.gait.zmp_shift_step_down, 0.0);
+  const Scenario s = parseScenarioText(R"(<scenario name="a" duration="2" version="1">
+  <gait toe_off_reversed="on" stance_heel_rise="on" zmp_shift_step_down="0.08"/>
+  <walk><step/></walk>
+</scenario>)",
+                                       "a.xml");
+  EXPECT_TRUE(s.gait.stance_heel_rise);
+  EXPECT_DOUBLE_EQ(s.gait.zmp_shift_step_down, 0.08);
+  EXPECT_TRUE(s.gait.given.count("stance_heel_rise"));  // kept exactly by the shaping
+}
+
 struct BadCase {
   const char* what;
   const char* text;

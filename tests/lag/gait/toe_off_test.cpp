@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "lag/planning/gait_planner.hpp"
 
 namespace lag {
@@ -135,6 +137,55 @@ TEST(ToeOff, ReversedPlannerLowersTheLandedHeelInsteadOfRaisingTheTrailingOne) {
     const Eigen::Vector3d toe_now =
         s.left.pose.p_W + s.left.pose.R_W() * Eigen::Vector3d(0.11, 0, 0);
     EXPECT_LT((toe_now - (feet[2].pose.p_W + Eigen::Vector3d(0.11, 0, 0))).norm(), 1e-9);
+  }
+  EXPECT_GT(heel_up_ticks, 90);
+}
+
+TEST(ToeOff, StanceHeelRiseKeepsTheToeFirstLandingAndAddsTheHeelRiseBeforeLiftOff) {
+  ToeOff reversed = leadingToeOff();
+  reversed.reversed = true;
+  ToeOff both = reversed;
+  both.stance_heel_rise = true;
+  const double T = 0.5;
+  // reversed alone lifts flat; with the stance heel rise the heel is up before lift-off
+  EXPECT_NEAR(applyToeOff(flatAt(0), -0.05, T, reversed).pose.rpy.y(), 0.0, 1e-12);
+  EXPECT_GT(applyToeOff(flatAt(0), -0.05, T, both).pose.rpy.y(), 1e-3);
+  // both land on the toe and have the heel down lead_s after the landing
+  EXPECT_GE(applyToeOff(flatAt(0), T, T, both).pose.rpy.y(),
+            applyToeOff(flatAt(0), T, T, reversed).pose.rpy.y() - 1e-12);
+  EXPECT_NEAR(applyToeOff(flatAt(0), T + 0.1, T, both).pose.rpy.y(), 0.0, 1e-12);
+  EXPECT_NEAR(applyToeOff(flatAt(0), -0.1, T, both).pose.rpy.y(), 0.0, 1e-12);
+  // never turned past the peak, and continuous over the whole profile
+  double last = 0.0;
+  for (double t = -0.1; t <= T + 0.1 + 1e-9; t += 0.001) {
+    const double pitch = applyToeOff(flatAt(0), t, T, both).pose.rpy.y();
+    EXPECT_LE(pitch, 12 * kDeg + 1e-12) << t;
+    EXPECT_LT(std::abs(pitch - last), 0.01) << t;
+    last = pitch;
+  }
+}
+
+TEST(ToeOff, StanceHeelRisePlannerRaisesTheTrailingHeelOnlyWhileBothFeetStand) {
+  GaitParams params;
+  params.step_time_s = 0.6;
+  params.double_support_s = 0.1;
+  params.toe_off = leadingToeOff();
+  params.toe_off.reversed = true;
+  params.toe_off.stance_heel_rise = true;
+  WalkRequest walk;
+  walk.left0.p_W = {0, 0.09, 0};
+  walk.right0.p_W = {0, -0.09, 0};
+  walk.steps = {{0.25, 0.18, -0.05}, {0.05, 0.18}, {0.25, 0.18, -0.05}, {0.0, 0.18}};
+  GaitPlanner planner(params, walk);
+  // step 2 (right foot) lifts at 1.2 s: its heel rises from 1.1 s, in the double support
+  int heel_up_ticks = 0;
+  while (planner.time() < 1.2 - 1e-9) {
+    const GaitSample s = planner.step();
+    if (s.right.pose.rpy.y() > 1e-6) {
+      ++heel_up_ticks;
+      EXPECT_EQ(s.support, SupportPhase::kDouble) << s.t_s;  // never a heel up in single support
+      EXPECT_GE(s.t_s, 1.1 - 1e-9);
+    }
   }
   EXPECT_GT(heel_up_ticks, 90);
 }

@@ -359,5 +359,28 @@ TEST(GaitPlannerTest, RightShareMovesContinuouslyAndIsWholeWhenAFootLifts) {
   EXPECT_NEAR(last.right_share, 0.5, 1e-3);  // at rest on both feet
 }
 
+TEST(GaitPlannerTest, ZmpPointMovesToTheToeOnlyUnderAFootSteppingDownAhead) {
+  GaitParams params;
+  params.zmp_offset_x_m = -0.045;
+  params.zmp_shift_step_down_m = 0.08;
+  // a step down ahead (shift), a step beside on the same tread (none), up again (none)
+  std::vector<StepParams> steps = {{0.25, 0.18, -0.05}, {0.05, 0.18}, {0.25, 0.18, 0.05},
+                                   {0.0, 0.18}};
+  GaitPlanner planner(params, standingWalk(steps));
+  const std::vector<Footstep> feet = planner.footsteps();
+  int checked = 0;
+  while (!planner.finished()) {
+    const GaitSample s = planner.step();
+    if (s.phase.kind != PhaseKind::kSingle) continue;
+    const int n = s.phase.step;  // feet[n] stands while feet[n + 1] is landed
+    const bool down_ahead = feet[n + 1].pose.p_W.z() < feet[n].pose.p_W.z() - 0.01;
+    const double expected = feet[n].pose.p_W.x() + params.zmp_offset_x_m +
+                            (down_ahead ? params.zmp_shift_step_down_m : 0.0);
+    EXPECT_NEAR(s.zmp_ref_W.x(), expected, 1e-9) << "step " << n << " t " << s.t_s;
+    ++checked;
+  }
+  EXPECT_GT(checked, 0);
+}
+
 }  // namespace
 }  // namespace lag

@@ -35,6 +35,58 @@ TEST(WalkGeometryTest, FlatStepsHaveNoLevelChangesAndStairsDo) {
   EXPECT_FALSE(s.descends_backwards);
   const std::vector<StepParams> back_down(6, StepParams{-0.30, 0.18, -0.05});
   EXPECT_TRUE(walkGeometry(straight(-0.30, -0.05, 6), back_down).descends_backwards);
+  EXPECT_FALSE(walkGeometry(straight(-0.30, -0.05, 6), back_down).descends_forwards);
+  const std::vector<StepParams> forward_down(6, StepParams{0.30, 0.18, -0.05});
+  const WalkGeometry f = walkGeometry(straight(0.30, -0.05, 6), forward_down);
+  EXPECT_TRUE(f.descends_forwards);
+  EXPECT_FALSE(f.descends_backwards);
+  EXPECT_FALSE(s.descends_forwards);  // up the stairs forwards
+}
+
+TEST(ShapingRulesTest, FacingDownAStairTheTrailingHeelRisesAndTheStanceZmpMovesToTheToe) {
+  LegGeometry leg;
+  ShapingInputs in;
+  in.com_height_m = 0.75;
+  WalkGeometry up, backwards_down, forwards_down;
+  up.max_rise_m = 0.05;
+  backwards_down.max_descent_m = 0.05;
+  backwards_down.descends_backwards = true;
+  forwards_down.max_descent_m = 0.05;
+  forwards_down.descends_forwards = true;
+  for (const WalkGeometry& g : {up, backwards_down}) {  // the limit not hit: no forward descent
+    const auto rules = shapingRules(g, leg, in);
+    EXPECT_EQ(find(rules, "stance_heel_rise").value, 0.0);
+    const ShapingVariable shift = find(rules, "zmp_shift_step_down");
+    EXPECT_EQ(shift.value, 0.0);
+    EXPECT_EQ(shift.lo, shift.hi);  // not searched
+    EXPECT_DOUBLE_EQ(find(rules, "com_height").value, 0.75);
+  }
+  const auto rules = shapingRules(forwards_down, leg, in);
+  EXPECT_EQ(find(rules, "stance_heel_rise").value, 1.0);
+  EXPECT_EQ(find(rules, "toe_off_reversed").value, 1.0);  // toe-first landings all the same
+  const ShapingVariable shift = find(rules, "zmp_shift_step_down");
+  EXPECT_DOUBLE_EQ(shift.value, 0.10);
+  // searched no further than 3.5 cm inside the toe edge from where the point starts
+  const double start = find(rules, "zmp_offset_x").value;
+  EXPECT_NEAR(start + shift.hi, leg.sole_half_length_m - 0.035, 1e-12);
+  // the COM a quarter of the descent lower, and the range reaching 4 cm below that
+  const ShapingVariable com = find(rules, "com_height");
+  EXPECT_NEAR(com.value, 0.75 - 0.0125, 1e-12);
+  EXPECT_NEAR(com.lo, 0.75 - 0.0125 - 0.04, 1e-12);
+}
+
+TEST(ShapingRulesTest, TheStanceZmpShiftStopsAtItsToeBound) {
+  LegGeometry leg;
+  leg.ankle_ahead_of_sole_centre_m = 0.05;  // a foot whose ankle sits far forward: the bound hit
+  WalkGeometry forwards_down;
+  forwards_down.max_descent_m = 0.05;
+  forwards_down.descends_forwards = true;
+  const auto rules = shapingRules(forwards_down, leg, {});
+  const double start = find(rules, "zmp_offset_x").value;  // 0.05 − 0.025 = 0.025 m
+  const ShapingVariable shift = find(rules, "zmp_shift_step_down");
+  EXPECT_NEAR(start + shift.value, leg.sole_half_length_m - 0.035, 1e-12);
+  EXPECT_LT(shift.value, 0.10);
+  EXPECT_DOUBLE_EQ(shift.hi, shift.value);
 }
 
 TEST(ShapingRulesTest, ToeOffGrowsWithTheStrideAndStaysWithinItsBound) {

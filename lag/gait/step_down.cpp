@@ -1,0 +1,10 @@
+#include "lag/gait/step_down.hpp"
+
+namespace lag {
+
+bool stepsDownAhead(const FootPose& stance, const FootPose& landing) {
+  const Eigen::Vector3d d = stance.R_W().transpose() * (landing.p_W - stance.p_W);
+  return landing.p_W.z() - stance.p_W.z() < -kLevelChange_m && d.x() > 0.0;
+}
+
+}  // namespace lag
