@@ -95,6 +95,7 @@ lag::PlanUsage planUsage(const WalkPlan& plan, const RobotModel& robot, const La
   lag::PlanUsage u;
   if (plan.joints.empty() || plan.unreachable) {  // figures of a part of the walk only
     u.complete = false;
+    if (plan.unreachable) u.reach_shortfall_m = plan.unreachable->distance_m - plan.unreachable->reach_m;
     return u;
   }
   const lag::PeakUsage peak = lag::peakUsage(plan.joints, lagJointLimits(lag_model, robot));

@@ -233,6 +233,11 @@ std::vector<Term> terms(const PlanUsage& u, const ShapingTargets& t) {
 }  // namespace
 
 double shapingScore(const PlanUsage& usage, const ShapingTargets& targets) {
+  // Out of reach, the other figures cover only the walk before the foot: the shortfall alone
+  // says how near the plan is (without it every such plan scored −10 alike, and a search over
+  // a forward stair descent, where the lead foot ran 0.1 to 3 mm short, had nothing to follow).
+  if (!usage.complete && std::isfinite(usage.reach_shortfall_m))
+    return -10.0 - std::min(std::abs(usage.reach_shortfall_m) / kReachShortfallUnit_m, 10.0);
   double worst = 1e300, broken = 0.0;
   for (const Term& term : terms(usage, targets)) {
     // a non-finite figure (a plan whose IK failed) is the worst there is
@@ -247,6 +252,7 @@ double shapingScore(const PlanUsage& usage, const ShapingTargets& targets) {
 }
 
 std::string bindingLimit(const PlanUsage& usage, const ShapingTargets& targets) {
+  if (!usage.complete && std::isfinite(usage.reach_shortfall_m)) return "reach";
   std::string name;
   double worst = 1e300;
   for (const Term& term : terms(usage, targets)) {

@@ -14,6 +14,7 @@
 // runs there; lag gives it the variables, their bounds and the objective.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -81,7 +82,14 @@ struct PlanUsage {
   double terrain_clearance_m = 0.0;   // the swing soles above the terrain (negative: inside)
   bool feet_clear = true;             // swing sole kept from the support sole
   bool complete = true;               // the plan reached the walk's end
+  // [m] an incomplete plan stopped by a foot out of reach: how far past the leg's reach (or
+  // inside its shortest) that foot was; NaN for any other stop
+  double reach_shortfall_m = std::numeric_limits<double>::quiet_NaN();
 };
+
+// [m] a plan whose foot is out of reach scores −10 less one per this much of shortfall (at
+// most −20), so a search among such plans sees which is nearer reaching
+inline constexpr double kReachShortfallUnit_m = 0.001;
 
 // The margin the planner aims to keep to each limit: the score's unit per kind.
 struct ShapingTargets {
@@ -95,10 +103,11 @@ struct ShapingTargets {
 // The worst normalised margin: min over (range margin / target, (1 − speed ratio) / target,
 // (1 − torque ratio) / target, ZMP margin / target, (clearance + depth) / depth), each term
 // floored at −10; an incomplete plan or swing feet that meet count −10. Past a limit (a term
-// < 0), the sum of the negative terms instead, so each broken limit counts.
+// < 0), the sum of the negative terms instead, so each broken limit counts. A plan stopped by a
+// foot out of reach scores −10 − shortfall / kReachShortfallUnit_m (down to −20) alone.
 double shapingScore(const PlanUsage& usage, const ShapingTargets& targets = {});
 // The term that sets the score, by name ("range", "speed", "torque", "zmp", "terrain",
-// "feet", "incomplete"), for `plan` and `tune` to say what binds.
+// "feet", "incomplete", "reach"), for `plan` and `tune` to say what binds.
 std::string bindingLimit(const PlanUsage& usage, const ShapingTargets& targets = {});
 
 }  // namespace lag

@@ -201,5 +201,22 @@ TEST(ShapingScoreTest, EachBrokenLimitMakesItNegativeAndNamesIt) {
   EXPECT_GE(shapingScore(ik), -10.0);
 }
 
+TEST(ShapingScoreTest, AFootOutOfReachScoresByItsShortfall) {
+  PlanUsage near, far, other;
+  near.complete = far.complete = other.complete = false;
+  near.reach_shortfall_m = 0.0004;
+  far.reach_shortfall_m = 0.003;
+  EXPECT_NEAR(shapingScore(near), -10.4, 1e-9);
+  EXPECT_NEAR(shapingScore(far), -13.0, 1e-9);
+  EXPECT_GT(shapingScore(near), shapingScore(far));  // nearer reaching scores higher
+  EXPECT_EQ(bindingLimit(near), "reach");
+  PlanUsage hopeless = far;
+  hopeless.reach_shortfall_m = 0.5;  // the limit hit: floored at -20
+  EXPECT_DOUBLE_EQ(shapingScore(hopeless), -20.0);
+  // a plan stopped any other way scores -10 as before
+  EXPECT_DOUBLE_EQ(shapingScore(other), -10.0);
+  EXPECT_EQ(bindingLimit(other), "incomplete");
+}
+
 }  // namespace
 }  // namespace lag
