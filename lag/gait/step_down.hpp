@@ -1,5 +1,5 @@
-// Which footsteps step down a stair facing forward: the rules that shape such a step (the ZMP
-// point under the stance foot, the COM over it) need one test of it, kept here.
+// Which footsteps step down a stair facing forward: what shapes such a step (the ZMP point
+// under the stance foot) needs one test of it, kept here.
 #pragma once
 
 #include "lag/gait/foot_pose.hpp"

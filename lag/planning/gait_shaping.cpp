@@ -203,9 +203,10 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
                         : "heel-first landing"));
   // Facing down a stair, once the lead foot stands on the tread below, the body lowers over
   // it while the trailing foot is still on the tread above, behind: kept flat, that foot's
-  // ankle would have to bend twice its 25° (-56° on 5 cm stairs). Rolling onto its toe before
-  // it lifts, as a person does, leaves the ankle its range. Only in the double support: a heel
-  // up in single support would leave the ZMP the toe's line, no margin inside it.
+  // ankle bent to -56° on 5 cm stairs (COM at 0.70 m). Rolling onto its toe before it lifts,
+  // as a person does, relieves the ankle by the heel's angle. Only in the double support: a
+  // heel up in single support would leave the ZMP the toe's line, no margin inside it, so in
+  // the lead swing the stance ankle has its 25° alone (what binds on 5 cm stairs).
   v.push_back(fixed("stance_heel_rise", walk.descends_forwards ? 1.0 : 0.0,
                     walk.descends_forwards
                         ? "down a level facing forward: the trailing heel rises before lift-off"
