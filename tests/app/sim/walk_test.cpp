@@ -30,13 +30,9 @@ const std::string kScenarios = std::string(RH1_SOURCE_DIR) + "/scenarios/";
 // shapes it
 WalkPlan planOf(const Scenario& as_written) {
   Scenario s = as_written;
-  ModelPtr m = buildWorld(s);
-  const RobotModel robot = readRobotModel(m.get(), s.robot_model);
-  DataPtr d = makeData(m.get());
-  placeRobot(m.get(), d.get(), robot);
-  const LagModel lag_model = buildLagModel(m.get(), s.robot_model);
-  shapeScenario(s, m.get(), robot, d.get(), lag_model);
-  return planScenarioWalk(m.get(), robot, s, d.get(), lag_model);
+  const PlacedScenario w = placeScenario(s);
+  shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
+  return planScenarioWalk(w.m(), w.robot, s, w.data.get(), w.lag_model);
 }
 
 // push_lateral's walk with its one push (0.1 s at mid single support) of another force
@@ -118,13 +114,10 @@ TEST_F(WalkTest, ImpossibleStepIsFailedBeforePhysicsNamingTheStepOutOfReach) {
 
 TEST_F(WalkTest, PlanCsvHasTheContractColumnsAndOneRowPerTick) {
   const Scenario s = parseScenarioFile(kScenarios + "step_in_place.xml");
-  ModelPtr m = buildWorld(s);
-  const RobotModel robot = readRobotModel(m.get(), s.robot_model);
-  DataPtr d = makeData(m.get());
-  placeRobot(m.get(), d.get(), robot);
-  const WalkPlan plan = planScenarioWalk(m.get(), robot, s, d.get(), buildLagModel(m.get(), s.robot_model));
+  const PlacedScenario w = placeScenario(s);
+  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, s, w.data.get(), w.lag_model);
   const std::string path = ::testing::TempDir() + "plan.csv";
-  writePlanCsv(path, plan, robot, {{"toe_off_deg", 12.5}, {"zmp_offset_x", -0.045}});
+  writePlanCsv(path, plan, w.robot, {{"toe_off_deg", 12.5}, {"zmp_offset_x", -0.045}});
   std::ifstream in(path);
   std::string header, line;
   std::getline(in, header);
@@ -267,13 +260,9 @@ namespace {
 TEST_F(WalkTest, LandingRefitsTheStepsNotYetStartedToWhereTheFeetAre) {
   auto refitsAfterDrift = [](const std::string& file, const Eigen::Vector2d& drift) {
     const Scenario s = parseScenarioFile(kScenarios + file);
-    ModelPtr m = buildWorld(s);
-    const RobotModel robot = readRobotModel(m.get(), s.robot_model);
-    DataPtr d = makeData(m.get());
-    placeRobot(m.get(), d.get(), robot);
-    const LagModel lag_model = buildLagModel(m.get(), s.robot_model);
-    WalkSetup setup = makeWalkSetup(m.get(), robot, s, d.get());
-    auto planner = makePlanner(setup, s, lag_model);
+    const PlacedScenario w = placeScenario(s);
+    WalkSetup setup = makeWalkSetup(w.m(), w.robot, s, w.data.get());
+    auto planner = makePlanner(setup, s, w.lag_model);
     StepChanges changes(setup, s);
     // to the 8th step's double support: on the ramp of ramp_up_5deg (x about 0.7 m)
     while (planner->numStartedSteps() < 8) planner->step();
@@ -303,19 +292,15 @@ namespace {
 // top edge is cut back to a spot on the slope, or refused.
 TEST_F(WalkTest, ALandingMovedOnARampRestsOnTheGroundThere) {
   const Scenario s = parseScenarioFile(kScenarios + "ramp_up_5deg.xml");
-  ModelPtr m = buildWorld(s);
-  const RobotModel robot = readRobotModel(m.get(), s.robot_model);
-  DataPtr d = makeData(m.get());
-  placeRobot(m.get(), d.get(), robot);
-  const LagModel lag_model = buildLagModel(m.get(), s.robot_model);
+  const PlacedScenario w = placeScenario(s);
   struct Moved {
     std::optional<Eigen::Vector2d> move;
     lag::Footstep before, after;
   };
   // mid swing of `step`, then the landing asked to move by `change`
   auto moveAt = [&](int step, const Eigen::Vector2d& change) {
-    WalkSetup setup = makeWalkSetup(m.get(), robot, s, d.get());
-    auto planner = makePlanner(setup, s, lag_model);
+    WalkSetup setup = makeWalkSetup(w.m(), w.robot, s, w.data.get());
+    auto planner = makePlanner(setup, s, w.lag_model);
     StepChanges changes(setup, s);
     lag::GaitSample sample = planner->step();
     while (!(sample.phase.kind == lag::PhaseKind::kSingle && sample.phase.step == step &&
@@ -340,7 +325,7 @@ TEST_F(WalkTest, ALandingMovedOnARampRestsOnTheGroundThere) {
   // the last landing wholly on the slope (its top edge at x = 2.2), asked 20 cm further on:
   // the move is cut back (to a quarter) so that, as the plan's own landings across the edge,
   // the sole rests on the slope with its ZMP point the edge clearance inside it
-  WalkSetup setup = makeWalkSetup(m.get(), robot, s, d.get());
+  WalkSetup setup = makeWalkSetup(w.m(), w.robot, s, w.data.get());
   ASSERT_TRUE(setup.sole.keep_zmp_from_edges);
   const std::vector<lag::Footstep> feet = lag::planFootsteps(
       setup.request.left0, setup.request.right0, setup.request.first_swing, setup.request.steps);
