@@ -68,8 +68,10 @@ cleanup() {
   # job steps daemonize (slurmstepd): stop any still running from our spool, by pid
   for f in /proc/[0-9]*/cmdline; do
     pid=${f#/proc/}; pid=${pid%/cmdline}
-    if tr '\0' ' ' <"$f" 2>/dev/null | grep -q "^slurmstepd"; then
-      if tr '\0' '\n' <"/proc/$pid/environ" 2>/dev/null | grep -qx "SLURM_CONF=$tmp/slurm.conf"; then
+    # a process may end between the glob and the read: the braces keep the shell's own
+    # "No such file" for the redirection quiet too
+    if { tr '\0' ' ' <"$f"; } 2>/dev/null | grep -q "^slurmstepd"; then
+      if { tr '\0' '\n' <"/proc/$pid/environ"; } 2>/dev/null | grep -qx "SLURM_CONF=$tmp/slurm.conf"; then
         kill -KILL "$pid" 2>/dev/null
       fi
     fi
