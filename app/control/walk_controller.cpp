@@ -168,9 +168,9 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
     const Eigen::Vector2d dcm_error =
         (est.p_W_com + est.v_W_com / omega_ - plan.p_W_com - plan.v_W_com / omega_).head<2>();
     const bool left_flies = plan.support == lag::SupportPhase::kRight;
-    const auto change = lag::landingAdjustment(step_gains_, omega_, dcm_error,
-                                               planner_->timeToLanding(), heading, landing_shift_,
-                                               left_flies);
+    const auto change =
+        lag::landingAdjustment(step_gains_, omega_, dcm_error, planner_->timeToLanding(), heading,
+                               landing_shift_, left_flies);
     if (!change) return;
     if (!setup_.follow_terrain) {
       planner_->shiftSwingLanding(Eigen::Vector3d(change->x(), change->y(), 0.0));
@@ -260,7 +260,8 @@ void WalkController::bearOnStanceSole(const SensorState& state, const lag::Stabi
   const lag::FootPose& stance = (f == 0 ? plan.left : plan.right).pose;
   const Eigen::Matrix3d R_W_foot = stance.R_W();
   const lag::AnkleTorqueBounds b = lag::soleBearingBounds(
-      sole_, state.foot_force[f], R_W_foot.transpose() * Eigen::Vector3d(0, 0, -planner_->params().gravity_mps2),
+      sole_, state.foot_force[f],
+      R_W_foot.transpose() * Eigen::Vector3d(0, 0, -planner_->params().gravity_mps2),
       kSoleBearingMargin_m);
   // the wanted ZMP in the sole's heading frame, from its centre
   const double c = std::cos(stance.yaw()), s = std::sin(stance.yaw());

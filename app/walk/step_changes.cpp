@@ -54,8 +54,8 @@ std::optional<Eigen::Vector2d> StepChanges::moveLanding(int step, const Eigen::V
   const double rise_fwd = -std::tan(planned.rpy.y()), rise_left = std::tan(planned.rpy.x());
   for (const double share : {1.0, 0.75, 0.5, 0.25}) {
     const Eigen::Vector2d move = share * change;
-    const lag::SoleGround ground = lag::groundUnderSole(planned.p_W.head<2>() + move,
-                                                        planned.yaw(), setup_.terrain, setup_.sole);
+    const lag::SoleGround ground = lag::groundUnderSole(planned.p_W.head<2>() + move, planned.yaw(),
+                                                        setup_.terrain, setup_.sole);
     const lag::RestingPlane& plane = ground.plane;
     if (plane.unevenness_m > lag::kMaxFootholdUnevenness_m) continue;
     if (std::abs(plane.rise_fwd - rise_fwd) > kSameSlope ||

@@ -6,8 +6,8 @@
 // foot's weight W at its centre of mass r balance, τ + c × F + r × W = 0, with F = −f − W
 // from the leg's measured force f on the foot. So
 //   cx = (τy − h·Fx + rz·Wx − rx·Wz) / Fz,   cy = −(τx + h·Fy + ry·Wz − rz·Wy) / Fz,
-// and bounds on cx, cy are bounds on τ. The ground's shear enters through h: on a 5° slope it
-// moves the centre of pressure 1 cm back for the same ankle torque.
+// and bounds on cx, cy are bounds on τ. The ground's shear enters through h: on a 5° slope
+// it moves the centre of pressure 1 cm back for the same ankle torque.
 #pragma once
 
 #include <Eigen/Core>
