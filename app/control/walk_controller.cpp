@@ -17,10 +17,6 @@ constexpr double kAnkleTorqueShare = 0.9;
 // (the 5 N·s push up the 5° ramp kept 7.0 mm with 8 mm here, 8.7 mm with 10, 10.4 with 12)
 constexpr double kSoleBearingMargin_m = 0.010;
 
-// a flying foot bearing more than this share of the weight has landed (landedEarly)
-constexpr double kEarlyTouchdownShare = 0.3;
-constexpr double kLandingAnyway_s = 0.03;  // [s] before its landing time
-
 // [m] sideways ZMP shifts of the stabilizer up to this leave the planned load split alone
 constexpr double kSplitDeadband_m = 0.02;
 
@@ -128,7 +124,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
                      plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
                      ff_.F_left[5], ff_.F_right[5], R_W_torso, heading, plan.pelvis_pitch_rad);
   clock_.mark(kPartStabilizer);
-  adjustLanding(state, est, heading);
+  adjustLanding(est, heading);
   markPlanner();
   const double dz = splitWeight(state, stab, heading);
   clock_.mark(kPartStabilizer);
@@ -160,8 +156,7 @@ void WalkController::refitAtLanding(const SensorState& state) {
   }
 }
 
-void WalkController::adjustLanding(const SensorState& state, const lag::BaseEstimate& est,
-                                   double heading) {
+void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading) {
   const lag::GaitSample& plan = sample_[1];
   // stepping: a DCM error that the ankles cannot absorb before touchdown moves the landing;
   // on followed terrain onto the ground at the moved spot, if the sole rests there as planned
@@ -169,9 +164,7 @@ void WalkController::adjustLanding(const SensorState& state, const lag::BaseEsti
     if (adjusted_step_ != plan.phase.step) {
       adjusted_step_ = plan.phase.step;
       landing_shift_.setZero();
-      landed_early_ = false;
     }
-    if (landedEarly(state)) return;
     const Eigen::Vector2d dcm_error =
         (est.p_W_com + est.v_W_com / omega_ - plan.p_W_com - plan.v_W_com / omega_).head<2>();
     const bool left_flies = plan.support == lag::SupportPhase::kRight;
@@ -186,30 +179,6 @@ void WalkController::adjustLanding(const SensorState& state, const lag::BaseEsti
       landing_shift_ += *moved;
     }
   }
-}
-
-// A flying foot that meets the ground early (a push pitched the body towards it) and takes
-// more than kEarlyTouchdownShare of the weight stays where it touched: its landing is frozen at
-// its present reference, and the stepping leaves it alone for the rest of the step. Carried on
-// to the planned landing, it was dragged along the ground under load (10 N·s forwards: 0.04 m
-// at 543 N, r_hip_pitch 1.03 × nominal). In the last kLandingAnyway_s the swing lands anyway.
-// Not on followed terrain: there a swing foot touching a slope a little early is the rule (the
-// landing re-fit takes up the drift), and frozen there, ramp_up_10deg's walk fell.
-bool WalkController::landedEarly(const SensorState& state) {
-  if (setup_.follow_terrain) return false;
-  if (landed_early_) return true;
-  const lag::GaitSample& plan = sample_[1];
-  const bool left_flies = plan.support == lag::SupportPhase::kRight;
-  const double load = -state.foot_force[left_flies ? 0 : 1].z();
-  const double weight = ff_.F_left[5] + ff_.F_right[5];
-  if (load <= kEarlyTouchdownShare * weight || planner_->timeToLanding() <= kLandingAnyway_s)
-    return false;
-  landed_early_ = true;
-  const size_t landing = static_cast<size_t>(plan.phase.step) + 1;
-  const Eigen::Vector3d& now = (left_flies ? plan.left : plan.right).pose.p_W;
-  const Eigen::Vector2d freeze = (now - planner_->footsteps().at(landing).pose.p_W).head<2>();
-  planner_->shiftSwingLanding(Eigen::Vector3d(freeze.x(), freeze.y(), 0.0));
-  return true;
 }
 
 double WalkController::splitWeight(const SensorState& state, const lag::StabilizerOutput& stab,

@@ -48,9 +48,7 @@ class WalkController : public Controller {
   // the steps of one tick, in compute()'s order
   void feedForward();
   void refitAtLanding(const SensorState& state);
-  void adjustLanding(const SensorState& state, const lag::BaseEstimate& est, double heading);
-  // the flying foot already bears weight: its landing is where it is (true once it is)
-  bool landedEarly(const SensorState& state);
+  void adjustLanding(const lag::BaseEstimate& est, double heading);
   double splitWeight(const SensorState& state, const lag::StabilizerOutput& stab, double heading);
   void solveLegs(const lag::StabilizerOutput& stab, double dz);
   void jointTorques(const SensorState& state, const lag::StabilizerOutput& stab,
@@ -88,7 +86,6 @@ class WalkController : public Controller {
   lag::FootForceDifferenceControl force_split_;              // both feet down: the weight's split
   int adjusted_step_ = 0;                                    // the step whose landing was moved
   Eigen::Vector2d landing_shift_ = Eigen::Vector2d::Zero();  // [m] and by how much
-  bool landed_early_ = false;  // adjusted_step_'s foot met the ground before its landing time
   double omega_ = 0;                    // [1/s] natural frequency of the cart-table, sqrt(g / Zc)
   int ankle_pitch_[2], ankle_roll_[2];  // joint indices, left and right
 
