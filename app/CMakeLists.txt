@@ -15,7 +15,7 @@
 #   sweep       parameter sweeps and the walking envelope (no MuJoCo)
 #   cli         the rh1bench subcommands
 rh1_folder_library(rh1_core app/core LINKS Eigen3::Eigen)
-rh1_folder_library(rh1_scenario app/scenario LINKS rh1_core lag_gait tinyxml2::tinyxml2)
+rh1_folder_library(rh1_scenario app/scenario LINKS rh1_core lag_footsteps tinyxml2::tinyxml2)
 rh1_folder_library(rh1_world app/world
   LINKS rh1_scenario lag_model lag_whole_body mujoco::mujoco tinyxml2::tinyxml2
         nlohmann_json::nlohmann_json)

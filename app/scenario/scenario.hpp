@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "app/scenario/criterion.hpp"
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 
 namespace rh1 {
 

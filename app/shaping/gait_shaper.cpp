@@ -10,7 +10,7 @@
 #include <nlopt.hpp>
 
 #include "app/core/errors.hpp"
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/footsteps.hpp"
 
 namespace rh1 {
 namespace {

@@ -13,7 +13,7 @@
 
 #include "app/scenario/scenario.hpp"
 #include "app/suite/shard.hpp"
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 
 namespace rh1 {
 

@@ -9,7 +9,7 @@
 #include "app/scenario/scenario.hpp"
 #include "lag/planning/foothold.hpp"
 #include "lag/planning/gait_planner.hpp"
-#include "lag/gait/step_queue.hpp"
+#include "lag/footsteps/step_queue.hpp"
 
 namespace rh1 {
 

@@ -3,7 +3,7 @@
 
 #include <array>
 
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 #include "lag/math/quintic.hpp"
 
 namespace lag {

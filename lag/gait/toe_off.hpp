@@ -8,7 +8,7 @@
 // point, so clearance is never less than the flat foot's.
 #pragma once
 
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 
 namespace lag {
 

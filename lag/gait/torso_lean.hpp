@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "lag/gait/foot_pose.hpp"
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/foot_pose.hpp"
+#include "lag/footsteps/footsteps.hpp"
 #include "lag/gait/gait_schedule.hpp"
 #include "lag/gait/support_profile.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/footsteps.hpp"
 #include "lag/gait/gait_schedule.hpp"
 #include "lag/math/quintic.hpp"
 #include "lag/gait/support_profile.hpp"

@@ -6,8 +6,8 @@
 
 #include <functional>
 
-#include "lag/gait/foot_pose.hpp"
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/foot_pose.hpp"
+#include "lag/footsteps/footsteps.hpp"
 
 namespace lag {
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
-#include "lag/gait/step_down.hpp"
+#include "lag/footsteps/step_down.hpp"
 
 namespace lag {
 namespace {

@@ -7,13 +7,13 @@
 #include <Eigen/Core>
 
 #include "lag/planning/com_height.hpp"
-#include "lag/gait/foot_pose.hpp"
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/foot_pose.hpp"
+#include "lag/footsteps/footsteps.hpp"
 #include "lag/gait/gait_schedule.hpp"
 #include "lag/planning/preview_control.hpp"
 #include "lag/planning/preview_window.hpp"
 #include "lag/math/quintic.hpp"
-#include "lag/gait/step_queue.hpp"
+#include "lag/footsteps/step_queue.hpp"
 #include "lag/gait/swing_trajectory.hpp"
 #include "lag/gait/toe_off.hpp"
 #include "lag/gait/torso_lean.hpp"

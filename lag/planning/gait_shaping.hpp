@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/footsteps.hpp"
 
 namespace lag {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/footsteps.hpp"
 #include "lag/gait/gait_schedule.hpp"
 
 namespace lag {

@@ -6,7 +6,7 @@
 
 #include <optional>
 
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 #include "lag/model/leg_ik.hpp"
 #include "lag/planning/gait_planner.hpp"
 #include "lag/whole_body/whole_body_reference.hpp"

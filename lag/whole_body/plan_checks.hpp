@@ -12,7 +12,7 @@
 #include <Eigen/Core>
 
 #include "lag/planning/foothold.hpp"
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 #include "lag/planning/gait_planner.hpp"
 
 namespace lag {

@@ -24,7 +24,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 #include "lag/planning/gait_planner.hpp"
 #include "lag/model/kinematic_tree.hpp"
 #include "lag/model/leg_ik.hpp"

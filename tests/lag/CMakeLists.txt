@@ -3,8 +3,8 @@ add_executable(lag_tests
   control/foot_force_control_test.cpp
   control/sole_bearing_test.cpp
   control/step_adjustment_test.cpp
-  gait/footsteps_test.cpp
-  gait/step_queue_test.cpp
+  footsteps/footsteps_test.cpp
+  footsteps/step_queue_test.cpp
   gait/swing_trajectory_test.cpp
   gait/toe_off_test.cpp
   gait/torso_lean_test.cpp

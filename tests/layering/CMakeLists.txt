@@ -24,7 +24,8 @@ endfunction()
 rh1_layering_probe(lag_includes_app lag "app/core/errors.hpp" FALSE)
 rh1_layering_probe(lag_includes_lag lag "lag/model/dynamics.hpp" TRUE)
 # a lower lag folder does not see a higher one
-rh1_layering_probe(lag_math_includes_gait lag_math "lag/gait/footsteps.hpp" FALSE)
+rh1_layering_probe(lag_math_includes_gait lag_math "lag/gait/toe_off.hpp" FALSE)
+rh1_layering_probe(lag_footsteps_includes_gait lag_footsteps "lag/gait/toe_off.hpp" FALSE)
 rh1_layering_probe(lag_gait_includes_math lag_gait "lag/math/quintic.hpp" TRUE)
 # the suite runs child processes: it does not see the simulator's world
 rh1_layering_probe(suite_includes_world rh1_suite "app/world/world_builder.hpp" FALSE)

@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "lag/control/dcm_stabilizer.hpp"
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/footsteps.hpp"
 #include "lag/planning/gait_planner.hpp"
 
 namespace lag {

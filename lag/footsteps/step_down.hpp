@@ -2,7 +2,7 @@
 // under the stance foot) needs one test of it, kept here.
 #pragma once
 
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 
 namespace lag {
 

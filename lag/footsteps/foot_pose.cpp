@@ -1,4 +1,4 @@
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "lag/gait/step_down.hpp"
+#include "lag/footsteps/step_down.hpp"
 
 namespace lag {
 

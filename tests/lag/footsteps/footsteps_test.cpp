@@ -1,4 +1,4 @@
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/footsteps.hpp"
 
 #include <vector>
 

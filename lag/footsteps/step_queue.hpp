@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "lag/gait/footsteps.hpp"
+#include "lag/footsteps/footsteps.hpp"
 
 namespace lag {
 

@@ -1,4 +1,4 @@
-#include "lag/gait/step_queue.hpp"
+#include "lag/footsteps/step_queue.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "lag/gait/foot_pose.hpp"
+#include "lag/footsteps/foot_pose.hpp"
 
 namespace lag {
 
