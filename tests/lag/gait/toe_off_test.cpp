@@ -114,12 +114,18 @@ TEST(ToeOff, ReversedIsTheProfileInReverseTimeAndLowersTheHeelAfterTheLanding) {
   EXPECT_NEAR(applyToeOff(flatAt(0), T + 0.1, T, reversed).pose.rpy.y(), 0.0, 1e-12);
 }
 
-TEST(ToeOff, ReversedPlannerLowersTheLandedHeelInsteadOfRaisingTheTrailingOne) {
+// 0.6 s steps, 0.1 s double support, the leading toe-off reversed (toe-first landings)
+GaitParams reversedToeOffGait() {
   GaitParams params;
   params.step_time_s = 0.6;
   params.double_support_s = 0.1;
   params.toe_off = leadingToeOff();
   params.toe_off.reversed = true;
+  return params;
+}
+
+TEST(ToeOff, ReversedPlannerLowersTheLandedHeelInsteadOfRaisingTheTrailingOne) {
+  GaitParams params = reversedToeOffGait();
   WalkRequest walk;
   walk.left0.p_W = {0, 0.09, 0};
   walk.right0.p_W = {0, -0.09, 0};
@@ -166,11 +172,7 @@ TEST(ToeOff, StanceHeelRiseKeepsTheToeFirstLandingAndAddsTheHeelRiseBeforeLiftOf
 }
 
 TEST(ToeOff, StanceHeelRisePlannerRaisesTheTrailingHeelOnlyWhileBothFeetStand) {
-  GaitParams params;
-  params.step_time_s = 0.6;
-  params.double_support_s = 0.1;
-  params.toe_off = leadingToeOff();
-  params.toe_off.reversed = true;
+  GaitParams params = reversedToeOffGait();
   params.toe_off.stance_heel_rise = true;
   WalkRequest walk;
   walk.left0.p_W = {0, 0.09, 0};

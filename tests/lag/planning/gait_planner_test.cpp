@@ -48,6 +48,18 @@ double maxTickChange(const std::vector<GaitSample>& samples, F f) {
   return worst;
 }
 
+// the COM height of a walk up stairs: vertical acceleration well below g, and no tick's
+// height or vertical speed jumping
+void expectSmoothComHeight(const std::vector<GaitSample>& samples, const GaitParams& params) {
+  double max_az = 0.0;
+  for (const GaitSample& s : samples) max_az = std::max(max_az, std::abs(s.a_W_com.z()));
+  EXPECT_LT(max_az, 1.0);
+  const auto z = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.p_W_com.z()); };
+  const auto vz = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.v_W_com.z()); };
+  EXPECT_LT(maxTickChange(samples, z), 0.3 * params.dt_s);
+  EXPECT_LT(maxTickChange(samples, vz), 1.0 * params.dt_s);
+}
+
 TEST(GaitPlannerTest, CartTableZmpTracksTheReferenceInSteadyWalking) {
   const GaitParams params;
   const std::vector<GaitSample> samples = planWalk(params, standingWalk(straightSteps()));
@@ -237,13 +249,7 @@ TEST(GaitPlannerTest, CogHeightFollowsTheSupportUpStairs) {
         << "step " << s.phase.step;
   }
   // smoothly: vertical acceleration stays well below g and nothing jumps
-  double max_az = 0.0;
-  for (const GaitSample& s : samples) max_az = std::max(max_az, std::abs(s.a_W_com.z()));
-  EXPECT_LT(max_az, 1.0);
-  const auto z = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.p_W_com.z()); };
-  const auto vz = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.v_W_com.z()); };
-  EXPECT_LT(maxTickChange(samples, z), 0.3 * params.dt_s);
-  EXPECT_LT(maxTickChange(samples, vz), 1.0 * params.dt_s);
+  expectSmoothComHeight(samples, params);
   // and it ends Zc above the top stair (6 · 5 cm)
   EXPECT_NEAR(samples.back().p_W_com.z(), 0.30 + params.com_height_m, 1e-9);
 }
@@ -417,13 +423,7 @@ TEST(GaitPlannerTest, ALandingRaisedMidLevelChangeKeepsTheComHeightSmooth) {
   ASSERT_NE(landed, samples.end());
   EXPECT_LT((landed->left.pose.p_W - after[4].pose.p_W).norm(), 1e-9);
   // nothing jumps: the same bounds as the unmoved climb's
-  const auto z = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.p_W_com.z()); };
-  const auto vz = [](const GaitSample& s) { return Eigen::Matrix<double, 1, 1>(s.v_W_com.z()); };
-  EXPECT_LT(maxTickChange(samples, z), 0.3 * params.dt_s);
-  EXPECT_LT(maxTickChange(samples, vz), 1.0 * params.dt_s);
-  double max_az = 0.0;
-  for (const GaitSample& s : samples) max_az = std::max(max_az, std::abs(s.a_W_com.z()));
-  EXPECT_LT(max_az, 1.0);
+  expectSmoothComHeight(samples, params);
   // once the blend is over (a step time after the move: from step 5's single support on) and
   // at the end, the COM is Zc above the raised levels in mid single support
   for (const GaitSample& s : samples) {
