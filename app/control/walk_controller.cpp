@@ -279,8 +279,7 @@ void WalkController::publishReference(const lag::BaseEstimate& est, double dz) {
   const lag::Configuration& c = config_[1];
   const lag::GaitSchedule& schedule = planner_->schedule();
   reference_.walk_begin_s = schedule.startDuration();
-  reference_.walk_end_s = schedule.startDuration() + schedule.numSteps() * schedule.stepTime() -
-                          planner_->params().double_support_s;
+  reference_.walk_end_s = schedule.endBegin() - planner_->params().double_support_s;
   reference_.stride_s = 2 * schedule.stepTime();
   reference_.zmp = sample_[1].zmp_ref_W;
   reference_.load_ref_left = ff_.F_left[5];

@@ -5,6 +5,7 @@ add_executable(lag_tests
   control/step_adjustment_test.cpp
   footsteps/footsteps_test.cpp
   footsteps/step_queue_test.cpp
+  gait/gait_schedule_test.cpp
   gait/swing_trajectory_test.cpp
   gait/toe_off_test.cpp
   gait/torso_lean_test.cpp

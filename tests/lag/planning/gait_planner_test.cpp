@@ -437,3 +437,95 @@ TEST(GaitPlannerTest, ALandingRaisedMidLevelChangeKeepsTheComHeightSmooth) {
 
 }  // namespace
 }  // namespace lag
+
+namespace lag {
+namespace {
+
+// Step 4's landing retimed at mid single support, earlier or later (GaitPlanner::retimeLanding):
+// the swing foot reaches its landing at the new time with its motion continuous, the double
+// support begins then and the rest of the walk moves with it, and the COM stays continuous.
+class RetimedLandingTest : public ::testing::TestWithParam<double> {};
+
+TEST_P(RetimedLandingTest, TheFootLandsThenAndTheWalkMovesWithIt) {
+  const double to_landing_s = GetParam();
+  const GaitParams params;
+  GaitPlanner planner(params, standingWalk(straightSteps()));
+  const GaitSchedule planned = planner.schedule();
+  const double t_retime = planned.singleSupportBegin(4) + 0.3;
+  std::vector<GaitSample> samples;
+  std::size_t k_retime = 0;
+  while (!planner.finished()) {
+    if (k_retime == 0 && planner.time() > t_retime) {
+      k_retime = samples.size();
+      planner.retimeLanding(to_landing_s);
+    }
+    samples.push_back(planner.step());
+  }
+  ASSERT_GT(k_retime, 0u);
+  const double t_landing = samples[k_retime - 1].t_s + to_landing_s;
+  const double shift = t_landing - planned.doubleSupportBegin(4);
+  EXPECT_NEAR(planner.schedule().doubleSupportBegin(4), t_landing, 1e-12);
+  EXPECT_NEAR(planner.schedule().endBegin(), planned.endBegin() + shift, 1e-12);
+
+  // step 4's swing foot (the right: the left swings first) is on its landing from t_landing on
+  const Footstep& landing = planner.footsteps()[5];
+  ASSERT_EQ(landing.side, Side::kRight);
+  for (const GaitSample& s : samples) {
+    if (s.t_s < t_landing - 1e-9 || s.phase.step > 4) continue;
+    ASSERT_EQ(s.phase.kind, PhaseKind::kDouble) << s.t_s;
+    ASSERT_LT((s.right.pose.p_W - landing.pose.p_W).norm(), 1e-9) << s.t_s;
+  }
+  // ... and not before: it lands then, not earlier at the old pace
+  const GaitSample& just_before = samples[k_retime + std::lround(0.9 * to_landing_s / params.dt_s)];
+  EXPECT_EQ(just_before.phase.kind, PhaseKind::kSingle);
+  EXPECT_GT((just_before.right.pose.p_W - landing.pose.p_W).norm(), 1e-5);
+
+  // the foot's motion is continuous through the retime: its velocity changes per tick no more
+  // than anywhere in an ordinary swing, scaled by how much faster the swing now runs
+  const double speed_up = (planned.doubleSupportBegin(4) - samples[k_retime - 1].t_s) / to_landing_s;
+  const std::vector<GaitSample> before(samples.begin(), samples.begin() + k_retime);
+  const std::vector<GaitSample> after(samples.begin() + k_retime - 1,
+                                      samples.begin() + k_retime + 10);
+  const auto foot_v = [](const GaitSample& s) { return s.right.v_W; };
+  const auto foot_p = [](const GaitSample& s) { return s.right.pose.p_W; };
+  const double scale = std::max(1.0, speed_up);
+  EXPECT_LT(maxTickChange(after, foot_v), 1.2 * scale * scale * maxTickChange(before, foot_v));
+  EXPECT_LT(maxTickChange(after, foot_p), 1.2 * scale * maxTickChange(before, foot_p));
+
+  // the ZMP reference leaves the old support foot at the new landing, not at the old one
+  const Eigen::Vector2d stance = planner.footsteps()[4].pose.p_W.head<2>();
+  for (const GaitSample& s : samples) {
+    if (s.t_s > samples[k_retime].t_s && s.t_s < t_landing - 1e-9) {
+      ASSERT_LT((s.zmp_ref_W - stance).norm(), 1e-12) << s.t_s;
+    }
+    if (s.t_s > t_landing + 0.05 && s.t_s < t_landing + 0.1) {
+      ASSERT_GT((s.zmp_ref_W - stance).norm(), 1e-3) << s.t_s;
+    }
+  }
+
+  // the COM: no tick jumps more than the walk's largest before the retime
+  const auto p = [](const GaitSample& s) { return s.p_W_com; };
+  const auto v = [](const GaitSample& s) { return s.v_W_com; };
+  const std::vector<GaitSample> around(samples.begin() + k_retime - 5,
+                                       samples.begin() + k_retime + 5);
+  EXPECT_LT(maxTickChange(around, p), 1.5 * maxTickChange(before, p));
+  EXPECT_LT(maxTickChange(around, v), 1.5 * maxTickChange(before, v));
+}
+
+INSTANTIATE_TEST_SUITE_P(EarlierAndLater, RetimedLandingTest,
+                         ::testing::Values(0.1, 0.2, 0.4),
+                         [](const ::testing::TestParamInfo<double>& p) {
+                           return "In" + std::to_string(std::lround(p.param * 1000)) + "ms";
+                         });
+
+TEST(GaitPlannerTest, RetimingOutsideSingleSupportIsRefused) {
+  GaitPlanner planner(GaitParams{}, standingWalk(straightSteps()));
+  planner.step();
+  EXPECT_THROW(planner.retimeLanding(0.1), std::logic_error);
+  while (planner.schedule().at(planner.time()).kind != PhaseKind::kSingle) planner.step();
+  planner.step();
+  EXPECT_THROW(planner.retimeLanding(0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace lag
