@@ -228,17 +228,28 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
       search(nlopt::LN_SBPLX, best_x, left, options.stop_score, 0.15, 0.005);
   }
 
+  // the rescue of a walk that does not fit yet (ShapingOptions::rescue_budget)
+  int fine_budget = options.fine_budget;
+  if (!free.empty() && best < 0.0 && options.rescue_budget > 2) {
+    const int until = report.evaluations + options.rescue_budget;
+    nlopt::srand(options.seed);
+    search(nlopt::GN_CRS2_LM, best_x, options.rescue_budget * 2 / 3, 0.0, 0.0, 0.0);
+    if (best < options.stop_score && until - report.evaluations > 1)
+      search(nlopt::LN_SBPLX, best_x, until - report.evaluations, options.stop_score, 0.15, 0.005);
+    fine_budget = std::max(fine_budget, options.rescue_fine_budget);
+  }
+
   // The fine stage: the plan check `run` makes works at the model's tick, where a level
   // change's accelerations come out sharper than at the coarse one (on stairs a coarse fit by
   // 3 mm of dynamic ZMP was 70 mm out at 1 ms). If the coarse best breaks a limit there, the
   // local search goes on at that tick for a few more plans.
   // (a coarse best that keeps every target margin is left alone: 2° of range and 10 % of
   // torque cover the difference)
-  if (!free.empty() && options.fine_budget > 0 && best > 0.0 && best < options.stop_score) {
+  if (!free.empty() && fine_budget > 0 && best > 0.0 && best < options.stop_score) {
     const std::vector<double> coarse_x = best_x;
     dt = 0.0;
     best = -1e300;
-    if (evaluate(coarse_x) < 0.0) search(nlopt::LN_SBPLX, coarse_x, options.fine_budget, 0.2, 0.05, 0.0);
+    if (evaluate(coarse_x) < 0.0) search(nlopt::LN_SBPLX, coarse_x, fine_budget, 0.2, 0.05, 0.0);
   }
   apply(best_x, s);
   for (size_t k = 0; k < free.size(); ++k)

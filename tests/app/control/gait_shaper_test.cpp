@@ -106,6 +106,26 @@ TEST(GaitShaperTest, TuneTurnsARefusedWalkIntoOneWithinEveryLimitTheSameWayForAS
   EXPECT_EQ(readFile(args.out), a);
 }
 
+// 0.19 m steps at 0.76 s: the first 40 plans leave a limit broken, the rescue search fits it
+TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
+  const std::string file = std::string(RH1_SOURCE_DIR) + "/scenarios/newcomer/nc_straight_0.9kmh.xml";
+  Scenario s = parseScenarioFile(file);
+  const PlacedScenario w = placeScenario(s);
+  ShapingOptions no_rescue;
+  no_rescue.rescue_budget = 0;
+  Scenario first = s;
+  const ShapingReport refused =
+      shapeScenario(first, w.m(), w.robot, w.data.get(), w.lag_model, no_rescue);
+  EXPECT_LT(refused.score, 0.0);
+  EXPECT_LE(refused.evaluations, no_rescue.budget);
+  Scenario rescued = s;
+  const ShapingReport fitted = shapeScenario(rescued, w.m(), w.robot, w.data.get(), w.lag_model);
+  EXPECT_GT(fitted.score, 0.0);
+  EXPECT_GT(fitted.evaluations, no_rescue.budget);
+  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, rescued, w.data.get(), w.lag_model);
+  EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
+}
+
 TEST(GaitShaperTest, TuneRefusesBadInputWithExitTwo) {
   TuneArgs args;
   args.file = ::testing::TempDir() + "no_such_scenario.xml";
