@@ -66,8 +66,17 @@ void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::Foo
                                      first_swing == lag::Side::kLeft ? right0 : left0};
   lag::Side side = first_swing;
   for (size_t n = 0; n < steps.size(); ++n) {
-    const lag::FootPose& support = feet.back();
+    lag::FootPose support = feet.back();
     lag::StepParams& p = steps[n].params;
+    // A re-fit lays the started steps out as planned, moved by where the feet really are; the
+    // foot the first new step leaves from stands on the ground there, not at the height an
+    // earlier fit gave it before it crept on down a slope. Up the 10 deg ramp that height was
+    // 1.8 mm above the foot, the landing on the plateau beyond the top was aimed 1.8 mm into
+    // it, and the swing knee straightened against its stop to reach it. The rise is taken
+    // from the ground under the support sole instead.
+    if (n == first && first > 0)
+      support.p_W.z() =
+          lag::groundUnderSole(support.p_W.head<2>(), support.yaw(), terrain, sole).plane.height_m;
     if (n >= first) {
       // where the sole lands on level ground, then the plane it rests on there
       const lag::Foothold foothold = lag::fitFoothold(support, p, side, terrain, sole);

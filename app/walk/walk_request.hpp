@@ -35,7 +35,8 @@ std::vector<PlannedStep> expandSteps(const WalkSpec& walk);
 // highest of them; lz is its height at the sole centre over the support sole. A landing whose
 // terrain is more than 1 cm from planar (a stair edge under the sole) is refused with an
 // InputError naming `file` and the step's line. Steps before `first` (already started) are
-// kept and only used to lay out the feet.
+// kept and only used to lay out the feet; with first > 0 (a re-fit from where the feet are) the
+// rise of step `first` is taken from the ground under its support sole.
 void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::FootPose& left0,
                    const lag::FootPose& right0, lag::Side first_swing,
                    const lag::GroundHeight& terrain, const lag::FootholdOptions& sole,

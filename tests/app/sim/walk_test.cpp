@@ -281,6 +281,31 @@ TEST_F(WalkTest, LandingRefitsTheStepsNotYetStartedToWhereTheFeetAre) {
   EXPECT_EQ(refitsAfterDrift("walk_slow.xml", {-0.05, 0}).first, 0);
 }
 
+// The feet creep down a slope, so a foot stands lower than its planned height: the re-fit takes
+// the first new landing's rise from the ground under where its support foot really is (5 cm
+// back down 5 deg: 4.4 mm lower), not from the plan's height, which aimed it into the ground.
+TEST_F(WalkTest, RefitTakesTheRiseFromTheGroundUnderTheDriftedSupport) {
+  const Scenario s = parseScenarioFile(kScenarios + "ramp_up_5deg.xml");
+  const PlacedScenario w = placeScenario(s);
+  WalkSetup setup = makeWalkSetup(w.m(), w.robot, s, w.data.get());
+  auto planner = makePlanner(setup, s, w.lag_model);
+  StepChanges changes(setup, s);
+  while (planner->numStartedSteps() < 10) planner->step();  // on the slope, x about 0.85 m
+  const Eigen::Vector2d drift(-0.05, 0);
+  changes.landed(drift, *planner);
+  const size_t first = static_cast<size_t>(planner->numStartedSteps());
+  const std::vector<lag::Footstep>& feet = planner->footsteps();
+  const lag::FootPose& support = feet.at(first + 1).pose;  // steps[n] leaves feet[n + 1]
+  const lag::FootPose& landing = feet.at(first + 2).pose;
+  const Eigen::Vector2d support_real = support.p_W.head<2>() + drift;
+  const Eigen::Vector2d landing_real = landing.p_W.head<2>() + drift;
+  ASSERT_GT(support_real.x() - 0.11, 0.6);  // both soles on the slope
+  ASSERT_LT(landing_real.x() + 0.11, 2.2);
+  const double rise = setup.terrain(landing_real.x(), landing_real.y()) -
+                      setup.terrain(support_real.x(), support_real.y());
+  EXPECT_NEAR(landing.p_W.z() - support.p_W.z(), rise, 2e-4);
+}
+
 }  // namespace
 }  // namespace rh1
 
