@@ -228,15 +228,26 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
       search(nlopt::LN_SBPLX, best_x, left, options.stop_score, 0.15, 0.005);
   }
 
-  // the rescue of a walk that does not fit yet (ShapingOptions::rescue_budget)
+  // the rescue of a walk that does not fit yet (ShapingOptions::rescue_budget), kept only if
+  // it fits: a walk that fits nowhere keeps the first search's result and its finding (a foot
+  // out of reach stays that, not some other limit the wider search traded it for)
   int fine_budget = options.fine_budget;
   if (!free.empty() && best < 0.0 && options.rescue_budget > 2) {
+    const double first = best;
+    const std::vector<double> first_x = best_x;
+    const lag::PlanUsage first_usage = best_usage;
     const int until = report.evaluations + options.rescue_budget;
     nlopt::srand(options.seed);
     search(nlopt::GN_CRS2_LM, best_x, options.rescue_budget * 2 / 3, 0.0, 0.0, 0.0);
     if (best < options.stop_score && until - report.evaluations > 1)
       search(nlopt::LN_SBPLX, best_x, until - report.evaluations, options.stop_score, 0.15, 0.005);
-    fine_budget = std::max(fine_budget, options.rescue_fine_budget);
+    if (best > 0.0) {
+      fine_budget = std::max(fine_budget, options.rescue_fine_budget);
+    } else {
+      best = first;
+      best_x = first_x;
+      best_usage = first_usage;
+    }
   }
 
   // The fine stage: the plan check `run` makes works at the model's tick, where a level

@@ -50,8 +50,9 @@ struct ShapingOptions {
   // and the fine plan breaks one (0: none; each costs about 7 coarse ones)
   int fine_budget = 0;
   // A search whose best still breaks a limit after `budget` would have the walk refused: a
-  // global search (seeded) and a local one then go on for up to this many plans more, and the
-  // fine stage gets at least rescue_fine_budget. Only walks that do not fit at once pay for it
+  // global search (seeded) and a local one then go on for up to this many plans more; if they
+  // find a fit, the fine stage gets at least rescue_fine_budget, and if not, the first search's
+  // result (and its finding) stands. Only walks that do not fit at once pay for it
   // (nc_straight_0.9kmh: 160 more coarse plans, 2.5 s for a 14 s walk, find one at 0.99 x the
   // knee's speed that walks). 0: refuse after `budget`.
   int rescue_budget = 160;
