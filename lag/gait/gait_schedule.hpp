@@ -1,8 +1,6 @@
 // Which phase of the walk a given time falls in.
 #pragma once
 
-#include <map>
-
 namespace lag {
 
 // Phases in time order:
@@ -12,9 +10,6 @@ namespace lag {
 //   kEnd     from start + N·step_time on: both feet down, everything settles.
 // Each step is single support followed by double support, as in the paper's §III ("the ZMP is
 // at P^n in single support and between P^n and P^{n+1} in double support").
-//
-// A step's single support may be retimed (a foot that lands earlier or later than planned,
-// to catch a push): the steps after it keep their lengths and move with it.
 enum class PhaseKind { kStart, kSingle, kDouble, kEnd };
 
 struct Phase {
@@ -31,32 +26,20 @@ class GaitSchedule {
 
   Phase at(double t_s) const;
 
-  // Step `step`'s single support lasts `single_support_s` instead of the gait's; throws
-  // std::invalid_argument for a step outside 1..N or a length not > 0.
-  void retime(int step, double single_support_s);
-
   int numSteps() const { return num_steps_; }
-  double stepTime() const { return step_time_s_; }  // the gait's, before any retiming
+  double stepTime() const { return step_time_s_; }
   double doubleSupportTime() const { return double_support_s_; }
-  double singleSupportTime() const { return step_time_s_ - double_support_s_; }  // the gait's
-  double singleSupportTime(int step) const;  // [s] step's own, retimed or not
+  double singleSupportTime() const { return step_time_s_ - double_support_s_; }
   double startDuration() const { return step_time_s_; }
-  // [s] how much earlier (< 0) or later step's single support begins than the gait's timing
-  double shiftBefore(int step) const;
 
   double singleSupportBegin(int step) const;  // [s] when step's swing foot lifts
   double doubleSupportBegin(int step) const;  // [s] when it lands
   double endBegin() const;                    // [s] when the last double support ends
 
  private:
-  Phase uniformAt(double t_s) const;  // as if no step were retimed
-
   double step_time_s_;
   double double_support_s_;
   int num_steps_;
-  // step -> its single support's length minus the gait's; only retimed steps (so that an
-  // untimed walk's phases are computed exactly as before)
-  std::map<int, double> extra_s_;
 };
 
 }  // namespace lag

@@ -16,8 +16,7 @@ SupportProfile::SupportProfile(const GaitSchedule& schedule, double start,
   if (!(lag_s >= 0.0)) throw std::invalid_argument("SupportProfile: lag must be >= 0");
 
   // transition i (1..N) is centred on the double support of step i, a rise shifted later and
-  // a fall earlier by the lag, never before the previous change has ended; a retimed step
-  // moves the changes after it (its own may have begun when it is retimed, so it stays)
+  // a fall earlier by the lag, never before the previous change has ended
   const double step_s = schedule.stepTime();
   const double first_begin = schedule.startDuration() + 0.5 * schedule.singleSupportTime();
   double free_from = schedule.startDuration();  // the start's own transition ends here
@@ -25,8 +24,7 @@ SupportProfile::SupportProfile(const GaitSchedule& schedule, double start,
   for (int i = 1; i <= n; ++i) {
     const double change = levels_[i] - levels_[i - 1];
     const double shift = change > 0 ? lag_s : (change < 0 ? -lag_s : 0.0);
-    const double begin =
-        std::max(first_begin + (i - 1) * step_s + schedule.shiftBefore(i) + shift, free_from);
+    const double begin = std::max(first_begin + (i - 1) * step_s + shift, free_from);
     begin_s_.push_back(begin);
     if (change != 0) free_from = begin + step_s;
   }

@@ -76,7 +76,6 @@ GaitPlanner::GaitPlanner(const GaitParams& params, const WalkRequest& walk)
 void GaitPlanner::rebuild() {
   // the schedule, references and preview window all follow from the footsteps
   schedule_ = GaitSchedule(params_.step_time_s, params_.double_support_s, queue_.numSteps());
-  for (const auto& [step, single_support_s] : retimed_) schedule_.retime(step, single_support_s);
   const std::vector<Footstep>& feet = queue_.footsteps();
   std::vector<Footstep> zmp_points = feet;
   for (size_t i = 0; i < zmp_points.size(); ++i) {
@@ -153,35 +152,22 @@ void GaitPlanner::replaceFutureSteps(std::vector<StepParams> steps) {
 }
 
 FootState GaitPlanner::swingFoot(int step, double t_s) {
-  // one trajectory per step, built when it lifts; a shifted landing is blended in on top, and
-  // a retimed landing runs both on the swing's own clock
+  // one trajectory per step, built when it lifts; a shifted landing is blended in on top
   if (!swing_ || swing_step_ != step) {
     const std::vector<Footstep>& feet = queue_.footsteps();
     swing_.emplace(feet[step - 1].pose, feet[step + 1].pose, schedule_.singleSupportTime(),
                    params_.swing_height_m, params_.swing_vertical_fraction);
     swing_step_ = step;
     blends_.clear();
-    clock_.reset();
   }
-  const QuinticState clock = swingClock(t_s);
-  const double s = clock.pos;
-  FootState flat = swing_->evaluate(s);
+  FootState flat = swing_->evaluate(t_s);
   const double T = schedule_.singleSupportTime();
   for (const LandingBlend& b : blends_) {
-    const QuinticState share = b.share.evaluate(s - b.from_s);
-    flat.pose.p_W += share.pos * b.shift;
-    flat.v_W += share.vel * b.shift;
+    const QuinticState s = b.share.evaluate(t_s - b.from_s);
+    flat.pose.p_W += s.pos * b.shift;
+    flat.v_W += s.vel * b.shift;
   }
-  if (clock_) {
-    flat.v_W *= clock.vel;
-    flat.rpy_rate *= clock.vel;
-  }
-  return applyToeOff(flat, s, T, params_.toe_off);
-}
-
-QuinticState GaitPlanner::swingClock(double t_s) const {
-  if (!clock_ || t_s < clock_->from_s) return {t_s, 1.0, 0.0};
-  return clock_->time.evaluate(t_s - clock_->from_s);
+  return applyToeOff(flat, t_s, T, params_.toe_off);
 }
 
 void GaitPlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
@@ -189,29 +175,11 @@ void GaitPlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
     throw std::logic_error("shiftSwingLanding: no foot is flying");
   const int step = last_phase_.step;
   swingFoot(step, last_phase_.t_s);  // the trajectory exists before it is blended
-  // 0 -> 1 from now to landing, at rest at both ends, in the trajectory's time
-  const double s = swingClock(last_phase_.t_s).pos;
+  // 0 -> 1 from now to landing, at rest at both ends
   blends_.push_back(
-      {s, shift, Quintic(schedule_.singleSupportTime() - s, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0})});
+      {last_phase_.t_s, shift,
+       Quintic(schedule_.singleSupportTime() - last_phase_.t_s, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0})});
   queue_.shiftLanding(step, shift);
-  rebuild();
-}
-
-void GaitPlanner::retimeLanding(double to_landing_s) {
-  if (last_phase_.kind != PhaseKind::kSingle || timeToLanding() <= 0)
-    throw std::logic_error("retimeLanding: no foot is flying");
-  if (!(to_landing_s > 0.0)) throw std::invalid_argument("retimeLanding: landing must be ahead");
-  const int step = last_phase_.step;
-  const double t = last_phase_.t_s;
-  swingFoot(step, t);
-  // the trajectory's clock leaves its present time and rate and reaches the trajectory's end
-  // at the new landing, at the mean rate that takes (no acceleration at either end)
-  const QuinticState now = swingClock(t);
-  const double T = schedule_.singleSupportTime();
-  const double mean_rate = (T - now.pos) / to_landing_s;
-  clock_ = SwingClock{t, Quintic(to_landing_s, now, {T, mean_rate, 0.0})};
-  retimed_[step] = t + to_landing_s;
-  last_phase_.duration_s = t + to_landing_s;
   rebuild();
 }
 

@@ -1,23 +1,22 @@
 // The LAG planner: footsteps, swing feet, ZMP reference and COG, one control tick at a time.
 #pragma once
 
-#include <map>
 #include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "lag/planning/com_height.hpp"
 #include "lag/footsteps/foot_pose.hpp"
 #include "lag/footsteps/footsteps.hpp"
-#include "lag/footsteps/step_queue.hpp"
 #include "lag/gait/gait_schedule.hpp"
+#include "lag/planning/preview_control.hpp"
+#include "lag/planning/preview_window.hpp"
+#include "lag/math/quintic.hpp"
+#include "lag/footsteps/step_queue.hpp"
 #include "lag/gait/swing_trajectory.hpp"
 #include "lag/gait/toe_off.hpp"
 #include "lag/gait/torso_lean.hpp"
-#include "lag/math/quintic.hpp"
-#include "lag/planning/com_height.hpp"
-#include "lag/planning/preview_control.hpp"
-#include "lag/planning/preview_window.hpp"
 #include "lag/planning/zmp_reference.hpp"
 
 namespace lag {
@@ -113,13 +112,6 @@ class GaitPlanner {
   void shiftSwingLanding(const Eigen::Vector3d& shift);
   // [s] time left until the flying foot lands; 0 outside single support
   double timeToLanding() const;
-  // In single support: the flying foot lands `to_landing_s` (> 0) from now instead of when
-  // planned, earlier or later. The swing runs the rest of its path in that time (its clock
-  // sped up or slowed down smoothly, so the foot's motion stays continuous), the double
-  // support begins then, and every later phase moves with it (GaitSchedule::retime). For a
-  // foot that meets the ground early, or a step that must come sooner to catch a push.
-  // Throws std::logic_error outside single support, std::invalid_argument for to_landing_s <= 0.
-  void retimeLanding(double to_landing_s);
 
   // Real-time change of the steps not yet started (a step starts when its swing foot lifts).
   // The ZMP reference over the preview window is rebuilt; the COM state is untouched, so its
@@ -146,11 +138,9 @@ class GaitPlanner {
 
  private:
   void rebuild();
-  void pushFarSample();                        // slides the preview window one tick on
+  void pushFarSample();  // slides the preview window one tick on
   QuinticState comHeightAt(double t_s) const;  // com_z_ with com_z_blend_
   FootState swingFoot(int step, double t_s);
-  // the swing trajectory's own time (and its rate) at local step time t_s
-  QuinticState swingClock(double t_s) const;
 
   GaitParams params_;
   Eigen::Vector3d p_W_com0_;
@@ -172,15 +162,7 @@ class GaitPlanner {
     Eigen::Vector3d shift;  // [m]
     Quintic share;          // of the shift, 0 -> 1 from from_s to landing
   };
-  std::vector<LandingBlend> blends_;  // of swing_step_ (from_s in the trajectory's time)
-  // A retimed landing: from local step time from_s the swing trajectory's time runs along
-  // `time` instead of the clock's, reaching the trajectory's end at the new landing.
-  struct SwingClock {
-    double from_s;  // [s]
-    Quintic time;   // [s] trajectory time, from from_s on
-  };
-  std::optional<SwingClock> clock_;  // of swing_step_
-  std::map<int, double> retimed_;    // step -> its single support's length, once retimed
+  std::vector<LandingBlend> blends_;  // of swing_step_
   // A landing moved in height while the COM is already changing level towards it would make
   // the rebuilt height profile jump: the jump (height, rate, acceleration at the rebuild) is
   // added back and blended out over a step time.

@@ -19,7 +19,8 @@ class ScopedSeconds {
   }
   ~ScopedSeconds() {
     if (seconds_)
-      *seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      *seconds_ +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
 
  private:
@@ -111,7 +112,7 @@ struct TwoStagePlanner::Lookahead {
   GaitPlanner ahead;
   WholeBodyReferenceSolver solver;
   PreviewController second;
-  PreviewWindow errors;      // e(k), ..., e(k + N)
+  PreviewWindow errors;                 // e(k), ..., e(k + N)
   RingQueue<Error> pending;  // errors of the ticks after the window, in order
   // the first stage's samples from the planner's time() on, as `ahead` computed them: what
   // TwoStagePlanner::now_ would compute next (see there)
@@ -183,8 +184,7 @@ GaitSample TwoStagePlanner::step() {
     s = lookahead_->upcoming.front();
     lookahead_->upcoming.pop_front();
     ++behind_;
-    if (s.phase.kind != PhaseKind::kStart)
-      behind_started_ = std::max(behind_started_, s.phase.step);
+    if (s.phase.kind != PhaseKind::kStart) behind_started_ = std::max(behind_started_, s.phase.step);
   } else {
     catchUp();
     s = now_.step();
@@ -212,12 +212,6 @@ void TwoStagePlanner::replaceFutureSteps(std::vector<StepParams> steps) {
 void TwoStagePlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
   catchUp();
   now_.shiftSwingLanding(shift);
-  if (lookahead_) restartLookahead();
-}
-
-void TwoStagePlanner::retimeLanding(double to_landing_s) {
-  catchUp();
-  now_.retimeLanding(to_landing_s);
   if (lookahead_) restartLookahead();
 }
 

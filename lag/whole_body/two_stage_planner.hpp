@@ -53,8 +53,6 @@ class TwoStagePlanner {
   // GaitPlanner::shiftSwingLanding, then the look-ahead again from now
   void shiftSwingLanding(const Eigen::Vector3d& shift);
   double timeToLanding() const;
-  // GaitPlanner::retimeLanding, then the look-ahead again from now
-  void retimeLanding(double to_landing_s);
   // the first stage at rest and the correction settled
   bool finished() const;
 
@@ -62,7 +60,7 @@ class TwoStagePlanner {
   // as GaitPlanner::time() of now_ caught up (the same product, so the same bits)
   double time() const { return static_cast<double>(now_.tick() + behind_) * now_.params().dt_s; }
   const GaitParams& params() const { return now_.params(); }
-  // every change of the schedule or the footsteps catches now_ up: its are current while behind
+  // stepping changes neither the schedule nor the footsteps: now_'s are current while behind
   const GaitSchedule& schedule() const { return now_.schedule(); }
   const std::vector<Footstep>& footsteps() const { return now_.footsteps(); }
   int numStartedSteps() const { return std::max(now_.numStartedSteps(), behind_started_); }
