@@ -217,15 +217,23 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     }
   };
 
+  // NLopt's CRS2 over the whole box (seeded) for two thirds of `plans`, stopping at
+  // global_stop, then Subplex from the best point seen for the rest
+  auto globalThenLocal = [&](const std::vector<double>& from, int plans, double global_stop) {
+    const int until = report.evaluations + plans;
+    nlopt::srand(options.seed);
+    search(nlopt::GN_CRS2_LM, from, plans * 2 / 3, global_stop, 0.0, 0.0);
+    if (best < options.stop_score && until - report.evaluations > 1)
+      search(nlopt::LN_SBPLX, best_x, until - report.evaluations, options.stop_score, 0.15, 0.005);
+  };
+
   if (!free.empty() && report.score_start < options.stop_score && options.budget > 1) {
-    int left = options.budget - 1;
+    const int left = options.budget - 1;
     if (options.global && left > 2) {
-      nlopt::srand(options.seed);
-      search(nlopt::GN_CRS2_LM, x0, left * 2 / 3, options.stop_score, 0.0, 0.0);
-      left = options.budget - report.evaluations;
-    }
-    if (best < options.stop_score && left > 1)
+      globalThenLocal(x0, left, options.stop_score);
+    } else if (left > 1) {
       search(nlopt::LN_SBPLX, best_x, left, options.stop_score, 0.15, 0.005);
+    }
   }
 
   // the rescue of a walk that does not fit yet (ShapingOptions::rescue_budget), kept only if
@@ -236,11 +244,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     const double first = best;
     const std::vector<double> first_x = best_x;
     const lag::PlanUsage first_usage = best_usage;
-    const int until = report.evaluations + options.rescue_budget;
-    nlopt::srand(options.seed);
-    search(nlopt::GN_CRS2_LM, best_x, options.rescue_budget * 2 / 3, 0.0, 0.0, 0.0);
-    if (best < options.stop_score && until - report.evaluations > 1)
-      search(nlopt::LN_SBPLX, best_x, until - report.evaluations, options.stop_score, 0.15, 0.005);
+    globalThenLocal(best_x, options.rescue_budget, 0.0);  // the global part: to a first fit
     if (best > 0.0) {
       fine_budget = std::max(fine_budget, options.rescue_fine_budget);
     } else {

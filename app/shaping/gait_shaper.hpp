@@ -53,8 +53,8 @@ struct ShapingOptions {
   // global search (seeded) and a local one then go on for up to this many plans more; if they
   // find a fit, the fine stage gets at least rescue_fine_budget, and if not, the first search's
   // result (and its finding) stands. Only walks that do not fit at once pay for it
-  // (nc_straight_0.9kmh: 160 more coarse plans, 2.5 s for a 14 s walk, find one at 0.99 x the
-  // knee's speed that walks). 0: refuse after `budget`.
+  // (nc_straight_0.9kmh: 201 coarse plans in all, 3.5 s for a 14 s walk, find one at 0.99 x
+  // the knee's speed that walks). 0: refuse after `budget`.
   int rescue_budget = 160;
   int rescue_fine_budget = 10;
   bool global = false;           // a global search first (tune), then the local one
