@@ -104,6 +104,7 @@ lag::PlanUsage planUsage(const WalkPlan& plan, const RobotModel& robot, const La
   u.torque_ratio = peak.has_torque ? peak.torque_ratio : 0.0;
   if (!std::isnan(plan.min_dynamic_zmp_margin)) u.dynamic_zmp_margin_m = plan.min_dynamic_zmp_margin;
   u.terrain_clearance_m = std::min(plan.terrain_clearance.clearance_m, 1.0);
+  if (!std::isnan(plan.min_leg_reach_margin_m)) u.leg_reach_margin_m = plan.min_leg_reach_margin_m;
   for (const lag::PlanViolation& v : plan.violations)
     if (v.kind == lag::PlanViolation::Kind::kFootClearance) u.feet_clear = false;
   return u;

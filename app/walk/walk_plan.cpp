@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "app/core/errors.hpp"
-#include "app/judge/support_polygon.hpp"
+#include "app/walk/planned_support.hpp"
 #include "app/walk/reach_text.hpp"
 #include "app/walk/step_changes.hpp"
 #include "lag/math/angles.hpp"
@@ -12,36 +12,6 @@
 #include "lag/whole_body/support_torques.hpp"
 
 namespace rh1 {
-
-namespace {
-
-// The planned support: the soles standing on the ground. A standing foot whose pitch has left
-// the ground's by more than 1° (its heel about 4 mm up) is raising its heel before lift-off
-// and bears load only along its toe edge; below that the compliant contact still carries
-// the heel. rest_pitch: each foot's pitch when it last stood still (the ground's).
-double plannedSupportMargin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp,
-                            const lag::SoleRectangle& sole, double rest_pitch[2]) {
-  constexpr double kHeelUp_rad = lag::degToRad(1.0);
-  std::vector<Eigen::Vector2d> points;
-  auto add = [&](const lag::FootState& foot, double& rest) {
-    const bool still = foot.v_W.norm() < 1e-9 && foot.rpy_rate.norm() < 1e-9;
-    if (still) rest = foot.pose.rpy.y();
-    const bool heel_up = std::abs(foot.pose.rpy.y() - rest) > kHeelUp_rad;
-    const std::array<Eigen::Vector2d, 4> c = lag::soleCorners(foot.pose, sole);
-    // corners counter-clockwise from front-left: 0 and 3 are the toe edge
-    points.push_back(c[0]);
-    points.push_back(c[3]);
-    if (!heel_up) {
-      points.push_back(c[1]);
-      points.push_back(c[2]);
-    }
-  };
-  if (sample.support != lag::SupportPhase::kRight) add(sample.left, rest_pitch[0]);
-  if (sample.support != lag::SupportPhase::kLeft) add(sample.right, rest_pitch[1]);
-  return signedDistance(convexHull(points), zmp);
-}
-
-}  // namespace
 
 WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
                   const mjData* initial, const LagModel& lag_model, double plan_dt_s) {
@@ -52,8 +22,10 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
                   const WalkSetup& setup, const LagModel& lag_model) {
   std::unique_ptr<lag::TwoStagePlanner> planner = makePlanner(setup, s, lag_model);
   StepChanges changes(setup, s);
-  lag::WholeBodyReferenceSolver solver(
-      lag_model.tree, lag::WholeBodyLayout::fromTree(lag_model.tree), setup.whole_body);
+  const lag::WholeBodyLayout layout = lag::WholeBodyLayout::fromTree(lag_model.tree);
+  lag::WholeBodyReferenceSolver solver(lag_model.tree, layout, setup.whole_body);
+  const double full_reach[2] = {layout.left.thigh_m + layout.left.shank_m,
+                                layout.right.thigh_m + layout.right.shank_m};
   WalkPlan plan;
   // the FILE:LINE of a walk's step (1-based; the start, step 0, is the <walk>'s)
   auto where = [&](int step) {
@@ -77,6 +49,12 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
     }
     plan.samples.push_back(sample);
     plan.configs.push_back(ref.config);
+    const double reach_margin = std::min(full_reach[0] - ref.left.hip_to_ankle_m,
+                                         full_reach[1] - ref.right.hip_to_ankle_m);
+    if (!(reach_margin >= plan.min_leg_reach_margin_m)) {
+      plan.min_leg_reach_margin_m = reach_margin;
+      plan.min_leg_reach_margin_t = sample.t_s;
+    }
   }
   if (plan.samples.size() < 3) return plan;
 
@@ -98,10 +76,9 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
                            rates.v[i].tail(n), torques[i].tau});
   }
   const lag::SoleRectangle sole = soleRectangle(m, robot, s.robot_model);
-  double rest_pitch[2] = {0.0, 0.0};
+  PlannedSupport support(setup.terrain, setup.sole, sole);
   for (size_t i = 0; i < plan.samples.size(); ++i) {
-    const double margin =
-        plannedSupportMargin(plan.samples[i], plan.zmp_dynamics[i], sole, rest_pitch);
+    const double margin = support.margin(plan.samples[i], plan.zmp_dynamics[i]);
     if (!(margin >= plan.min_dynamic_zmp_margin)) {
       plan.min_dynamic_zmp_margin = margin;
       plan.min_dynamic_zmp_margin_t = plan.samples[i].t_s;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace lag {
@@ -125,22 +127,12 @@ Ground groundUnder(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
   return g;
 }
 
-// How far the ZMP point (support_point_x along the sole) lies from where the support under it
-// ends [m]. Resting on one face of a convex edge, the support is the part of the sole touching
-// that face (along the centre line, between its first and last bearing points): a ZMP point
-// over the other face has nothing under it. Otherwise the sole bears on the whole of the
-// ground under it and the distance is to the nearest change of slope, whose exact position
-// the plan cannot count on.
-double supportClearance(const Ground& ground, const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
-                        const GroundHeight& terrain, const FootholdOptions& sole) {
+// Resting on one face of an edge: the first and last points along the sole's centre line
+// [m, from the sole centre] that bear on it.
+std::pair<double, double> bearingSpan(const RestingPlane& plane, const Eigen::Vector2d& c,
+                                      const Eigen::Vector2d& fwd, const GroundHeight& terrain,
+                                      const FootholdOptions& sole) {
   constexpr double kStep = 0.01;  // [m]
-  const RestingPlane& plane = ground.plane;
-  if (!plane.one_face) {
-    double nearest = 1e9;
-    for (double u : ground.edges.at)
-      nearest = std::min(nearest, std::abs(u - sole.support_point_x_m));
-    return nearest;
-  }
   const int n = static_cast<int>(std::lround(sole.half_length_m / kStep));
   double first = 1e9, last = -1e9;
   for (int i = -n; i <= n; ++i) {
@@ -154,6 +146,25 @@ double supportClearance(const Ground& ground, const Eigen::Vector2d& c, const Ei
       last = std::max(last, u);
     }
   }
+  return {first, last};
+}
+
+// How far the ZMP point (support_point_x along the sole) lies from where the support under it
+// ends [m]. Resting on one face of a convex edge, the support is the part of the sole touching
+// that face (along the centre line, between its first and last bearing points): a ZMP point
+// over the other face has nothing under it. Otherwise the sole bears on the whole of the
+// ground under it and the distance is to the nearest change of slope, whose exact position
+// the plan cannot count on.
+double supportClearance(const Ground& ground, const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+                        const GroundHeight& terrain, const FootholdOptions& sole) {
+  const RestingPlane& plane = ground.plane;
+  if (!plane.one_face) {
+    double nearest = 1e9;
+    for (double u : ground.edges.at)
+      nearest = std::min(nearest, std::abs(u - sole.support_point_x_m));
+    return nearest;
+  }
+  const auto [first, last] = bearingSpan(plane, c, fwd, terrain, sole);
   return std::min(sole.support_point_x_m - first, last - sole.support_point_x_m);
 }
 
@@ -222,6 +233,10 @@ SoleGround groundUnderSole(const Eigen::Vector2d& centre, double heading_rad,
   SoleGround out;
   out.plane = g.plane;
   out.support_clearance_m = supportClearance(g, centre, fwd, ground, options);
+  out.bearing_from_m = -options.half_length_m;
+  out.bearing_to_m = options.half_length_m;
+  if (g.plane.one_face)
+    std::tie(out.bearing_from_m, out.bearing_to_m) = bearingSpan(g.plane, centre, fwd, ground, options);
   out.riser_ahead = options.riser_clearance_m > 0 && riserAhead(g, centre, fwd, ground, options);
   return out;
 }

@@ -227,6 +227,7 @@ std::vector<Term> terms(const PlanUsage& u, const ShapingTargets& t) {
           {"torque", (1.0 - u.torque_ratio) / t.torque},
           {"zmp", u.dynamic_zmp_margin_m / t.dynamic_zmp_m},
           {"terrain", (u.terrain_clearance_m + t.terrain_depth_m) / t.terrain_depth_m},
+          {"leg_reach", u.leg_reach_margin_m / t.leg_reach_m},
           {"feet", u.feet_clear ? 1e9 : -10.0},
           {"incomplete", u.complete ? 1e9 : -10.0}};
 }

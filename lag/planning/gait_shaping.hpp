@@ -80,6 +80,7 @@ struct PlanUsage {
   double torque_ratio = 0.0;      // peak predicted |τ| / nominal
   double dynamic_zmp_margin_m = 0.1;  // the multibody ZMP inside the planned support
   double terrain_clearance_m = 0.0;   // the swing soles above the terrain (negative: inside)
+  double leg_reach_margin_m = 0.1;    // hip-to-ankle distance short of a straight leg
   bool feet_clear = true;             // swing sole kept from the support sole
   bool complete = true;               // the plan reached the walk's end
   // [m] an incomplete plan stopped by a foot out of reach: how far past the leg's reach (or
@@ -98,16 +99,23 @@ struct ShapingTargets {
   double torque = 0.10;                   // 10 % under every nominal torque
   double dynamic_zmp_m = 0.010;           // 10 mm inside the planned support
   double terrain_depth_m = 0.002;         // the plan check's own tolerance into the terrain
+  // [m] of leg reach kept short of a straight knee, for the closed loop's corrections. The
+  // range target keeps the knee 2 deg bent, only 0.1 mm of reach: up the 10 deg ramp, plans
+  // 0.4-1.0 mm short of straight had the trailing knee meet its stop in the run (its
+  // reference straightened and snapped back at 1.1-1.3 x the knee's speed limit); the
+  // hand-tuned gait, 1.1 mm short, walks. 5 mm is a knee bent about 15 deg.
+  double leg_reach_m = 0.005;
 };
 
 // The worst normalised margin: min over (range margin / target, (1 − speed ratio) / target,
-// (1 − torque ratio) / target, ZMP margin / target, (clearance + depth) / depth), each term
-// floored at −10; an incomplete plan or swing feet that meet count −10. Past a limit (a term
-// < 0), the sum of the negative terms instead, so each broken limit counts. A plan stopped by a
-// foot out of reach scores −10 − shortfall / kReachShortfallUnit_m (down to −20) alone.
+// (1 − torque ratio) / target, ZMP margin / target, (clearance + depth) / depth, leg reach
+// margin / target), each term floored at −10; an incomplete plan or swing feet that meet
+// count −10. Past a limit (a term < 0), the sum of the negative terms instead, so each broken
+// limit counts. A plan stopped by a foot out of reach scores −10 − shortfall /
+// kReachShortfallUnit_m (down to −20) alone.
 double shapingScore(const PlanUsage& usage, const ShapingTargets& targets = {});
 // The term that sets the score, by name ("range", "speed", "torque", "zmp", "terrain",
-// "feet", "incomplete", "reach"), for `plan` and `tune` to say what binds.
+// "leg_reach", "feet", "incomplete", "reach"), for `plan` and `tune` to say what binds.
 std::string bindingLimit(const PlanUsage& usage, const ShapingTargets& targets = {});
 
 }  // namespace lag

@@ -12,6 +12,7 @@ add_executable(app_tests
   scenario/scenario_parser_test.cpp
   sim/stand_test.cpp
   sim/walk_test.cpp
+  walk/planned_support_test.cpp
   world/model_test.cpp
   world/terrain_probe_test.cpp
 )

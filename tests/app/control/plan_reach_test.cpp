@@ -16,6 +16,7 @@
 #include "app/sim/simulation.hpp"
 #include "tests/app/cli/cli_run.hpp"
 #include "lag/whole_body/plan_checks.hpp"
+#include "lag/whole_body/whole_body_reference.hpp"
 
 namespace rh1 {
 namespace {
@@ -102,6 +103,32 @@ TEST_F(PlanReach, RunAndValidatePlanFailItWithTheFinding) {
   EXPECT_EQ(planned.code, 1);
   EXPECT_THAT(planned.err, HasSubstr("rh1bench: " + kFinding));
   EXPECT_THAT(planned.out, HasSubstr(": the plan is refused (side_step_out_of_reach)"));
+}
+
+// The leg's reach margin is the closed form of the knee's bend: with thigh a and shank b,
+// the hip-to-ankle distance is sqrt(a² + b² + 2ab·cos q_knee), short of a + b.
+TEST_F(PlanReach, TheLegReachMarginIsHowFarTheBentKneeKeepsTheAnkleInside) {
+  const Scenario as_written =
+      parseScenarioFile(std::string(RH1_SOURCE_DIR) + "/scenarios/walk_slow.xml");
+  Scenario s = as_written;
+  const PlacedScenario world = placeScenario(s);
+  const PlanCheck check = checkPlan(s, as_written, world.m(), world.robot, world.data.get(),
+                                    world.lag_model, /*suggest_fit=*/false);
+  const WalkPlan& plan = check.plan;
+  ASSERT_FALSE(plan.configs.empty());
+  const lag::WholeBodyLayout layout = lag::WholeBodyLayout::fromTree(world.lag_model.tree);
+  double least = 1e9, least_t = 0;
+  for (size_t i = 0; i < plan.configs.size(); ++i) {
+    for (const lag::LegChain* leg : {&layout.left, &layout.right}) {
+      const double a = leg->thigh_m, b = leg->shank_m;
+      const double q = plan.configs[i].q[leg->joints[3]];
+      const double margin = a + b - std::sqrt(a * a + b * b + 2 * a * b * std::cos(q));
+      if (margin < least) least = margin, least_t = plan.samples[i].t_s;
+    }
+  }
+  EXPECT_NEAR(plan.min_leg_reach_margin_m, least, 1e-6);
+  EXPECT_NEAR(plan.min_leg_reach_margin_t, least_t, 1e-9);
+  EXPECT_GT(least, 0.005);  // walk_slow keeps its knees well bent: the shaping's 5 mm target
 }
 
 }  // namespace

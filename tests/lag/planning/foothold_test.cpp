@@ -94,5 +94,25 @@ TEST(Foothold, GroundUnderASoleGivesThePlaneTheClearanceAndARiserAhead) {
   EXPECT_FALSE(groundUnderSole({-0.05, 0.0}, 0.0, riser, options).riser_ahead);
 }
 
+TEST(Foothold, OnOneFaceOfAConvexEdgeOnlyThePartOnThatFaceBears) {
+  FootholdOptions options;  // a 0.22 m sole
+  // level ground on a box, its edge at x = 0; beyond it a 10° slope falls away
+  const double t = std::tan(degToRad(10));
+  const GroundHeight top = [&](double x, double) { return x < 0 ? x * t : 0.0; };
+  // sole centre 4 cm past the edge: its heel overhangs the slope by 7 cm
+  const SoleGround heel_over = groundUnderSole({0.04, 0.0}, 0.0, top, options);
+  EXPECT_TRUE(heel_over.plane.one_face);
+  EXPECT_NEAR(heel_over.bearing_from_m, -0.04, 0.0101);  // found on a 1 cm grid
+  EXPECT_NEAR(heel_over.bearing_to_m, 0.11, 1e-12);
+  // facing the other way, the toe overhangs
+  const SoleGround toe_over = groundUnderSole({0.04, 0.0}, kPi, top, options);
+  EXPECT_NEAR(toe_over.bearing_from_m, -0.11, 1e-12);
+  EXPECT_NEAR(toe_over.bearing_to_m, 0.04, 0.0101);
+  // wholly on the level top the whole sole bears
+  const SoleGround on_top = groundUnderSole({0.2, 0.0}, 0.0, top, options);
+  EXPECT_NEAR(on_top.bearing_from_m, -0.11, 1e-12);
+  EXPECT_NEAR(on_top.bearing_to_m, 0.11, 1e-12);
+}
+
 }  // namespace
 }  // namespace lag

@@ -201,6 +201,20 @@ TEST(ShapingScoreTest, EachBrokenLimitMakesItNegativeAndNamesIt) {
   EXPECT_GE(shapingScore(ik), -10.0);
 }
 
+TEST(ShapingScoreTest, ALegNearlyStraightBindsByItsReachMargin) {
+  PlanUsage u;
+  u.range_margin_rad = 5.0 * kPi / 180.0;
+  u.dynamic_zmp_margin_m = 0.05;
+  u.terrain_clearance_m = 0.01;
+  u.leg_reach_margin_m = 0.020;  // four times the 5 mm target: the range binds first
+  EXPECT_GE(shapingScore(u), 1.0);
+  EXPECT_NE(bindingLimit(u), "leg_reach");
+  // a knee bent 2° past its stop keeps the range target but only 0.1 mm of the leg's reach
+  u.leg_reach_margin_m = 0.001;
+  EXPECT_NEAR(shapingScore(u), 0.2, 1e-12);
+  EXPECT_EQ(bindingLimit(u), "leg_reach");
+}
+
 TEST(ShapingScoreTest, AFootOutOfReachScoresByItsShortfall) {
   PlanUsage near, far, other;
   near.complete = far.complete = other.complete = false;

@@ -1,0 +1,69 @@
+// The plan's support is the part of each standing sole that bears: closed-form margins of a
+// ZMP over a sole on level ground, over one whose heel overhangs the top edge of a slope, and
+// over one raising its heel.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "app/walk/planned_support.hpp"
+#include "lag/math/angles.hpp"
+
+namespace rh1 {
+namespace {
+
+// the Rh-1's sole: 0.22 m x 0.13 m, centred on the sole frame
+lag::SoleRectangle rh1Sole() {
+  lag::SoleRectangle s;
+  s.half_length_m = 0.11;
+  s.half_width_m = 0.065;
+  return s;
+}
+
+// single support on the left foot, standing still at (x, 0) on level ground
+lag::GaitSample leftStandsAt(double x, double pitch = 0.0) {
+  lag::GaitSample s;
+  s.support = lag::SupportPhase::kLeft;
+  s.left.pose.p_W = Eigen::Vector3d(x, 0, 0);
+  s.left.pose.rpy = Eigen::Vector3d(0, pitch, 0);
+  return s;
+}
+
+// level ground on a plateau from x = 0 on; behind it a 10° slope falls away (a ramp's top)
+const lag::GroundHeight kRampTop = [](double x, double) {
+  return x < 0 ? x * std::tan(lag::degToRad(10)) : 0.0;
+};
+const lag::GroundHeight kLevel = [](double, double) { return 0.0; };
+
+TEST(PlannedSupport, OnLevelGroundTheWholeSoleBears) {
+  const lag::FootholdOptions ground;
+  PlannedSupport support(kLevel, ground, rh1Sole());
+  // 2 cm ahead of the heel edge at -0.07: the heel edge is the nearest
+  EXPECT_NEAR(support.margin(leftStandsAt(0.04), {-0.05, 0.0}), 0.02, 1e-12);
+  EXPECT_NEAR(support.bearingPart(0).first, -0.11, 1e-12);
+}
+
+TEST(PlannedSupport, AHeelOverTheTopEdgeOfASlopeBearsNothing) {
+  const lag::FootholdOptions ground;
+  PlannedSupport support(kRampTop, ground, rh1Sole());
+  // the sole centre 4 cm past the edge: its heel, back to x = -0.07, hangs over the slope
+  const lag::GaitSample sample = leftStandsAt(0.04);
+  // 2 cm ahead of the edge: inside what bears, by 2 cm (the edge found on a 1 cm grid)
+  EXPECT_NEAR(support.margin(sample, {0.02, 0.0}), 0.02, 0.0101);
+  // over the overhanging heel: outside, although it is under the sole
+  EXPECT_LT(support.margin(sample, {-0.03, 0.0}), -0.02);
+  EXPECT_NEAR(support.bearingPart(0).first, -0.04, 0.0101);
+}
+
+TEST(PlannedSupport, AFootRaisingItsHeelBearsOnlyAlongTheFrontOfWhatBore) {
+  const lag::FootholdOptions ground;
+  PlannedSupport support(kLevel, ground, rh1Sole());
+  support.margin(leftStandsAt(0.0), {0.0, 0.0});  // stands still, flat
+  lag::GaitSample rising = leftStandsAt(0.0, lag::degToRad(3));
+  rising.left.rpy_rate = Eigen::Vector3d(0, 1.0, 0);  // turning toe-down: no longer still
+  // the support is the toe line at x = 0.11: a ZMP on it has no margin, one behind it is out
+  EXPECT_NEAR(support.margin(rising, {0.11 * std::cos(lag::degToRad(3)), 0.0}), 0.0, 1e-9);
+  EXPECT_LT(support.margin(rising, {0.05, 0.0}), -0.05);
+}
+
+}  // namespace
+}  // namespace rh1
