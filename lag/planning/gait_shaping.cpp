@@ -180,9 +180,13 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
     v.push_back(fixed("torso_lean_stairs_deg", 0.0, "no level changes"));
   }
   // On a slope the pelvis leans with it: the stance shank stays nearer upright, which is
-  // what the ankle's 25° bound needs on a toe-up foot.
+  // what the ankle's 25° bound needs on a toe-up foot. Uphill a little more than the ground
+  // itself: the hips then sit back over the stance foot, and where the ramp ends, the ZMP
+  // crosses onto the foot on the plateau before the trailing heel rises. Started at half the
+  // slope, the search kept it there and course_mixed's ZMP stopped on the ramp's top edge
+  // (0 mm); started at 1.3-1.5 x it walks (7-11 mm), at 1.0-1.2 x not (docs/scenario-format.md).
   if (walk.max_slope_up_rad > kLevelGround_rad)
-    v.push_back({"torso_lean_up", 0.5, 0.0, 1.2, "half of the uphill slope"});
+    v.push_back({"torso_lean_up", 1.3, 0.0, 1.5, "1.3 x the uphill slope"});
   else
     v.push_back(fixed("torso_lean_up", 0.0, "no uphill slope"));
   if (walk.max_slope_down_rad > kLevelGround_rad)

@@ -26,7 +26,7 @@ const std::set<std::string> kV1Gait = {"step_time", "double_support", "com_heigh
 const std::set<std::string> kV1Walk = {"terrain", "first"};
 
 // not fitted by the shaping yet (README, gait shaping): what binds, stripped, in the note
-const std::set<std::string> kNotYetShaped = {"course_mixed", "ramp_up_10deg"};
+const std::set<std::string> kNotYetShaped = {"ramp_up_10deg"};
 
 std::vector<std::string> passingScenarios() {
   std::vector<std::string> out;

@@ -161,7 +161,10 @@ TEST(ShapingRulesTest, LeansOnlyOnSlopesAndComRangeReachesTheHomeHeight) {
   const auto flat_rules = shapingRules({}, leg, in);
   EXPECT_EQ(find(flat_rules, "torso_lean_up").lo, find(flat_rules, "torso_lean_up").hi);
   const auto ramp_rules = shapingRules(ramp, leg, in);
-  EXPECT_LT(find(ramp_rules, "torso_lean_up").lo, find(ramp_rules, "torso_lean_up").hi);
+  const ShapingVariable lean = find(ramp_rules, "torso_lean_up");
+  EXPECT_LT(lean.lo, lean.hi);
+  EXPECT_GT(lean.value, 1.0);  // uphill the pelvis starts leaning more than the ground
+  EXPECT_LE(lean.value, lean.hi);
   EXPECT_EQ(find(ramp_rules, "torso_lean_down").lo, find(ramp_rules, "torso_lean_down").hi);
   const ShapingVariable com = find(flat_rules, "com_height");
   EXPECT_DOUBLE_EQ(com.value, 0.72);
