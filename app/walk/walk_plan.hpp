@@ -30,9 +30,9 @@ struct WalkPlan {
   std::vector<lag::Configuration> configs;
   std::vector<lag::PlannedJointSample> joints;  // q, q̇, predicted τ per tick
   std::vector<Eigen::Vector2d> zmp_dynamics;    // the ZMP the whole-body motion needs
-  // [m] how far inside the planned support polygon (the standing soles; a foot whose heel
-  // is up by more than 1° only by its toe edge) that ZMP stays at worst (negative:
-  // outside), and when [s]
+  // [m] how far inside the planned support polygon (the part of each standing sole that
+  // bears on the ground; a foot whose heel is up by more than 1° only along the front of that
+  // part: PlannedSupport) that ZMP stays at worst (negative: outside), and when [s]
   double min_dynamic_zmp_margin = std::nan(""), min_dynamic_zmp_margin_t = 0;
   // [m] how far the hip-to-ankle distance stays short of thigh + shank (a straight knee) at
   // worst over both legs, and when [s]. Near a straight knee the leg's reach changes with the
