@@ -6,7 +6,8 @@
     the ZMP point, the COM rise onto each tread, the swing's vertical lift, the pelvis lean on
     the ramp and between treads, the toes' clearance from the risers). The COM plane at
     0.7435 m is the value the hand-tuned gait used; the shaping starts from it. 0.74 also
-    walks (5.4 mm); the home posture's COM does not (the ZMP stops on the ramp's top edge).
+    walks (5.4 mm); the home posture's COM does not (the ZMP stops on the ramp's top edge,
+    and the hip pitch reaches 1.10 x nominal on the stairs).
     The 0.09 m ramp steps keep the feet off the stairs' nosings (0.085 or 0.095 m put them
     where the nosings catch them).</description>
   <terrain>

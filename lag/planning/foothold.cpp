@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -235,8 +234,14 @@ SoleGround groundUnderSole(const Eigen::Vector2d& centre, double heading_rad,
   out.support_clearance_m = supportClearance(g, centre, fwd, ground, options);
   out.bearing_from_m = -options.half_length_m;
   out.bearing_to_m = options.half_length_m;
-  if (g.plane.one_face)
-    std::tie(out.bearing_from_m, out.bearing_to_m) = bearingSpan(g.plane, centre, fwd, ground, options);
+  if (g.plane.one_face) {
+    // (a centre line that touches neither face, between two grid points, keeps the whole sole)
+    const auto [first, last] = bearingSpan(g.plane, centre, fwd, ground, options);
+    if (first <= last) {
+      out.bearing_from_m = first;
+      out.bearing_to_m = last;
+    }
+  }
   out.riser_ahead = options.riser_clearance_m > 0 && riserAhead(g, centre, fwd, ground, options);
   return out;
 }

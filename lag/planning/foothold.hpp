@@ -64,6 +64,7 @@ struct SoleGround {
   double support_clearance_m = 0;
   // [m, along the sole from its centre] the part of the sole that bears: the whole sole,
   // or, resting on one face of an edge, from its first to its last point touching that face
+  // (found every 1 cm along the sole's centre line); always from <= to
   double bearing_from_m = 0, bearing_to_m = 0;
   bool riser_ahead = false;  // a riser within options.riser_clearance_m of the toe (0: unchecked)
 };

@@ -212,7 +212,7 @@ TEST(ShapingScoreTest, ALegNearlyStraightBindsByItsReachMargin) {
   u.leg_reach_margin_m = 0.020;  // four times the 5 mm target: the range binds first
   EXPECT_GE(shapingScore(u), 1.0);
   EXPECT_NE(bindingLimit(u), "leg_reach");
-  // a knee bent 2° past its stop keeps the range target but only 0.1 mm of the leg's reach
+  // 1 mm short of a straight leg (a knee bent about 7°, well inside the 2° range target)
   u.leg_reach_margin_m = 0.001;
   EXPECT_NEAR(shapingScore(u), 0.2, 1e-12);
   EXPECT_EQ(bindingLimit(u), "leg_reach");
