@@ -82,11 +82,11 @@ void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::Foo
       const lag::Foothold foothold = lag::fitFoothold(support, p, side, terrain, sole);
       p.lx += foothold.lx_shift_m;
       const lag::RestingPlane& plane = foothold.plane;
-      if (!foothold.even()) {
+      if (!foothold.rests()) {
         throw InputError(
             fileLine(file, steps[n].line),
             "step " + std::to_string(n + 1) + " lands across a terrain edge (" +
-                std::to_string(static_cast<int>(std::lround(plane.unevenness_m * 1000))) +
+                std::to_string(static_cast<int>(std::lround(plane.bearing_unevenness_m * 1000))) +
                 " mm of unevenness under the sole): lengthen or shorten the steps "
                 "before it, or give its lz");
       }

@@ -38,15 +38,17 @@ RestingPlane fitRows(const SoleHeights& g, int i0, int i1) {
   auto plane = [&](int i, int j) {
     return mean_h + p.rise_fwd * (g.u[i] - mean_u) + p.rise_left * (g.v[j] - mean_v);
   };
-  double lift = -1e9, sag = 1e9;
+  double lift = -1e9, sag = 1e9, own_sag = 1e9;
   for (int i = 0; i < 5; ++i) {
     for (int j = 0; j < 3; ++j) {
       lift = std::max(lift, g.h[i][j] - plane(i, j));
       sag = std::min(sag, g.h[i][j] - plane(i, j));
+      if (i >= i0 && i <= i1) own_sag = std::min(own_sag, g.h[i][j] - plane(i, j));
     }
   }
   p.height_m = mean_h - p.rise_fwd * mean_u - p.rise_left * mean_v + lift;
   p.unevenness_m = lift - sag;
+  p.bearing_unevenness_m = lift - own_sag;
   for (int i = 0; i < 5; ++i)
     for (int j = 0; j < 3; ++j)
       if (g.h[i][j] - plane(i, j) > lift - kContactTolerance) ++p.contacts;
@@ -67,6 +69,7 @@ RestingPlane restingPlane(const SoleHeights& g, bool convex_edge) {
   for (const RestingPlane* half : {&toe, &heel})
     if (half->contacts > best.contacts) best = *half;
   best.unevenness_m = whole.unevenness_m;
+  if (!best.one_face) best.bearing_unevenness_m = whole.unevenness_m;
   return best;
 }
 
@@ -187,26 +190,34 @@ bool riserAhead(const Ground& ground, const Eigen::Vector2d& c, const Eigen::Vec
 // sole.edge_clearance_m (3 cm unless the walk says otherwise) inside the ground's support (a ZMP
 // planned at or past an edge of the support has nothing around it to balance with) and, if
 // asked, its toe sole.riser_clearance_m short of a riser. Without such a shift: the even one with
-// the most clearance, or 0 when none is even (the caller then refuses the landing).
+// the most clearance. Only where no shift puts the whole sole on one plane, as on treads
+// shorter than the sole, the same for a sole resting on one face with its end over the edge
+// (kept second: a whole sole that bears leaves the closed loop more room). 0 when none rests
+// (the caller then refuses the landing).
 double edgeClearShift(const FootPose& support, const StepParams& level, Side side,
                       const GroundHeight& terrain, const FootholdOptions& sole) {
-  double best_shift = 0, best_clearance = -1e9;
-  for (double shift :
-       {0.0, 0.01, -0.01, 0.02, -0.02, 0.03, -0.03, 0.04, -0.04, 0.05, -0.05, 0.06, -0.06}) {
-    StepParams moved = level;
-    moved.lx += shift;
-    const FootPose flat = landingPose(support, moved, side);
-    const double heading = flat.yaw();
-    const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading));
-    const Ground ground = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole);
-    if (ground.plane.unevenness_m > kMaxFootholdUnevenness_m) continue;
-    const double clearance = supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
-    if (sole.riser_clearance_m > 0 && riserAhead(ground, flat.p_W.head<2>(), fwd, terrain, sole))
-      continue;
-    if (clearance >= sole.edge_clearance_m) return shift;
-    if (clearance > best_clearance) best_clearance = clearance, best_shift = shift;
+  for (const bool overhang : {false, true}) {
+    double best_shift = 0, best_clearance = -1e9;
+    for (double shift :
+         {0.0, 0.01, -0.01, 0.02, -0.02, 0.03, -0.03, 0.04, -0.04, 0.05, -0.05, 0.06, -0.06}) {
+      StepParams moved = level;
+      moved.lx += shift;
+      const FootPose flat = landingPose(support, moved, side);
+      const double heading = flat.yaw();
+      const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading));
+      const Ground ground = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole);
+      const double spread =
+          overhang ? ground.plane.bearing_unevenness_m : ground.plane.unevenness_m;
+      if (spread > kMaxFootholdUnevenness_m) continue;
+      const double clearance = supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
+      if (sole.riser_clearance_m > 0 && riserAhead(ground, flat.p_W.head<2>(), fwd, terrain, sole))
+        continue;
+      if (clearance >= sole.edge_clearance_m) return shift;
+      if (clearance > best_clearance) best_clearance = clearance, best_shift = shift;
+    }
+    if (best_clearance > -1e9) return best_shift;
   }
-  return best_shift;
+  return 0.0;
 }
 
 }  // namespace

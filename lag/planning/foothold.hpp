@@ -40,6 +40,9 @@ struct RestingPlane {
   double height_m = 0;                 // at the sole centre
   double rise_fwd = 0, rise_left = 0;  // slopes along and across the sole
   double unevenness_m = 0;             // spread of the ground about the whole sole's plane
+  // the same under the part it rests on: on one face of a convex edge (one_face), its heel or
+  // toe half; the rest of the sole may overhang lower ground, as a toe over a stair's nosing
+  double bearing_unevenness_m = 0;
   int contacts = 0;                    // grid points touching it
   bool one_face = false;               // a half's plane: the sole rests on one face of an edge
 };
@@ -49,7 +52,11 @@ struct RestingPlane {
 struct Foothold {
   double lx_shift_m = 0;  // the forward shift chosen (0 unless keep_zmp_from_edges)
   RestingPlane plane;     // under the shifted landing
+  // the whole sole on one plane
   bool even() const { return plane.unevenness_m <= kMaxFootholdUnevenness_m; }
+  // the sole rests on one plane, the whole of it or one face of an edge with the rest over
+  // lower ground: what bears is flat, and the plan's support is that part (groundUnderSole)
+  bool rests() const { return plane.bearing_unevenness_m <= kMaxFootholdUnevenness_m; }
 };
 Foothold fitFoothold(const FootPose& support, const StepParams& level, Side side,
                      const GroundHeight& ground, const FootholdOptions& options);

@@ -1,5 +1,6 @@
 // Where a sole comes to rest: closed-form planes on slopes, the unevenness that marks a sole
-// across a stair edge, and the shift that keeps the ZMP point off a change of slope.
+// across a stair edge (and the overhang over a nosing that still rests), and the shift that
+// keeps the ZMP point off a change of slope.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -112,6 +113,48 @@ TEST(Foothold, OnOneFaceOfAConvexEdgeOnlyThePartOnThatFaceBears) {
   const SoleGround on_top = groundUnderSole({0.2, 0.0}, 0.0, top, options);
   EXPECT_NEAR(on_top.bearing_from_m, -0.11, 1e-12);
   EXPECT_NEAR(on_top.bearing_to_m, 0.11, 1e-12);
+}
+
+TEST(Foothold, AToeOverAStairNosingRestsOnTheTreadAndBearsUpToTheNosing) {
+  // a 5 cm step down at x = 0.3; a left landing 0.22 ahead of a support at x = 0 lands its
+  // sole centre at 0.22, its toe 3 cm past the nosing
+  const GroundHeight stair = [](double x, double) { return x < 0.3 ? 0.0 : -0.05; };
+  const Foothold f = fitFoothold(standingAt(0, -0.09), forward(0.22), Side::kLeft, stair, {});
+  EXPECT_FALSE(f.even());  // the whole sole is not on one plane ...
+  EXPECT_GT(f.plane.unevenness_m, 0.04);
+  EXPECT_TRUE(f.rests());  // ... but the part on the tread is flat, the toe over lower ground
+  EXPECT_NEAR(f.plane.bearing_unevenness_m, 0.0, 1e-12);
+  EXPECT_TRUE(f.plane.one_face);
+  EXPECT_NEAR(f.plane.height_m, 0.0, 1e-12);
+  EXPECT_NEAR(f.plane.rise_fwd, 0.0, 1e-12);
+  const SoleGround g = groundUnderSole({0.22, 0.09}, 0.0, stair, {});
+  EXPECT_NEAR(g.bearing_from_m, -0.11, 1e-12);
+  EXPECT_NEAR(g.bearing_to_m, 0.08, 0.0101);  // the nosing, on the 1 cm grid
+  // the sole's centre past the nosing: its heel half would hang over the tread below while
+  // its toe half bears, the plane fitted to the toe half is lifted by the tread behind
+  const Foothold past = fitFoothold(standingAt(0, -0.09), forward(0.33), Side::kLeft, stair, {});
+  EXPECT_FALSE(past.rests());
+}
+
+TEST(Foothold, TheShiftPrefersAWholeSoleThatBearsToAnOverhang) {
+  // the same nosing, with room behind it: a landing whose toe would overhang by 3 cm moves
+  // back until the whole sole is on the tread, toe included
+  const GroundHeight stair = [](double x, double) { return x < 0.3 ? 0.0 : -0.05; };
+  FootholdOptions options;
+  options.keep_zmp_from_edges = true;
+  const Foothold f =
+      fitFoothold(standingAt(0, -0.09), forward(0.22), Side::kLeft, stair, options);
+  EXPECT_TRUE(f.even());
+  EXPECT_LE(f.lx_shift_m, -0.03 + 1e-12);
+  // on a tread shorter than the sole no shift puts it all on one plane: it overhangs
+  const GroundHeight short_tread = [](double x, double) {
+    return x < 0.12 ? 0.0 : (x < 0.32 ? -0.05 : -0.10);
+  };
+  const Foothold on_short =
+      fitFoothold(standingAt(0, -0.09), forward(0.24), Side::kLeft, short_tread, options);
+  EXPECT_FALSE(on_short.even());
+  EXPECT_TRUE(on_short.rests());
+  EXPECT_NEAR(on_short.plane.height_m, -0.05, 1e-12);
 }
 
 }  // namespace
