@@ -50,33 +50,10 @@ void applyPushes(mjData* d, const std::vector<ResolvedPush>& pushes) {
 
 }  // namespace
 
-PlacedScenario placeScenario(const Scenario& s) {
-  ModelPtr model = buildWorld(s);
-  RobotModel robot = readRobotModel(model.get(), s.robot_model);
-  DataPtr data = makeData(model.get());
-  placeRobot(model.get(), data.get(), robot);
-  LagModel lag_model = buildLagModel(model.get(), s.robot_model);
-  return {std::move(model), std::move(robot), std::move(data), std::move(lag_model)};
-}
-
 PlacedScenario placeAndCheckScenario(const Scenario& s) {
   PlacedScenario placed = placeScenario(s);
   resolvePushes(placed.m(), s);
   return placed;
-}
-
-void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot) {
-  mj_resetDataKeyframe(m, d, robot.home_key);
-  mj_forward(m, d);
-  double lift = -1e9;
-  const TerrainProbe terrain(m);
-  for (int s = 0; s < 2; ++s) {
-    const double* p = d->site_xpos + 3 * robot.sole_sites[s];
-    lift = std::max(lift, terrain.height(d, p[0], p[1]) - p[2]);
-  }
-  const int root_qpos = m->jnt_qposadr[m->body_jntadr[robot.root_body]];
-  d->qpos[root_qpos + 2] += lift;
-  mj_forward(m, d);
 }
 
 namespace {

@@ -15,6 +15,7 @@
 #include "app/world/robot_model.hpp"
 #include "app/world/lag_model_adapter.hpp"
 #include "app/world/mujoco_handles.hpp"
+#include "app/world/placed_scenario.hpp"
 #include "app/scenario/scenario.hpp"
 
 #include <mujoco/mujoco.h>
@@ -84,21 +85,6 @@ struct RunOptions {
 // Throws InputError for a scenario that cannot be built (unknown push body, bad terrain,
 // model errors), std::runtime_error for internal failures (e.g. unwritable telemetry).
 RunResult runScenario(const Scenario& scenario, const RunOptions& options);
-
-// Puts the robot in its `home` keyframe standing on whatever terrain is under its soles.
-void placeRobot(const mjModel* m, mjData* d, const RobotModel& robot);
-
-// A scenario's world built, the robot placed at its start, and the lag model of it: where
-// `plan`, `tune` and the planning benchmark start from.
-struct PlacedScenario {
-  ModelPtr model;
-  RobotModel robot;
-  DataPtr data;  // the placed start state
-  LagModel lag_model;
-  const mjModel* m() const { return model.get(); }
-};
-// Throws InputError as buildWorld and readRobotModel do.
-PlacedScenario placeScenario(const Scenario& scenario);
 
 // Every check runScenario makes before its first tick but the plan's (see plan_check.hpp):
 // the world compiles, the robot model and its lag model have what the bench needs, the robot
