@@ -6,19 +6,26 @@
 
 #include "app/shaping/gait_shaper.hpp"
 #include "app/walk/walk_plan.hpp"
+#include "app/world/placed_scenario.hpp"
 
 namespace rh1 {
 namespace {
 
 constexpr int kBisections = 5;
+// each terrain candidate is a world and a plan of its own: a tenth of the height bisected
+// three times, to 1.25 % of it (2 mm of a 14 cm stair)
+constexpr int kTerrainBisections = 3;
 constexpr int kShapingBudget = 12;  // per candidate: a short search, as for a step changed online
 
-// the candidate shaped as `run` shapes it, then the plan check at the model's tick
+// the candidate shaped as `run` shapes it, then the plan check at the model's tick;
+// `rescue`: the shaping's second search for a walk its first one does not fit (off for the
+// terrain's candidates, each a world of its own: a search ten times as long per candidate)
 bool fits(Scenario candidate, const mjModel* m, const RobotModel& robot, const mjData* initial,
-          const LagModel& lag_model) {
+          const LagModel& lag_model, bool rescue = true) {
   try {
     ShapingOptions options;
     options.budget = kShapingBudget;
+    if (!rescue) options.rescue_budget = 0;
     shapeScenario(candidate, m, robot, initial, lag_model, options);
     const WalkPlan plan = planScenarioWalk(m, robot, candidate, initial, lag_model);
     return !plan.joints.empty() && !plan.unreachable && plan.violations.empty();
@@ -91,16 +98,80 @@ Scenario withStepsSlowed(const Scenario& s, double f) {
   return c;
 }
 
-// the largest k in (0, 1) (or the smallest f in (1, 2]) at which `make` fits, by bisection;
-// NaN when even the far end does not
-template <typename Make>
-double bisect(double fail, double pass_end, Make make, const mjModel* m, const RobotModel& robot,
-              const mjData* initial, const LagModel& lag_model) {
-  if (!fits(make(pass_end), m, robot, initial, lag_model)) return std::nan("");
+// The terrain's heights: its highest stair rise [m] and steepest ramp [deg] (0: none).
+struct TerrainHeights {
+  double rise_m = 0, slope_deg = 0;
+  bool boxes = false;  // raised boxes (platforms, kerbs)
+  bool any() const { return rise_m > 0 || slope_deg > 0 || boxes; }
+};
+
+TerrainHeights terrainHeights(const TerrainSpec& t) {
+  TerrainHeights h;
+  for (const StairsSpec& st : t.stairs) h.rise_m = std::max(h.rise_m, std::abs(st.rise));
+  for (const RampSpec& r : t.ramps) h.slope_deg = std::max(h.slope_deg, std::abs(r.angle_deg));
+  for (const BoxSpec& b : t.boxes) h.boxes = h.boxes || b.pos[2] + b.size[2] > 0.005;
+  return h;
+}
+
+// The same terrain k x as high: every stair's base and rise, every ramp's start height and the
+// tangent of its slope, every box's centre height and half-height (a tilted box's tilt is
+// kept). The footholds stay where they were written, so the walk meets the same edges, lower.
+Scenario withTerrainScaled(const Scenario& s, double k) {
+  Scenario c = s;
+  for (StairsSpec& st : c.terrain.stairs) st.z *= k, st.rise *= k;
+  for (RampSpec& r : c.terrain.ramps) {
+    r.z *= k;
+    r.angle_deg = std::atan(k * std::tan(r.angle_deg * M_PI / 180.0)) * 180.0 / M_PI;
+  }
+  for (BoxSpec& b : c.terrain.boxes) b.pos[2] *= k, b.size[2] *= k;
+  return c;
+}
+
+// "stairs of 0.062 m rise fit (the highest asked: 0.080 m)", or for ramps, or for both
+std::string lowerTerrainText(double k, const TerrainHeights& h) {
+  const double rise = k * h.rise_m;
+  const double slope = std::atan(k * std::tan(h.slope_deg * M_PI / 180.0)) * 180.0 / M_PI;
+  char buf[256];
+  if (h.rise_m > 0 && h.slope_deg > 0)
+    std::snprintf(buf, sizeof(buf),
+                  "the terrain %.2f x as high fits: stairs of %.3f m rise, ramps of %.1f deg "
+                  "(the highest asked: %.3f m, %.1f deg)",
+                  k, rise, slope, h.rise_m, h.slope_deg);
+  else if (h.rise_m > 0)
+    std::snprintf(buf, sizeof(buf), "stairs of %.3f m rise fit (the highest asked: %.3f m)", rise,
+                  h.rise_m);
+  else if (h.slope_deg > 0)
+    std::snprintf(buf, sizeof(buf), "ramps of %.1f deg fit (the steepest asked: %.1f deg)", slope,
+                  h.slope_deg);
+  else
+    std::snprintf(buf, sizeof(buf), "the terrain %.2f x as high fits", k);
+  return buf;
+}
+
+template <typename FitsAt>
+double bisect(double fail, double pass_end, FitsAt fits_at, int bisections = kBisections);
+
+// the largest k in (far, 1) at which `fits_at` holds where fitting need not be monotonic in k:
+// the first fit going down in tenths from `fail`, then bisected against the tenth above it;
+// NaN when none down to `far` fits
+template <typename FitsAt>
+double scanThenBisect(double fail, double far, FitsAt fits_at) {
+  for (double k = fail - 0.1; k > far - 1e-9; k -= 0.1)
+    if (fits_at(k))
+      return bisect(
+          k + 0.1, k, [&](double x) { return x == k || fits_at(x); }, kTerrainBisections);
+  return std::nan("");
+}
+
+// the largest k in (0, 1) (or the smallest f in (1, 2]) at which `fits_at` holds, by
+// bisection from `fail` (known not to fit) towards `pass_end`; NaN when even that does not
+template <typename FitsAt>
+double bisect(double fail, double pass_end, FitsAt fits_at, int bisections) {
+  if (!fits_at(pass_end)) return std::nan("");
   double bad = fail, good = pass_end;
-  for (int i = 0; i < kBisections; ++i) {
+  for (int i = 0; i < bisections; ++i) {
     const double mid = 0.5 * (bad + good);
-    if (fits(make(mid), m, robot, initial, lag_model))
+    if (fits_at(mid))
       good = mid;
     else
       bad = mid;
@@ -120,10 +191,13 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
   const double longest = longestStep(s), widest = widestStep(s);
   const bool lengthwise = longest > 0.02;
   const bool widthwise = std::abs(widest - kStandingWidth_m) > 0.02;
+  const auto fitsAsPlaced = [&](const Scenario& candidate) {
+    return fits(candidate, m, robot, initial, lag_model);
+  };
   if (s.walk->terrain == TerrainMode::kFlat && (lengthwise || widthwise)) {
     // the shortest steps that still walk: a fifth of what was asked
-    const double k = bisect(
-        1.0, 0.2, [&](double x) { return withStepsScaled(s, x); }, m, robot, initial, lag_model);
+    const double k =
+        bisect(1.0, 0.2, [&](double x) { return fitsAsPlaced(withStepsScaled(s, x)); });
     if (!std::isnan(k)) {
       out.found = true;
       out.text = shorterStepsText(k, longest, widest, lengthwise, widthwise);
@@ -131,8 +205,31 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
       tried += "no steps down to a fifth of their length fit";
     }
   }
-  const double f = bisect(
-      1.0, 2.0, [&](double x) { return withStepsSlowed(s, x); }, m, robot, initial, lag_model);
+  const TerrainHeights heights = terrainHeights(s.terrain);
+  if (s.walk->terrain == TerrainMode::kFollow && heights.any()) {
+    // the highest terrain that still walks, down to a tenth: each candidate is its own world
+    // (the terrain the plan's footholds are fitted to), the robot placed on it as at a start.
+    // Scanned down before the bisection: lower is not always easier (stairs_up_10cm's walk
+    // fits its 10 cm stairs, and on 1.4 cm ones puts the lead foot out of reach at step 7)
+    const double k = scanThenBisect(1.0, 0.1, [&](double x) {
+      const Scenario lower = withTerrainScaled(s, x);
+      try {
+        const PlacedScenario world = placeScenario(lower);
+        return fits(lower, world.m(), world.robot, world.data.get(), world.lag_model,
+                    /*rescue=*/false);
+      } catch (const std::exception&) {
+        return false;
+      }
+    });
+    if (!std::isnan(k)) {
+      out.found = true;
+      out.text = lowerTerrainText(k, heights);
+    } else {
+      tried += "no terrain down to a tenth of its height fits";
+    }
+  }
+  const double f =
+      bisect(1.0, 2.0, [&](double x) { return fitsAsPlaced(withStepsSlowed(s, x)); });
   if (!std::isnan(f)) {
     std::snprintf(buf, sizeof(buf), "%s%.2f s steps (%.2f s double support) fit (asked: %.2f s)",
                   out.found ? "; or " : "", f * s.gait.step_time, f * s.gait.double_support,

@@ -1,8 +1,10 @@
 // "When nothing fits, say what would": for a walk whose plan breaks a limit even shaped, the
-// nearest change of the user's own quantities that the planner finds to fit. Two directions
+// nearest change of the user's own quantities that the planner finds to fit. Three directions
 // are tried, each by bisection over the same plan check `run` makes (shaped as `run` shapes):
 // shorter steps (every lx and yaw scaled, and every ly's distance from the standing width, on
-// flat ground only: scaled footholds on terrain would walk somewhere else) and slower steps (step_time and double_support scaled, up to 2×).
+// flat ground only: scaled footholds on terrain would walk somewhere else), lower terrain
+// (followed terrain only: every height scaled, each candidate its own world) and slower steps
+// (step_time and double_support scaled, up to 2×).
 #pragma once
 
 #include <mujoco/mujoco.h>
