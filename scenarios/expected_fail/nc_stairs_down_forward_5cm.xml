@@ -16,7 +16,8 @@
     steps), and 0.24 m, the shortest that puts a 0.22 m sole on the next tread with 1 cm to
     spare each side, is still at the leg's 0.5800 m. Lower stairs do not fit either: at 1.5,
     2 and 4 cm the stance ankle reaches -29, -31 and -38 deg, at 3 cm the lead ankle +35 deg
-    (rh1bench plan, shaped).</description>
+    (rh1bench plan, shaped). With the toe over each nosing (treads of 0.18-0.20 m, steps as
+    long) 2-5 cm still break the stance ankle (-30 to -40 deg); docs/deviations.md has why.</description>
   <terrain>
     <box pos="0 0 0.1" size="0.6 0.8 0.1"/>
     <stairs x="0.60" z="0.20" count="4" rise="-0.05" tread="0.30" width="1.6"/>
