@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/core/progress_bar.hpp"
 #include "app/shaping/gait_shaper.hpp"
 #include "app/walk/walk_plan.hpp"
 #include "app/world/placed_scenario.hpp"
@@ -191,13 +192,27 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
   const double longest = longestStep(s), widest = widestStep(s);
   const bool lengthwise = longest > 0.02;
   const bool widthwise = std::abs(widest - kStandingWidth_m) > 0.02;
+  const bool try_steps = s.walk->terrain == TerrainMode::kFlat && (lengthwise || widthwise);
+  const TerrainHeights heights = terrainHeights(s.terrain);
+  const bool try_terrain = s.walk->terrain == TerrainMode::kFollow && heights.any();
+  // up to 18 s of plans on stairs: a bar for a person watching, candidate by candidate (the
+  // most each direction can take; a scan that fits early ends sooner)
+  ProgressBar bar("nearest fit", (try_steps ? 1 + kBisections : 0) +
+                                     (try_terrain ? 9 + kTerrainBisections : 0) + 1 + kBisections);
+  const auto tried_one = [&](const char* what, double x, bool fit) {
+    char item[64];
+    std::snprintf(item, sizeof(item), "%s %.2f: %s", what, x, fit ? "fits" : "no");
+    bar.advance(item);
+    return fit;
+  };
   const auto fitsAsPlaced = [&](const Scenario& candidate) {
     return fits(candidate, m, robot, initial, lag_model);
   };
-  if (s.walk->terrain == TerrainMode::kFlat && (lengthwise || widthwise)) {
+  if (try_steps) {
     // the shortest steps that still walk: a fifth of what was asked
-    const double k =
-        bisect(1.0, 0.2, [&](double x) { return fitsAsPlaced(withStepsScaled(s, x)); });
+    const double k = bisect(1.0, 0.2, [&](double x) {
+      return tried_one("steps", x, fitsAsPlaced(withStepsScaled(s, x)));
+    });
     if (!std::isnan(k)) {
       out.found = true;
       out.text = shorterStepsText(k, longest, widest, lengthwise, widthwise);
@@ -205,21 +220,22 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
       tried += "no steps down to a fifth of their length fit";
     }
   }
-  const TerrainHeights heights = terrainHeights(s.terrain);
-  if (s.walk->terrain == TerrainMode::kFollow && heights.any()) {
+  if (try_terrain) {
     // the highest terrain that still walks, down to a tenth: each candidate is its own world
     // (the terrain the plan's footholds are fitted to), the robot placed on it as at a start.
     // Scanned down before the bisection: lower is not always easier (stairs_up_10cm's walk
     // fits its 10 cm stairs, and on 1.4 cm ones puts the lead foot out of reach at step 7)
     const double k = scanThenBisect(1.0, 0.1, [&](double x) {
       const Scenario lower = withTerrainScaled(s, x);
+      bool fit = false;
       try {
         const PlacedScenario world = placeScenario(lower);
-        return fits(lower, world.m(), world.robot, world.data.get(), world.lag_model,
-                    /*rescue=*/false);
+        fit = fits(lower, world.m(), world.robot, world.data.get(), world.lag_model,
+                   /*rescue=*/false);
       } catch (const std::exception&) {
-        return false;
+        // a lower world the bench cannot build does not fit
       }
+      return tried_one("terrain", x, fit);
     });
     if (!std::isnan(k)) {
       out.found = true;
@@ -228,8 +244,10 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
       tried += "no terrain down to a tenth of its height fits";
     }
   }
-  const double f =
-      bisect(1.0, 2.0, [&](double x) { return fitsAsPlaced(withStepsSlowed(s, x)); });
+  const double f = bisect(1.0, 2.0, [&](double x) {
+    return tried_one("step time", x, fitsAsPlaced(withStepsSlowed(s, x)));
+  });
+  bar.finish();
   if (!std::isnan(f)) {
     std::snprintf(buf, sizeof(buf), "%s%.2f s steps (%.2f s double support) fit (asked: %.2f s)",
                   out.found ? "; or " : "", f * s.gait.step_time, f * s.gait.double_support,
