@@ -308,8 +308,9 @@ int planCommand(const std::string& file, const std::string& csv) {
     probe.reset();
     const PlacedScenario world = placeScenario(s);
     const RobotModel& robot = world.robot;
-    const PlanCheck check = checkPlan(s, as_written, world.m(), robot, world.data.get(),
-                                      world.lag_model, /*suggest_fit=*/true);
+    const PlanCheck check =
+        checkPlan(s, as_written, world.m(), robot, world.data.get(), world.lag_model,
+                  /*suggest_fit=*/true, /*fit_progress=*/true);
     const WalkPlan& plan = check.plan;
     if (!csv.empty()) {
       std::vector<GaitValue> gait;
@@ -337,7 +338,8 @@ int validateCommand(const std::vector<std::string>& files, bool with_plan) {
                      Scenario s = as_written;
                      const PlanCheck check =
                          checkPlan(s, as_written, world.m(), world.robot, world.data.get(),
-                                   world.lag_model, /*suggest_fit=*/true);
+                                   world.lag_model, /*suggest_fit=*/true,
+                                   /*fit_progress=*/true);
                      if (check.refused()) {
                        std::cout << file << ": the plan is refused (" << s.name << ")\n"
                                  << std::flush;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "app/core/progress_bar.hpp"
 #include "app/shaping/gait_shaper.hpp"
@@ -114,15 +115,31 @@ TerrainHeights terrainHeights(const TerrainSpec& t) {
   return h;
 }
 
+double scaledAngle(double deg, double k) {
+  return std::atan(k * std::tan(deg * M_PI / 180.0)) * 180.0 / M_PI;
+}
+
 // The same terrain k x as high: every stair's base and rise, every ramp's start height and the
 // tangent of its slope, every box's centre height and half-height (a tilted box's tilt is
-// kept). The footholds stay where they were written, so the walk meets the same edges, lower.
+// kept), and the heights and slopes the walk gives its landings itself (a step's or a
+// command's lz, roll and pitch). The footholds stay where they were written, so the walk meets
+// the same edges, lower.
 Scenario withTerrainScaled(const Scenario& s, double k) {
   Scenario c = s;
+  for (StepSpec& step : c.walk->steps) {
+    if (step.lz) *step.lz *= k;
+    if (step.roll_deg) *step.roll_deg = scaledAngle(*step.roll_deg, k);
+    if (step.pitch_deg) *step.pitch_deg = scaledAngle(*step.pitch_deg, k);
+  }
+  for (CommandEvent& command : c.commands) {
+    if (command.lz) *command.lz *= k;
+    if (command.roll_deg) *command.roll_deg = scaledAngle(*command.roll_deg, k);
+    if (command.pitch_deg) *command.pitch_deg = scaledAngle(*command.pitch_deg, k);
+  }
   for (StairsSpec& st : c.terrain.stairs) st.z *= k, st.rise *= k;
   for (RampSpec& r : c.terrain.ramps) {
     r.z *= k;
-    r.angle_deg = std::atan(k * std::tan(r.angle_deg * M_PI / 180.0)) * 180.0 / M_PI;
+    r.angle_deg = scaledAngle(r.angle_deg, k);
   }
   for (BoxSpec& b : c.terrain.boxes) b.pos[2] *= k, b.size[2] *= k;
   return c;
@@ -130,8 +147,9 @@ Scenario withTerrainScaled(const Scenario& s, double k) {
 
 // "stairs of 0.062 m rise fit (the highest asked: 0.080 m)", or for ramps, or for both
 std::string lowerTerrainText(double k, const TerrainHeights& h) {
-  const double rise = k * h.rise_m;
-  const double slope = std::atan(k * std::tan(h.slope_deg * M_PI / 180.0)) * 180.0 / M_PI;
+  // rounded down: the figure printed is never above the one that fitted
+  const double rise = std::floor(k * h.rise_m * 1000.0) / 1000.0;
+  const double slope = std::floor(scaledAngle(h.slope_deg, k) * 10.0) / 10.0;
   char buf[256];
   if (h.rise_m > 0 && h.slope_deg > 0)
     std::snprintf(buf, sizeof(buf),
@@ -152,9 +170,9 @@ std::string lowerTerrainText(double k, const TerrainHeights& h) {
 template <typename FitsAt>
 double bisect(double fail, double pass_end, FitsAt fits_at, int bisections = kBisections);
 
-// the largest k in (far, 1) at which `fits_at` holds where fitting need not be monotonic in k:
-// the first fit going down in tenths from `fail`, then bisected against the tenth above it;
-// NaN when none down to `far` fits
+// a k in [far, fail) at which `fits_at` holds, where fitting need not be monotonic in k: the
+// first fit going down in tenths from `fail`, then bisected against the tenth above it (a fit
+// only between `fail` and the first tenth below it is missed); NaN when none down to `far` fits
 template <typename FitsAt>
 double scanThenBisect(double fail, double far, FitsAt fits_at) {
   for (double k = fail - 0.1; k > far - 1e-9; k -= 0.1)
@@ -183,7 +201,7 @@ double bisect(double fail, double pass_end, FitsAt fits_at, int bisections) {
 }  // namespace
 
 NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel& robot,
-                          const mjData* initial, const LagModel& lag_model) {
+                          const mjData* initial, const LagModel& lag_model, bool progress) {
   NearestFit out;
   if (!s.walk) return out;
   char buf[256];
@@ -197,12 +215,14 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
   const bool try_terrain = s.walk->terrain == TerrainMode::kFollow && heights.any();
   // up to 18 s of plans on stairs: a bar for a person watching, candidate by candidate (the
   // most each direction can take; a scan that fits early ends sooner)
-  ProgressBar bar("nearest fit", (try_steps ? 1 + kBisections : 0) +
-                                     (try_terrain ? 9 + kTerrainBisections : 0) + 1 + kBisections);
+  std::optional<ProgressBar> bar;
+  if (progress)
+    bar.emplace("nearest fit", (try_steps ? 1 + kBisections : 0) +
+                                   (try_terrain ? 9 + kTerrainBisections : 0) + 1 + kBisections);
   const auto tried_one = [&](const char* what, double x, bool fit) {
     char item[64];
     std::snprintf(item, sizeof(item), "%s %.2f: %s", what, x, fit ? "fits" : "no");
-    bar.advance(item);
+    if (bar) bar->advance(item);
     return fit;
   };
   const auto fitsAsPlaced = [&](const Scenario& candidate) {
@@ -247,7 +267,7 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
   const double f = bisect(1.0, 2.0, [&](double x) {
     return tried_one("step time", x, fitsAsPlaced(withStepsSlowed(s, x)));
   });
-  bar.finish();
+  if (bar) bar->finish();
   if (!std::isnan(f)) {
     std::snprintf(buf, sizeof(buf), "%s%.2f s steps (%.2f s double support) fit (asked: %.2f s)",
                   out.found ? "; or " : "", f * s.gait.step_time, f * s.gait.double_support,

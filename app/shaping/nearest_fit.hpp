@@ -1,6 +1,7 @@
 // "When nothing fits, say what would": for a walk whose plan breaks a limit even shaped, the
 // nearest change of the user's own quantities that the planner finds to fit. Three directions
-// are tried, each by bisection over the same plan check `run` makes (shaped as `run` shapes):
+// are tried, each over the same plan check `run` makes (shaped as `run` shapes), by bisection
+// (the terrain's after a scan down in tenths):
 // shorter steps (every lx and yaw scaled, and every ly's distance from the standing width, on
 // flat ground only: scaled footholds on terrain would walk somewhere else), lower terrain
 // (followed terrain only: every height scaled, each candidate its own world) and slower steps
@@ -25,7 +26,9 @@ struct NearestFit {
 
 // `scenario` as parsed (shaping is applied to each candidate as `run` would). `initial`: the
 // placed start state. Costs up to 12 shaped plans; call it only for a plan that breaks a limit.
+// `progress`: a bar on stderr while the candidates are planned, for a person watching (drawn
+// only on a terminal outside CI, ProgressBar::wanted).
 NearestFit findNearestFit(const Scenario& scenario, const mjModel* m, const RobotModel& robot,
-                          const mjData* initial, const LagModel& lag_model);
+                          const mjData* initial, const LagModel& lag_model, bool progress = false);
 
 }  // namespace rh1

@@ -6,7 +6,7 @@ namespace rh1 {
 
 PlanCheck checkPlan(Scenario& scenario, const Scenario& as_written, const mjModel* m,
                     const RobotModel& robot, const mjData* initial, const LagModel& lag_model,
-                    bool suggest_fit) {
+                    bool suggest_fit, bool fit_progress) {
   PlanCheck check;
   check.shaping = shapeScenario(scenario, m, robot, initial, lag_model);
   check.setup = prepareWalk(m, robot, scenario, initial, lag_model);
@@ -14,7 +14,7 @@ PlanCheck checkPlan(Scenario& scenario, const Scenario& as_written, const mjMode
   check.failures = planFailures(check.plan);
   // refused before physics: say what would fit (the planner's own search, not a hint)
   if (check.refused() && suggest_fit)
-    check.nearest_fit = findNearestFit(as_written, m, robot, initial, lag_model).text;
+    check.nearest_fit = findNearestFit(as_written, m, robot, initial, lag_model, fit_progress).text;
   return check;
 }
 

@@ -29,10 +29,10 @@ struct PlanCheck {
 };
 
 // `scenario` (with a walk) is shaped in place; `as_written` is it as parsed, for the nearest
-// fit's search. `initial`: the placed start state. Throws InputError for a gait the planner
-// refuses outright.
+// fit's search (`fit_progress`: its progress bar, on a terminal). `initial`: the placed start
+// state. Throws InputError for a gait the planner refuses outright.
 PlanCheck checkPlan(Scenario& scenario, const Scenario& as_written, const mjModel* m,
                     const RobotModel& robot, const mjData* initial, const LagModel& lag_model,
-                    bool suggest_fit);
+                    bool suggest_fit, bool fit_progress = false);
 
 }  // namespace rh1

@@ -137,11 +137,12 @@ struct CheckedWalk {
   std::optional<LagModel> lag_model;
   std::optional<WalkSetup> setup;
 };
-CheckedWalk checkWalk(RunWorld& w, const Scenario& as_written, bool force) {
+CheckedWalk checkWalk(RunWorld& w, const Scenario& as_written, bool force, bool progress) {
   CheckedWalk walk;
   if (!w.scenario.walk) return walk;
   walk.lag_model = buildLagModel(w.m, w.scenario.robot_model);
-  PlanCheck check = checkPlan(w.scenario, as_written, w.m, w.robot, w.d, *walk.lag_model, !force);
+  PlanCheck check =
+      checkPlan(w.scenario, as_written, w.m, w.robot, w.d, *walk.lag_model, !force, progress);
   walk.failures = check.failures;
   if (check.refused() && !force)
     walk.failures.front().detail += "; nearest change that fits: " + check.nearest_fit;
@@ -260,7 +261,7 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
   buildRunWorld(as_written, w);
   // the outputs open before the plan check: an unwritable path is bad input, not a late crash
   for (RunObserver* o : options.observers) o->open(w.m, w.robot, w.scenario);
-  CheckedWalk walk = checkWalk(w, as_written, options.force);
+  CheckedWalk walk = checkWalk(w, as_written, options.force, options.progress);
   if (!walk.failures.empty() && !options.force) {
     RunResult result = refusedRun(w, walk.failures);
     for (RunObserver* o : options.observers) o->close(result);

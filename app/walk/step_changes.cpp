@@ -57,6 +57,8 @@ std::optional<Eigen::Vector2d> StepChanges::moveLanding(int step, const Eigen::V
     const lag::SoleGround ground = lag::groundUnderSole(planned.p_W.head<2>() + move, planned.yaw(),
                                                         setup_.terrain, setup_.sole);
     const lag::RestingPlane& plane = ground.plane;
+    // the whole sole on one plane: a sole over a nosing is planned (Foothold::rests), never
+    // improvised in the swing that catches a push
     if (plane.unevenness_m > lag::kMaxFootholdUnevenness_m) continue;
     if (std::abs(plane.rise_fwd - rise_fwd) > kSameSlope ||
         std::abs(plane.rise_left - rise_left) > kSameSlope)

@@ -44,7 +44,9 @@ struct RestingPlane {
   // toe half; the rest of the sole may overhang lower ground, as a toe over a stair's nosing
   double bearing_unevenness_m = 0;
   int contacts = 0;                    // grid points touching it
-  bool one_face = false;               // a half's plane: the sole rests on one face of an edge
+  // a heel or toe half's plane, which touches more ground than the whole sole's: the sole
+  // rests on one face of an edge (or of a kink the whole-sole plane bridges)
+  bool one_face = false;
 };
 
 // The ground under a step's landing from `support`, the step laid out on level ground

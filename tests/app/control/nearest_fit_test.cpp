@@ -5,7 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -34,8 +34,10 @@ fs::path stairsOf(double rise) {
   text << in.rdbuf();
   std::string xml = text.str();
   const std::string stairs = "rise=\"0.10\"", top = "pos=\"2.4 0 0.2\" size=\"0.6 0.8 0.2\"";
-  EXPECT_NE(xml.find(stairs), std::string::npos);
-  EXPECT_NE(xml.find(top), std::string::npos);
+  if (xml.find(stairs) == std::string::npos || xml.find(top) == std::string::npos) {
+    ADD_FAILURE() << kStairs << " no longer has the stairs and platform this test rescales";
+    return {};
+  }
   char buf[128];
   std::snprintf(buf, sizeof(buf), "rise=\"%.4f\"", rise);
   xml.replace(xml.find(stairs), stairs.size(), buf);
@@ -61,7 +63,7 @@ TEST(NearestFit, StairsTooHighAreRefusedWithTheHighestRiseThatFits) {
   // three times: within 1.75 mm of the highest the search's candidates fit)
   EXPECT_GE(rise, 0.10);
   EXPECT_LT(rise, 0.14);
-  // the rise named fits when planned as `run` plans it
+  // the rise named (rounded down) fits when planned as `run` plans it
   const testing::CliRun fits = testing::runCli({"plan", stairsOf(rise).string()}, scratch());
   EXPECT_EQ(fits.code, 0) << fits.err;
 }

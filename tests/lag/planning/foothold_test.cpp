@@ -146,12 +146,16 @@ TEST(Foothold, TheShiftPrefersAWholeSoleThatBearsToAnOverhang) {
       fitFoothold(standingAt(0, -0.09), forward(0.22), Side::kLeft, stair, options);
   EXPECT_TRUE(f.even());
   EXPECT_LE(f.lx_shift_m, -0.03 + 1e-12);
-  // on a tread shorter than the sole no shift puts it all on one plane: it overhangs
+  // on a 0.20 m tread (nosings at x = 0.125 and 0.325) no shift puts the whole sole on one
+  // plane. A landing centred at 0.33, past the nosing, rests nowhere; 4 cm back, the first
+  // shift whose ZMP point (the sole centre) is 3 cm inside the part on the tread, it rests on
+  // the tread with its toe 2.5 cm over the nosing
   const GroundHeight short_tread = [](double x, double) {
-    return x < 0.12 ? 0.0 : (x < 0.32 ? -0.05 : -0.10);
+    return x < 0.125 ? 0.0 : (x < 0.325 ? -0.05 : -0.10);
   };
   const Foothold on_short =
-      fitFoothold(standingAt(0, -0.09), forward(0.24), Side::kLeft, short_tread, options);
+      fitFoothold(standingAt(0, -0.09), forward(0.33), Side::kLeft, short_tread, options);
+  EXPECT_NEAR(on_short.lx_shift_m, -0.04, 1e-12);
   EXPECT_FALSE(on_short.even());
   EXPECT_TRUE(on_short.rests());
   EXPECT_NEAR(on_short.plane.height_m, -0.05, 1e-12);
