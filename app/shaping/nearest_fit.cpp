@@ -167,25 +167,10 @@ std::string lowerTerrainText(double k, const TerrainHeights& h) {
   return buf;
 }
 
-template <typename FitsAt>
-double bisect(double fail, double pass_end, FitsAt fits_at, int bisections = kBisections);
-
-// a k in [far, fail) at which `fits_at` holds, where fitting need not be monotonic in k: the
-// first fit going down in tenths from `fail`, then bisected against the tenth above it (a fit
-// only between `fail` and the first tenth below it is missed); NaN when none down to `far` fits
-template <typename FitsAt>
-double scanThenBisect(double fail, double far, FitsAt fits_at) {
-  for (double k = fail - 0.1; k > far - 1e-9; k -= 0.1)
-    if (fits_at(k))
-      return bisect(
-          k + 0.1, k, [&](double x) { return x == k || fits_at(x); }, kTerrainBisections);
-  return std::nan("");
-}
-
 // the largest k in (0, 1) (or the smallest f in (1, 2]) at which `fits_at` holds, by
 // bisection from `fail` (known not to fit) towards `pass_end`; NaN when even that does not
 template <typename FitsAt>
-double bisect(double fail, double pass_end, FitsAt fits_at, int bisections) {
+double bisect(double fail, double pass_end, FitsAt fits_at, int bisections = kBisections) {
   if (!fits_at(pass_end)) return std::nan("");
   double bad = fail, good = pass_end;
   for (int i = 0; i < bisections; ++i) {
@@ -196,6 +181,20 @@ double bisect(double fail, double pass_end, FitsAt fits_at, int bisections) {
       bad = mid;
   }
   return good;
+}
+
+// a k in [far, fail) at which `fits_at` holds, where fitting need not be monotonic in k: the
+// first fit going down in tenths from `fail`, then bisected against the tenth above it (a fit
+// only between `fail` and the first tenth below it is missed); NaN when none down to `far` fits
+template <typename FitsAt>
+double scanThenBisect(double fail, double far, FitsAt fits_at) {
+  for (double k = fail - 0.1; k > far - 1e-9; k -= 0.1) {
+    if (!fits_at(k)) continue;
+    // k is known to fit: the bisection's first check of it is not planned again
+    return bisect(
+        k + 0.1, k, [&](double x) { return x == k || fits_at(x); }, kTerrainBisections);
+  }
+  return std::nan("");
 }
 
 }  // namespace

@@ -68,8 +68,7 @@ RestingPlane restingPlane(const SoleHeights& g, bool convex_edge) {
   RestingPlane best = convex_edge ? (toe.contacts >= heel.contacts ? toe : heel) : whole;
   for (const RestingPlane* half : {&toe, &heel})
     if (half->contacts > best.contacts) best = *half;
-  best.unevenness_m = whole.unevenness_m;
-  if (!best.one_face) best.bearing_unevenness_m = whole.unevenness_m;
+  best.unevenness_m = whole.unevenness_m;  // (the whole sole's own bearing spread is the same)
   return best;
 }
 
