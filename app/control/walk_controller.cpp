@@ -119,10 +119,19 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   clock_.mark(kPartEstimator);
   const lag::Configuration& c = config_[1];
   const double heading = std::atan2(c.X_WB.rotation()(1, 0), c.X_WB.rotation()(0, 0));
+  // An ankle's torque moves the centre of pressure only under a foot that bears: each foot's
+  // share of the shift acts through the load it carries now, at most the planned one. With the
+  // planned load alone, a foot the stepping sent further than planned, still in the air while
+  // its planned load rose to 485 N, was rolled to its torque cap and landed on its edge (the
+  // 10 N·s forward push: 2.2 x nominal ankle roll at the landing).
+  auto bears = [&](int f, double planned) {
+    return std::clamp(-state.foot_force[f].z(), 0.0, std::max(planned, 0.0));
+  };
+  const double bears_left = bears(0, ff_.F_left[5]), bears_right = bears(1, ff_.F_right[5]);
   const lag::StabilizerOutput stab =
       lag::stabilize(stabilizer_gains_, omega_, est.p_W_com, est.v_W_com, plan.p_W_com,
                      plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
-                     ff_.F_left[5], ff_.F_right[5], R_W_torso, heading, plan.pelvis_pitch_rad);
+                     bears_left, bears_right, R_W_torso, heading, plan.pelvis_pitch_rad);
   clock_.mark(kPartStabilizer);
   adjustLanding(est, heading);
   markPlanner();

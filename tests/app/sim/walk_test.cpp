@@ -203,6 +203,15 @@ TEST_F(WalkTest, EightNewtonSecondsForwardsPassesWithEarlyTouchdownHandled) {
   EXPECT_TRUE(r.passed) << (r.failures.empty() ? "" : r.failures.front().detail);
 }
 
+// The stepping sends the flying foot 0.12 m further on; the plan's double support, and the
+// foot's planned load, begin before it lands. The ankle's balance torque must wait for the
+// load: acting through the planned 190-485 N on a foot in the air it rolled the foot to its
+// torque cap, and the foot landed on its edge at 2.18 x nominal ankle roll.
+TEST_F(WalkTest, TenNewtonSecondsForwardsLandsTheSteppingFootFlat) {
+  const RunResult r = pushedWalk({100, 0, 0});
+  EXPECT_LT(r.metrics.torque_ratio.at("l_ankle_roll"), 1.0);
+}
+
 TEST_F(WalkTest, SameWalkTwiceGivesIdenticalMetrics) {
   Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
   s.duration = 3.0;
