@@ -47,8 +47,10 @@ struct ShapingOptions {
   double plan_dt_s = 0.004;      // [s] tick of the search's coarse plans
   double stop_score = 0.999;     // stop once every target margin is kept (1, to rounding)
   // plans at the model's own tick when the coarse best keeps every limit but not every target
-  // and the fine plan breaks one (0: none; each costs about 7 coarse ones)
-  int fine_budget = 0;
+  // and the fine plan breaks one (0: none; each costs about 7 coarse ones). Without them a walk
+  // the coarse search fitted could be refused by the plan check at the model's tick: 0.2 m
+  // steps at 1.0 s scored 0.31 at 4 ms and ran 0.2 mm out of reach at 1 ms.
+  int fine_budget = 10;
   // A search whose best still breaks a limit after `budget` would have the walk refused: a
   // global search (seeded) and a local one then go on for up to this many plans more; if they
   // find a fit, the fine stage gets at least rescue_fine_budget, and if not, the first search's

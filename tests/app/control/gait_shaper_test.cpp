@@ -126,6 +126,34 @@ TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
   EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
 }
 
+// 0.2 m steps at 1.0 s on the flat: the coarse (4 ms) search fits them (0.31), the plan at the
+// model's 1 ms tick is 0.2 mm out of reach; the stage at 1 ms finds values that fit there too
+TEST(GaitShaperTest, AWalkTheCoarseSearchFitsIsNotRefusedAtTheModelsTick) {
+  const std::string path = ::testing::TempDir() + "long_steps.xml";
+  std::ofstream(path) << R"(<scenario name="long_steps" duration="16" version="1">
+  <gait step_time="1.0" double_support="0.2" swing_height="0.04"/>
+  <walk>
+    <step lx="0.12" ly="0.18"/>
+    <step lx="0.2" ly="0.18" repeat="5"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+</scenario>
+)";
+  Scenario s = parseScenarioFile(path);
+  const PlacedScenario w = placeScenario(s);
+  ShapingOptions coarse_only;
+  coarse_only.fine_budget = 0;
+  Scenario coarse = s;
+  EXPECT_GT(shapeScenario(coarse, w.m(), w.robot, w.data.get(), w.lag_model, coarse_only).score,
+            0.0);
+  EXPECT_TRUE(planScenarioWalk(w.m(), w.robot, coarse, w.data.get(), w.lag_model).unreachable);
+  Scenario fine = s;
+  EXPECT_GT(shapeScenario(fine, w.m(), w.robot, w.data.get(), w.lag_model).score, 0.0);
+  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, fine, w.data.get(), w.lag_model);
+  EXPECT_FALSE(plan.unreachable);
+  EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
+}
+
 TEST(GaitShaperTest, TuneRefusesBadInputWithExitTwo) {
   TuneArgs args;
   args.file = ::testing::TempDir() + "no_such_scenario.xml";
