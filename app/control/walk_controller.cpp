@@ -123,7 +123,9 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   // share of the shift acts through the load it carries now, at most the planned one. With the
   // planned load alone, a foot the stepping sent further than planned, still in the air while
   // its planned load rose to 485 N, was rolled to its torque cap and landed on its edge (the
-  // 10 N·s forward push: 2.2 x nominal ankle roll at the landing).
+  // 10 N·s forward push: 2.2 x nominal ankle roll at the landing). Where a foot bears less
+  // than planned, the ZMP moves by less than the shift asked: what it cannot carry is not
+  // forced through it (the stepping answers a DCM error the ankles cannot).
   auto bears = [&](int f, double planned) {
     return std::clamp(-state.foot_force[f].z(), 0.0, std::max(planned, 0.0));
   };

@@ -35,7 +35,7 @@ struct ShapingReport {
   std::vector<ShapedValue> values;
   double score_start = 0.0, score = 0.0;  // lag::shapingScore, before and after the search
   std::string binding_start, binding;     // the limit that sets each
-  lag::PlanUsage usage;                   // of the chosen shaping (coarse plan)
+  lag::PlanUsage usage;  // of the chosen shaping (its 1 ms plan when the fine stage ran)
   int evaluations = 0;                    // plans the search ran, coarse and fine
   double wall_s = 0.0;
 };
@@ -46,8 +46,9 @@ struct ShapingOptions {
   int budget = 40;
   double plan_dt_s = 0.004;      // [s] tick of the search's coarse plans
   double stop_score = 0.999;     // stop once every target margin is kept (1, to rounding)
-  // plans at the model's own tick when the coarse best keeps every limit but not every target
-  // and the fine plan breaks one (0: none; each costs about 7 coarse ones). Without them a walk
+  // plans at the model's own tick when the coarse best keeps every limit but not every target:
+  // the best planned once at 1 ms, and if that breaks a limit, a local search at 1 ms for the
+  // rest (0: none; each costs about 7 coarse plans). Without them a walk
   // the coarse search fitted could be refused by the plan check at the model's tick: 0.2 m
   // steps at 1.0 s scored 0.31 at 4 ms and ran 0.2 mm out of reach at 1 ms.
   int fine_budget = 10;

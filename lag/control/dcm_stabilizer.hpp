@@ -2,8 +2,9 @@
 // and of DCM walking controllers:
 //  - divergent component of motion ξ = c + ċ/ω (ω = √(g/Zc)); its error from the plan moves
 //    the desired ZMP:  p_d = p_ref + k_dcm·(ξ − ξ_ref), kept inside the supporting soles;
-//  - the ZMP shift becomes ankle torques on the supporting feet, Δτ = Fz × offset, in
-//    proportion to each foot's planned normal force;
+//  - the ZMP shift becomes ankle torques on the supporting feet, Δτ = Fz × offset, Fz the
+//    normal force the caller says each foot bears (the bench passes the measured load, at
+//    most the planned one: a foot in the air gets no torque);
 //  - the torso's tilt away from its planned attitude (upright, or leaning by the plan's pelvis
 //    pitch) is returned as a pelvis correction for the leg IK, so the legs rotate the body back.
 #pragma once
