@@ -261,22 +261,15 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   // local search goes on at that tick for a few more plans.
   // (a coarse best that keeps every target margin is left alone: 2° of range and 20 % of
   // torque cover the difference)
-  // If the search at 1 ms finds no fit either, the coarse best's own 1 ms figures stand: the
-  // refusal names what breaks at the shaping the search chose, not some trade it tried.
+  // The best at 1 ms is kept even when it scores below 0: what scores below 0 without
+  // breaking a limit (the multibody ZMP outside the planned support) still passes the plan
+  // check, and it is never worse than the coarse best's own 1 ms plan. (Going back to the
+  // coarse best instead put walk_slow's 0.56 km/h walk at 135° out of reach, 0.0 mm.)
   if (!free.empty() && fine_budget > 0 && best > 0.0 && best < options.stop_score) {
     const std::vector<double> coarse_x = best_x;
     dt = 0.0;
     best = -1e300;
-    if (evaluate(coarse_x) < 0.0) {
-      const double coarse_fine = best;
-      const lag::PlanUsage coarse_fine_usage = best_usage;
-      search(nlopt::LN_SBPLX, coarse_x, fine_budget, 0.2, 0.05, 0.0);
-      if (best < 0.0) {
-        best = coarse_fine;
-        best_x = coarse_x;
-        best_usage = coarse_fine_usage;
-      }
-    }
+    if (evaluate(coarse_x) < 0.0) search(nlopt::LN_SBPLX, coarse_x, fine_budget, 0.2, 0.05, 0.0);
   }
   apply(best_x, s);
   for (size_t k = 0; k < free.size(); ++k)
