@@ -70,7 +70,6 @@ int tuneCommand(const TuneArgs& args) {
 
     ShapingOptions options;
     options.global = true;
-    options.fine_budget = 10;  // as run's: the last plans at the tick `run` checks at
     options.seed = args.seed;
     options.stop_score = 1e9;  // spend the budget: widest margins, not the first fit
     options.budget = args.budget > 0 ? args.budget : (args.closed_loop ? 40 : 150);

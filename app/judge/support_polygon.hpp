@@ -29,8 +29,8 @@ Zmp computeZmp(const std::vector<PointContact>& contacts);
 // Convex hull of 2-D points, counter-clockwise, no repeated or collinear vertices; the points
 // are snapped to a micrometre grid first (the vertices are the snapped points).
 std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
-// The same into `hull`, snapping and sorting `points` in place: no allocation once both have grown to the
-// contact count (the judges' tick).
+// The same into `hull`, snapping and sorting `points` in place: no allocation once both have
+// grown to the contact count (the judges' tick).
 void convexHull(std::vector<Eigen::Vector2d>& points, std::vector<Eigen::Vector2d>& hull);
 
 // Signed distance from `p` to the convex polygon `hull` (counter-clockwise): positive

@@ -35,7 +35,7 @@ struct ShapingReport {
   std::vector<ShapedValue> values;
   double score_start = 0.0, score = 0.0;  // lag::shapingScore, before and after the search
   std::string binding_start, binding;     // the limit that sets each
-  lag::PlanUsage usage;  // of the chosen shaping (its 1 ms plan when the fine stage ran)
+  lag::PlanUsage usage;                   // of the chosen shaping (1 ms when the fine stage ran)
   int evaluations = 0;                    // plans the search ran, coarse and fine
   double wall_s = 0.0;
 };
@@ -48,9 +48,9 @@ struct ShapingOptions {
   double stop_score = 0.999;     // stop once every target margin is kept (1, to rounding)
   // plans at the model's own tick when the coarse best keeps every limit but not every target:
   // the best planned once at 1 ms, and if that breaks a limit, a local search at 1 ms for the
-  // rest (0: none; each costs about 7 coarse plans). Without them a walk
-  // the coarse search fitted could be refused by the plan check at the model's tick: 0.2 m
-  // steps at 1.0 s scored 0.31 at 4 ms and ran 0.2 mm out of reach at 1 ms.
+  // rest (0: none; each costs 4-6 coarse plans, plan_bench). Without them a walk the coarse
+  // search fitted could be refused by the plan check at the model's tick: 0.2 m steps at
+  // 1.0 s scored 0.31 at 4 ms and ran 0.2 mm out of reach at 1 ms.
   int fine_budget = 10;
   // A search whose best still breaks a limit after `budget` would have the walk refused: a
   // global search (seeded) and a local one then go on for up to this many plans more; if they
