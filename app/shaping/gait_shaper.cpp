@@ -163,14 +163,18 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
       setAttribute(target, report.values[free[k]].attribute, lo[k] + x[k] * (hi[k] - lo[k]));
   };
   lag::PlanUsage best_usage;
+  std::optional<WalkPlan> best_plan;  // of best_x, when planned at the model's tick
   double best = -1e300;
   std::vector<double> best_x(free.size());
   double dt = options.plan_dt_s;  // the coarse search's tick; 0 at the fine stage
   auto evaluate = [&](const std::vector<double>& x) {
     apply(x, trial);
     lag::PlanUsage usage;
+    std::optional<WalkPlan> plan;
     try {
-      usage = planUsage(planScenarioWalk(m, robot, trial, initial, lag_model, dt), robot, lag_model);
+      plan = planScenarioWalk(m, robot, trial, initial, lag_model, dt);
+      usage = planUsage(*plan, robot, lag_model);
+      if (dt != 0.0) plan.reset();  // a coarse plan is only the search's
     } catch (const InputError&) {
       usage.complete = false;  // a gait the planner refuses
     } catch (const std::exception&) {
@@ -183,6 +187,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
       best = score;
       best_x = x;
       best_usage = usage;
+      best_plan = std::move(plan);
     }
     if (options.progress) options.progress(report.evaluations, best);
     return score;
@@ -276,6 +281,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     report.values[free[k]].value = getAttribute(s, report.values[free[k]].attribute);
   report.score = best;
   report.usage = best_usage;
+  report.plan = std::move(best_plan);
   report.binding = lag::bindingLimit(best_usage);
   report.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

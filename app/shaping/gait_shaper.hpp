@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,10 @@ struct ShapingReport {
   lag::PlanUsage usage;                   // of the chosen shaping (1 ms when the fine stage ran)
   int evaluations = 0;                    // plans the search ran, coarse and fine
   double wall_s = 0.0;
+  // The chosen shaping's plan at the model's tick, when the fine stage made it: the very plan
+  // the plan check would make again (planScenarioWalk of the shaped scenario), which
+  // checkPlan takes instead of planning the walk a second time (0.16-0.4 s a walk).
+  std::optional<WalkPlan> plan;
 };
 
 struct ShapingOptions {

@@ -128,7 +128,8 @@ TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
 
 // 0.2 m steps at 1.0 s on the flat: the coarse (4 ms) search fits them (0.31), the plan at the
 // model's 1 ms tick is 0.2 mm out of reach; the stage at 1 ms finds values that fit there too
-TEST(GaitShaperTest, AWalkTheCoarseSearchFitsIsNotRefusedAtTheModelsTick) {
+// 0.2 m steps at 1.0 s: the coarse search fits them, the model's tick needs the fine stage
+std::string writeLongSteps() {
   const std::string path = ::testing::TempDir() + "long_steps.xml";
   std::ofstream(path) << R"(<scenario name="long_steps" duration="16" version="1">
   <gait step_time="1.0" double_support="0.2" swing_height="0.04"/>
@@ -139,7 +140,11 @@ TEST(GaitShaperTest, AWalkTheCoarseSearchFitsIsNotRefusedAtTheModelsTick) {
   </walk>
 </scenario>
 )";
-  Scenario s = parseScenarioFile(path);
+  return path;
+}
+
+TEST(GaitShaperTest, AWalkTheCoarseSearchFitsIsNotRefusedAtTheModelsTick) {
+  Scenario s = parseScenarioFile(writeLongSteps());
   const PlacedScenario w = placeScenario(s);
   ShapingOptions coarse_only;
   coarse_only.fine_budget = 0;
@@ -152,6 +157,42 @@ TEST(GaitShaperTest, AWalkTheCoarseSearchFitsIsNotRefusedAtTheModelsTick) {
   const WalkPlan plan = planScenarioWalk(w.m(), w.robot, fine, w.data.get(), w.lag_model);
   EXPECT_FALSE(plan.unreachable);
   EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
+}
+
+// The fine stage's best plan is handed to the plan check (ShapingReport::plan) instead of
+// being planned again: it must be the plan the shaped scenario gives, sample for sample.
+TEST(GaitShaperTest, TheFineStagesPlanIsThePlanOfTheShapedWalk) {
+  Scenario s = parseScenarioFile(writeLongSteps());
+  const PlacedScenario w = placeScenario(s);
+  ShapingReport report = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
+  ASSERT_TRUE(report.plan.has_value());
+  const WalkPlan again = planScenarioWalk(w.m(), w.robot, s, w.data.get(), w.lag_model);
+  const WalkPlan& kept = *report.plan;
+  ASSERT_EQ(kept.samples.size(), again.samples.size());
+  ASSERT_EQ(kept.joints.size(), again.joints.size());
+  for (size_t k = 0; k < kept.joints.size(); k += 97) {
+    EXPECT_EQ(kept.joints[k].q, again.joints[k].q) << "tick " << k;
+    EXPECT_EQ(kept.joints[k].tau, again.joints[k].tau) << "tick " << k;
+  }
+  EXPECT_EQ(kept.min_dynamic_zmp_margin, again.min_dynamic_zmp_margin);
+  EXPECT_EQ(kept.min_leg_reach_margin_m, again.min_leg_reach_margin_m);
+  EXPECT_EQ(kept.violations.size(), again.violations.size());
+
+  // a walk that keeps every target at once has no fine stage, and nothing to hand over
+  const std::string easy_path = ::testing::TempDir() + "short_steps.xml";
+  std::ofstream(easy_path) << R"(<scenario name="short_steps" duration="8" version="1">
+  <gait step_time="0.8" double_support="0.2" swing_height="0.03"/>
+  <walk>
+    <step lx="0.05" ly="0.18" repeat="4"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+</scenario>
+)";
+  Scenario easy = parseScenarioFile(easy_path);
+  const PlacedScenario we = placeScenario(easy);
+  const ShapingReport none = shapeScenario(easy, we.m(), we.robot, we.data.get(), we.lag_model);
+  EXPECT_GE(none.score, 0.999);
+  EXPECT_FALSE(none.plan.has_value());
 }
 
 TEST(GaitShaperTest, TuneRefusesBadInputWithExitTwo) {
