@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <utility>
 
 #include "lag/math/angles.hpp"
 #include "app/core/exit_codes.hpp"
@@ -82,11 +83,14 @@ int tuneCommand(const TuneArgs& args) {
       std::snprintf(item, sizeof(item), "best score %.3f", best);
       bar.advance(item);
     };
-    const ShapingReport after = shapeScenario(s, m, robot, d, lag_model, options);
+    ShapingReport after = shapeScenario(s, m, robot, d, lag_model, options);
     bar.finish();
 
-    // the tuned values, checked at the model's own tick as `run` will plan them
-    const WalkPlan plan = planScenarioWalk(m, robot, s, d, lag_model);
+    // the tuned values, checked at the model's own tick as `run` will plan them (the fine
+    // stage's plan of them when it made one)
+    const WalkPlan plan =
+        after.plan ? std::move(*after.plan) : planScenarioWalk(m, robot, s, d, lag_model);
+    after.plan.reset();
     AtomicFile out(args.out);
     out.stream() << writeShapedScenario(s, after);
     out.commit();
