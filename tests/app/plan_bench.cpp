@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <exception>
 
-#include "app/shaping/gait_shaper.hpp"
+#include "app/shaping/plan_check.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
@@ -33,17 +33,18 @@ int main(int argc, char** argv) {
     int plans = 0;
     for (int r = 0; r < repeats; ++r) {
       Scenario s = as_written;
+      // `run`'s own path (checkPlan): the shaping, then the plan it checks (the fine stage's
+      // when it made one)
       const auto t0 = std::chrono::steady_clock::now();
-      const ShapingReport report = shapeScenario(s, m, robot, d, lag_model);
+      const PlanCheck check = checkPlan(s, as_written, m, robot, d, lag_model, false);
       const auto t1 = std::chrono::steady_clock::now();
-      const WalkPlan plan = planScenarioWalk(m, robot, s, d, lag_model);
-      const auto t2 = std::chrono::steady_clock::now();
-      best_shape = std::min(best_shape, std::chrono::duration<double>(t1 - t0).count());
-      best_plan = std::min(best_plan, std::chrono::duration<double>(t2 - t1).count());
-      walk_s = plan.samples.empty() ? 0.0 : plan.samples.back().t_s;
-      plans = report.evaluations;
+      const double total = std::chrono::duration<double>(t1 - t0).count();
+      best_shape = std::min(best_shape, check.shaping.wall_s);
+      best_plan = std::min(best_plan, total - check.shaping.wall_s);
+      walk_s = check.plan.samples.empty() ? 0.0 : check.plan.samples.back().t_s;
+      plans = check.shaping.evaluations;
     }
-    std::printf("%-22s walk %5.1f s: shaping %5.2f s (%2d plans) + plan check %4.2f s = %5.1f %% "
+    std::printf("%-22s walk %5.1f s: shaping %5.2f s (%2d plans) + plan check %5.3f s = %5.1f %% "
                 "of the walk (best of %d)\n",
                 as_written.name.c_str(), walk_s, best_shape, plans, best_plan,
                 100.0 * (best_shape + best_plan) / walk_s, repeats);
