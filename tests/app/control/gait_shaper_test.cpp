@@ -126,9 +126,7 @@ TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
   EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
 }
 
-// 0.2 m steps at 1.0 s on the flat: the coarse (4 ms) search fits them (0.31), the plan at the
-// model's 1 ms tick is 0.2 mm out of reach; the stage at 1 ms finds values that fit there too
-// 0.2 m steps at 1.0 s: the coarse search fits them, the model's tick needs the fine stage
+// 0.2 m steps at 1.0 s on the flat, a walk whose shaping takes the fine stage
 std::string writeLongSteps() {
   const std::string path = ::testing::TempDir() + "long_steps.xml";
   std::ofstream(path) << R"(<scenario name="long_steps" duration="16" version="1">
@@ -143,6 +141,8 @@ std::string writeLongSteps() {
   return path;
 }
 
+// The long steps: the coarse (4 ms) search fits them (0.31), the plan at the model's 1 ms tick
+// is 0.2 mm out of reach; the stage at 1 ms finds values that fit there too
 TEST(GaitShaperTest, AWalkTheCoarseSearchFitsIsNotRefusedAtTheModelsTick) {
   Scenario s = parseScenarioFile(writeLongSteps());
   const PlacedScenario w = placeScenario(s);
