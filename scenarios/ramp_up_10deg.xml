@@ -8,8 +8,9 @@
     through the whole double support, with 20 deg of toe-off; landings keep their ZMP point
     5 cm inside the face they rest on (edge_clearance), so the foot that lands across the top
     edge is not balanced on it. A narrow fit (README, issue 5): with the foot force control,
-    lean 1.05-1.1, com_height 0.748-0.749 and 0.85-0.9 s steps pass, at 0.97-0.99 x nominal
-    hip pitch torque and 8.8-9.5 cm of final error (the soles creep down the slope).</description>
+    lean 1.05-1.1, com_height 0.748-0.749 and 0.85-0.9 s steps passed, at 0.97-0.99 x nominal
+    hip pitch torque and 8.8-9.5 cm of final error (the soles crept down the slope); today this
+    gait keeps 30.4 mm, 0.978 x r_hip_pitch and 4.0 cm (scenarios/baseline.json).</description>
   <terrain>
     <ramp x="0.6" length="0.8" width="1.6" angle_deg="10"/>
     <box pos="2.4 0 0.0705" size="1.0 0.8 0.0705"/>
