@@ -3,7 +3,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <utility>
 
 #include "lag/math/angles.hpp"
 #include "app/core/exit_codes.hpp"
@@ -89,8 +88,7 @@ int tuneCommand(const TuneArgs& args) {
     // the tuned values, checked at the model's own tick as `run` will plan them (the fine
     // stage's plan of them when it made one)
     const WalkPlan plan =
-        after.plan ? std::move(*after.plan) : planScenarioWalk(m, robot, s, d, lag_model);
-    after.plan.reset();
+        shapedPlan(after, [&] { return planScenarioWalk(m, robot, s, d, lag_model); });
     AtomicFile out(args.out);
     out.stream() << writeShapedScenario(s, after);
     out.commit();

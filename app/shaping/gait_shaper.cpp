@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 #include <nlopt.hpp>
 
 #include "app/core/errors.hpp"
@@ -286,6 +287,13 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   report.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return report;
+}
+
+WalkPlan shapedPlan(ShapingReport& report, const std::function<WalkPlan()>& plan_now) {
+  if (!report.plan) return plan_now();
+  WalkPlan plan = std::move(*report.plan);
+  report.plan.reset();
+  return plan;
 }
 
 std::string shapingSummary(const ShapingReport& r) {

@@ -45,6 +45,10 @@ struct ShapingReport {
   std::optional<WalkPlan> plan;
 };
 
+// The shaped scenario's plan at the model's tick: the fine stage's own, taken out of `report`,
+// when it made one, else plan_now() (checkPlan, tune and the nearest fit all need it).
+WalkPlan shapedPlan(ShapingReport& report, const std::function<WalkPlan()>& plan_now);
+
 struct ShapingOptions {
   // coarse plans at most (a 4 ms plan of a walk costs about 0.3 % of its duration on this
   // 2-core machine: 40 of them 12 %)

@@ -28,8 +28,10 @@ bool fits(Scenario candidate, const mjModel* m, const RobotModel& robot, const m
     ShapingOptions options;
     options.budget = kShapingBudget;
     if (!rescue) options.rescue_budget = 0;
-    shapeScenario(candidate, m, robot, initial, lag_model, options);
-    const WalkPlan plan = planScenarioWalk(m, robot, candidate, initial, lag_model);
+    ShapingReport shaping = shapeScenario(candidate, m, robot, initial, lag_model, options);
+    const WalkPlan plan = shapedPlan(shaping, [&] {
+      return planScenarioWalk(m, robot, candidate, initial, lag_model);
+    });
     return !plan.joints.empty() && !plan.unreachable && plan.violations.empty();
   } catch (const std::exception&) {
     return false;  // a candidate the planner refuses outright does not fit

@@ -1,7 +1,5 @@
 #include "app/shaping/plan_check.hpp"
 
-#include <utility>
-
 #include "app/shaping/nearest_fit.hpp"
 
 namespace rh1 {
@@ -12,12 +10,9 @@ PlanCheck checkPlan(Scenario& scenario, const Scenario& as_written, const mjMode
   PlanCheck check;
   check.shaping = shapeScenario(scenario, m, robot, initial, lag_model);
   check.setup = prepareWalk(m, robot, scenario, initial, lag_model);
-  if (check.shaping.plan) {
-    check.plan = std::move(*check.shaping.plan);
-    check.shaping.plan.reset();
-  } else {
-    check.plan = planScenarioWalk(m, robot, scenario, check.setup, lag_model);
-  }
+  check.plan = shapedPlan(check.shaping, [&] {
+    return planScenarioWalk(m, robot, scenario, check.setup, lag_model);
+  });
   check.failures = planFailures(check.plan);
   // refused before physics: say what would fit (the planner's own search, not a hint)
   if (check.refused() && suggest_fit)

@@ -170,10 +170,11 @@ TEST(GaitShaperTest, TheFineStagesPlanIsThePlanOfTheShapedWalk) {
   const WalkPlan& kept = *report.plan;
   ASSERT_EQ(kept.samples.size(), again.samples.size());
   ASSERT_EQ(kept.joints.size(), again.joints.size());
-  for (size_t k = 0; k < kept.joints.size(); k += 97) {
-    EXPECT_EQ(kept.joints[k].q, again.joints[k].q) << "tick " << k;
-    EXPECT_EQ(kept.joints[k].tau, again.joints[k].tau) << "tick " << k;
-  }
+  size_t differ = 0;
+  for (size_t k = 0; k < kept.joints.size(); ++k)
+    if (kept.joints[k].q != again.joints[k].q || kept.joints[k].tau != again.joints[k].tau)
+      ++differ;
+  EXPECT_EQ(differ, 0u) << "of " << kept.joints.size() << " ticks";
   EXPECT_EQ(kept.min_dynamic_zmp_margin, again.min_dynamic_zmp_margin);
   EXPECT_EQ(kept.min_leg_reach_margin_m, again.min_leg_reach_margin_m);
   EXPECT_EQ(kept.violations.size(), again.violations.size());
