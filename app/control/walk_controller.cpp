@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lag/control/swing_leg_base.hpp"
 #include "lag/model/motion_rates.hpp"
 
 namespace rh1 {
@@ -16,6 +17,14 @@ constexpr double kAnkleTorqueShare = 0.9;
 // criterion's 5 mm, for the measured force a tick old and the foot's own motion left out
 // (the 5 N·s push up the 5° ramp kept 7.0 mm with 8 mm here, 8.7 mm with 10, 10.4 with 12)
 constexpr double kSoleBearingMargin_m = 0.010;
+
+// [s] a flying leg pushed ahead moves onto its world-placed IK base over this time, and a leg
+// back onto the plan's pelvis over kWorldBaseRelease_s once its foot is down. Sooner is
+// better on the 10 N·s forward push (r_hip_pitch 0.969 x nominal at 0.01 s, 0.984 at 0.03,
+// 1.012 at 0.05, 1.051 at 0.1: the swing leg lags the pushed body meanwhile); not at once,
+// which would step the leg's reference.
+constexpr double kWorldBaseTake_s = 0.01;
+constexpr double kWorldBaseRelease_s = 0.1;
 
 // [m] sideways ZMP shifts of the stabilizer up to this leave the planned load split alone
 constexpr double kSplitDeadband_m = 0.02;
@@ -139,7 +148,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   markPlanner();
   const double dz = splitWeight(state, stab, heading);
   clock_.mark(kPartStabilizer);
-  solveLegs(stab, dz);
+  solveLegs(stab, est, heading, dz);
   clock_.mark(kPartReference);
   jointTorques(state, stab, tau);
   publishReference(est, dz);
@@ -179,6 +188,11 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
     const Eigen::Vector2d dcm_error =
         (est.p_W_com + est.v_W_com / omega_ - plan.p_W_com - plan.v_W_com / omega_).head<2>();
     const bool left_flies = plan.support == lag::SupportPhase::kRight;
+    // Only ahead: pushed backwards, the body tips back and lifts the flying foot, and the
+    // stepping's shorter step lands where the foot comes down (placed in the world instead,
+    // the 5 N·s backward push on the 5° ramp later landed a toe against the plateau's edge).
+    const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
+    if (dcm_error.dot(forward) > step_gains_.trigger_m) pushed_ahead_step_ = plan.phase.step;
     const auto change =
         lag::landingAdjustment(step_gains_, omega_, dcm_error, planner_->timeToLanding(), heading,
                                landing_shift_, left_flies);
@@ -218,8 +232,9 @@ double WalkController::splitWeight(const SensorState& state, const lag::Stabiliz
 }
 
 // the leg IK from the stabilizer's pelvis to the planned soles, raised and lowered by the
-// weight split's height offset
-void WalkController::solveLegs(const lag::StabilizerOutput& stab, double dz) {
+// weight split's height offset; a flying leg pushed ahead from its world-placed pelvis
+void WalkController::solveLegs(const lag::StabilizerOutput& stab, const lag::BaseEstimate& est,
+                               double heading, double dz) {
   const lag::GaitSample& plan = sample_[1];
   const lag::Configuration& c = config_[1];
   Eigen::Isometry3d X_W_left = plan.left.pose.X_W(), X_W_right = plan.right.pose.X_W();
@@ -230,8 +245,17 @@ void WalkController::solveLegs(const lag::StabilizerOutput& stab, double dz) {
   Eigen::Isometry3d X_WB = c.X_WB;
   X_WB.linear() = stab.R_correction * X_WB.linear();
   const lag::WholeBodyLayout& layout = solver_->layout();
-  lag::setLegAngles(layout.left, lag::solveLegIk(lag_.tree, layout.left, X_WB, X_W_left), q_ref);
-  lag::setLegAngles(layout.right, lag::solveLegIk(lag_.tree, layout.right, X_WB, X_W_right), q_ref);
+  const bool pushed = pushed_ahead_step_ == plan.phase.step;
+  const bool flies[2] = {pushed && plan.support == lag::SupportPhase::kRight,
+                         pushed && plan.support == lag::SupportPhase::kLeft};
+  auto base = [&](int f) {
+    const double rate = flies[f] ? dt_ / kWorldBaseTake_s : -dt_ / kWorldBaseRelease_s;
+    world_share_[f] = std::clamp(world_share_[f] + rate, 0.0, 1.0);
+    return lag::sagittalSwingBase(X_WB, est.config.X_WB, heading, world_share_[f]);
+  };
+  lag::setLegAngles(layout.left, lag::solveLegIk(lag_.tree, layout.left, base(0), X_W_left), q_ref);
+  lag::setLegAngles(layout.right, lag::solveLegIk(lag_.tree, layout.right, base(1), X_W_right),
+                    q_ref);
 }
 
 void WalkController::jointTorques(const SensorState& state, const lag::StabilizerOutput& stab,

@@ -50,7 +50,8 @@ class WalkController : public Controller {
   void refitAtLanding(const SensorState& state);
   void adjustLanding(const lag::BaseEstimate& est, double heading);
   double splitWeight(const SensorState& state, const lag::StabilizerOutput& stab, double heading);
-  void solveLegs(const lag::StabilizerOutput& stab, double dz);
+  void solveLegs(const lag::StabilizerOutput& stab, const lag::BaseEstimate& est, double heading,
+                 double dz);
   void jointTorques(const SensorState& state, const lag::StabilizerOutput& stab,
                     Eigen::Ref<Eigen::VectorXd> tau);
   void bearOnStanceSole(const SensorState& state, const lag::StabilizerOutput& stab,
@@ -88,6 +89,10 @@ class WalkController : public Controller {
   Eigen::Vector2d landing_shift_ = Eigen::Vector2d::Zero();  // [m] and by how much
   double omega_ = 0;                    // [1/s] natural frequency of the cart-table, sqrt(g / Zc)
   int ankle_pitch_[2], ankle_roll_[2];  // joint indices, left and right
+  // the step whose flying foot is placed in the world (lag/control/swing_leg_base): its DCM
+  // error ran ahead of the plan by more than the stepping's trigger
+  int pushed_ahead_step_ = 0;
+  double world_share_[2] = {0, 0};  // left, right: of its IK base each leg takes from there
 
   // the bench's per-part breakdown (off unless timeParts() attached one)
   TickParts* parts_ = nullptr;

@@ -3,6 +3,7 @@ add_executable(lag_tests
   control/foot_force_control_test.cpp
   control/sole_bearing_test.cpp
   control/step_adjustment_test.cpp
+  control/swing_leg_base_test.cpp
   footsteps/footsteps_test.cpp
   footsteps/step_queue_test.cpp
   gait/gait_schedule_test.cpp
