@@ -9,6 +9,7 @@ Eigen::Isometry3d sagittalSwingBase(const Eigen::Isometry3d& X_W_plan,
                                     const Eigen::Isometry3d& X_W_estimate, double heading,
                                     double share) {
   const double w = std::clamp(share, 0.0, 1.0);
+  if (w == 0.0) return X_W_plan;  // every tick of an unpushed walk
   const Eigen::Vector3d forward(std::cos(heading), std::sin(heading), 0.0);
   const Eigen::Vector3d sideways(-forward.y(), forward.x(), 0.0);
   // the estimate's tilt from the plan as a rotation vector (world frame): its component about
