@@ -10,10 +10,10 @@
 //
 // Only the sagittal part of the estimate's departure from the plan is taken: its shift along
 // the heading and its pitch about the sideways axis, together (the body's rigid motion about
-// the stance foot; alone, the pitch left the 10 N·s push at 1.14 x nominal hip pitch torque
-// and the shift at 5.0 mm of ZMP margin). Sideways, a foot that comes down early as the body tips towards it is what
-// catches the body: with the whole pose, the 5 N·s push to the right on the 5° ramp met
-// 1.33 x nominal ankle roll (0.97 x with the sagittal part alone).
+// the stance foot; alone, the pitch left the 10 N·s push at 1.14 x nominal hip pitch torque,
+// the horizontal shift at 5.0 mm of ZMP margin). Sideways, a foot that comes down early as
+// the body tips towards it is what catches the body: with the whole pose, the 5 N·s push to
+// the right on the 5° ramp met 1.33 x nominal ankle roll (0.97 x with the sagittal part).
 #pragma once
 
 #include <Eigen/Geometry>
