@@ -166,6 +166,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   lag::PlanUsage best_usage;
   std::optional<WalkPlan> best_plan;  // of best_x, when planned at the model's tick
   double best = -1e300;
+  bool best_within = false;  // lag::withinPlanLimits of the best: such a plan beats any other
   std::vector<double> best_x(free.size());
   double dt = options.plan_dt_s;  // the coarse search's tick; 0 at the fine stage
   auto evaluate = [&](const std::vector<double>& x) {
@@ -184,8 +185,10 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     double score = lag::shapingScore(usage);
     if (options.closed_loop && score > 0.0) score = std::min(score, options.closed_loop(trial));
     ++report.evaluations;
-    if (score > best) {
+    const bool within = lag::withinPlanLimits(usage);
+    if ((within && !best_within) || (within == best_within && score > best)) {
       best = score;
+      best_within = within;
       best_x = x;
       best_usage = usage;
       best_plan = std::move(plan);
@@ -251,11 +254,13 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     const double first = best;
     const std::vector<double> first_x = best_x;
     const lag::PlanUsage first_usage = best_usage;
+    const bool first_within = best_within;
     globalThenLocal(best_x, options.rescue_budget, 0.0);  // the global part: to a first fit
     if (best > 0.0) {
       fine_budget = std::max(fine_budget, options.rescue_fine_budget);
     } else {
       best = first;
+      best_within = first_within;
       best_x = first_x;
       best_usage = first_usage;
     }
@@ -275,6 +280,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     const std::vector<double> coarse_x = best_x;
     dt = 0.0;
     best = -1e300;
+    best_within = false;
     if (evaluate(coarse_x) < 0.0) search(nlopt::LN_SBPLX, coarse_x, fine_budget, 0.2, 0.05, 0.0);
   }
   apply(best_x, s);

@@ -40,15 +40,21 @@ std::pair<double, double> PlannedSupport::bearingPart(int side) const {
 // A standing foot whose pitch has left the ground's by more than 1° (its heel about 4 mm up)
 // is raising its heel before lift-off and bears load only along the front of its bearing
 // part (its toe edge, or the edge its toe overhangs); below that the compliant contact still
-// carries the heel.
+// carries the heel. A foot whose toe overhangs lower ground turns about that edge instead,
+// with no toe patch ahead of it: its heel is off once it has risen by more than the contact's
+// give under the body's weight (0.4 mm measured under a trailing sole on the 5° ramp). Counted
+// from 1°, the plan had 2.5 mm of margin up the 10° ramp where the run's ZMP stopped on the
+// top edge for 20 ms, the trailing heel 0.34° up with the reference still behind the edge.
 double PlannedSupport::margin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp) {
-  constexpr double kHeelUp_rad = lag::degToRad(1.0);
+  constexpr double kHeelUp_rad = lag::degToRad(1.0), kHeelOffEdge_m = 5e-4;
   std::vector<Eigen::Vector2d> points;
   auto add = [&](int side, const lag::FootState& foot) {
     const bool still = foot.v_W.norm() < 1e-9 && foot.rpy_rate.norm() < 1e-9;
     if (still) standsAt(side, foot.pose);
-    const bool heel_up = std::abs(foot.pose.rpy.y() - standing_[side].pitch) > kHeelUp_rad;
     const auto [from, to] = bearingPart(side);
+    const double turned = std::abs(foot.pose.rpy.y() - standing_[side].pitch);
+    const bool on_edge = to < sole_.half_length_m - 1e-9;
+    const bool heel_up = on_edge ? turned * (to - from) > kHeelOffEdge_m : turned > kHeelUp_rad;
     const Eigen::Isometry3d X = foot.pose.X_W();
     const Eigen::Vector2d c = sole_.offset_m;
     // an explicit Vector2d: `auto` would return a block of the destroyed product

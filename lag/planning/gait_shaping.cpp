@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "lag/math/angles.hpp"
 #include "lag/gait/torso_lean.hpp"
@@ -255,6 +256,13 @@ double shapingScore(const PlanUsage& usage, const ShapingTargets& targets) {
   // the progress on one limit while another is still broken; within every limit, the worst
   // margin. Both are continuous at 0.
   return worst < 0.0 ? broken : worst;
+}
+
+bool withinPlanLimits(const PlanUsage& usage, const ShapingTargets& targets) {
+  if (!usage.complete) return false;
+  for (const Term& term : terms(usage, targets))
+    if (std::string(term.name) != "zmp" && !(term.value >= 0.0)) return false;
+  return true;
 }
 
 std::string bindingLimit(const PlanUsage& usage, const ShapingTargets& targets) {

@@ -118,6 +118,13 @@ struct ShapingTargets {
 // limit counts. A plan stopped by a foot out of reach scores −10 − shortfall /
 // kReachShortfallUnit_m (down to −20) alone.
 double shapingScore(const PlanUsage& usage, const ShapingTargets& targets = {});
+// Whether the plan keeps every limit the plan check refuses a walk for: every term but the
+// ZMP's at 0 or above. The multibody ZMP outside the planned support is a figure the search
+// aims to keep, not a refusal: a plan within every limit but that one is a better pick than
+// one past a joint's range by less than the ZMP term's shortfall (course_mixed's shaping
+// picked an ankle 0.00007 rad past its bound that way once the plan counted a heel rising
+// off a ramp's edge as bearing on the edge alone).
+bool withinPlanLimits(const PlanUsage& usage, const ShapingTargets& targets = {});
 // The term that sets the score, by name ("range", "speed", "torque", "zmp", "terrain",
 // "leg_reach", "feet", "incomplete", "reach"), for `plan` and `tune` to say what binds.
 std::string bindingLimit(const PlanUsage& usage, const ShapingTargets& targets = {});

@@ -1,6 +1,6 @@
 // The plan's support is the part of each standing sole that bears: closed-form margins of a
 // ZMP over a sole on level ground, over one whose heel overhangs the top edge of a slope, and
-// over one raising its heel.
+// over one raising its heel, on level ground and with its toe over the top edge of a slope.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,6 +64,48 @@ TEST(PlannedSupport, AFootRaisingItsHeelBearsOnlyAlongTheFrontOfWhatBore) {
   // micrometre grid), one behind it is out
   EXPECT_NEAR(support.margin(rising, {0.11 * std::cos(lag::degToRad(3)), 0.0}), 0.0, 1e-6);
   EXPECT_LT(support.margin(rising, {0.05, 0.0}), -0.05);
+}
+
+// a ramp rising at 10° to x = 0 and level beyond it: a sole standing on the ramp with its
+// centre 3 cm short of the top has its toe over the level plateau, lower than the ramp's plane
+const double kRise = std::tan(lag::degToRad(10));
+const lag::GroundHeight kRampUpToPlateau = [](double x, double) {
+  return x < 0 ? x * kRise : 0.0;
+};
+
+// the left foot standing on that ramp (pitched toe-up by 10°, lag's pitch −10°), turned
+// toe-down from there by `turned`
+lag::GaitSample leftOnRampTop(double turned) {
+  lag::GaitSample s = leftStandsAt(-0.03, -lag::degToRad(10) + turned);
+  s.left.pose.p_W.z() = -0.03 * kRise;
+  if (turned != 0.0) s.left.rpy_rate = Eigen::Vector3d(0, 1.0, 0);
+  return s;
+}
+
+TEST(PlannedSupport, AHeelRisingOffAnEdgeUnderTheSoleBearsOnlyUntilItClearsTheContactsGive) {
+  const lag::FootholdOptions ground;
+  PlannedSupport support(kRampUpToPlateau, ground, rh1Sole());
+  support.margin(leftOnRampTop(0.0), {-0.05, 0.0});  // stands still on the ramp
+  // what bears: from the heel (x = -0.14) to the top edge (x = 0, on the 1 cm grid)
+  EXPECT_NEAR(support.bearingPart(0).second, 0.03, 0.0101);
+  const Eigen::Vector2d behind_edge(-0.05, 0.0);
+  // standing, and turned by 0.1° (the heel 0.2 mm up, within the contact's 0.5 mm): the heel
+  // still bears and a ZMP 5 cm behind the edge is inside
+  EXPECT_GT(support.margin(leftOnRampTop(0.0), behind_edge), 0.04);
+  EXPECT_GT(support.margin(leftOnRampTop(lag::degToRad(0.1)), behind_edge), 0.04);
+  // turned by 0.3° (0.7 mm): only the edge bears, and that ZMP is outside by the 5 cm
+  EXPECT_LT(support.margin(leftOnRampTop(lag::degToRad(0.3)), behind_edge), -0.035);
+}
+
+TEST(PlannedSupport, OnLevelGroundAHeelTurnedLessThanADegreeStillBears) {
+  const lag::FootholdOptions ground;
+  PlannedSupport support(kLevel, ground, rh1Sole());
+  support.margin(leftStandsAt(0.0), {0.0, 0.0});
+  lag::GaitSample rising = leftStandsAt(0.0, lag::degToRad(0.5));
+  rising.left.rpy_rate = Eigen::Vector3d(0, 1.0, 0);
+  // the toe patch's compliance keeps the heel loaded: the ZMP at the sole centre keeps the
+  // half-width to the sides
+  EXPECT_NEAR(support.margin(rising, {0.0, 0.0}), 0.065, 1e-3);
 }
 
 }  // namespace

@@ -238,4 +238,25 @@ TEST(ShapingScoreTest, AFootOutOfReachScoresByItsShortfall) {
 }
 
 }  // namespace
+TEST(ShapingScoreTest, APlanPastOnlyItsZmpTargetIsWithinThePlanLimitsAndOnePastARangeIsNot) {
+  PlanUsage zmp_out;
+  zmp_out.range_margin_rad = 1.0 * kPi / 180.0;
+  zmp_out.dynamic_zmp_margin_m = -0.013;  // the multibody ZMP 13 mm outside: a figure only
+  zmp_out.terrain_clearance_m = 0.01;
+  PlanUsage range_out = zmp_out;
+  range_out.dynamic_zmp_margin_m = -0.002;
+  range_out.range_margin_rad = -0.00007;  // an ankle just past its bound: the plan is refused
+  // the score alone would pick the plan past a joint's range (the smaller sum of breaks) ...
+  EXPECT_GT(shapingScore(range_out), shapingScore(zmp_out));
+  // ... which the plan check refuses; the other runs
+  EXPECT_TRUE(withinPlanLimits(zmp_out));
+  EXPECT_FALSE(withinPlanLimits(range_out));
+  PlanUsage incomplete = zmp_out;
+  incomplete.complete = false;
+  EXPECT_FALSE(withinPlanLimits(incomplete));
+  PlanUsage torque = zmp_out;
+  torque.torque_ratio = 1.01;
+  EXPECT_FALSE(withinPlanLimits(torque));
+}
+
 }  // namespace lag
