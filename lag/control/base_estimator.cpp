@@ -40,19 +40,31 @@ const BaseEstimate& BaseEstimator::update(const Eigen::VectorXd& q, const Eigen:
   }
   Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
   const FootPose* planned[2] = {&left, &right};
+  const Eigen::Vector3d com_B = centerOfMass(tree_, kin_);
+  Eigen::Vector3d com_via[2];  // the COM as each sole's anchor puts it
   for (int f = 0; f < 2; ++f) {
-    if (weight[f] == 0) continue;
     const Eigen::Vector3d p_B_sole = framePose(kin_, tree_.site(sites_[f]).frame).translation();
-    p_WB += weight[f] * (planned[f]->p_W - R_WB * p_B_sole);
+    const Eigen::Vector3d p_WB_f = planned[f]->p_W - R_WB * p_B_sole;
+    com_via[f] = R_WB * com_B + p_WB_f;
+    p_WB += weight[f] * p_WB_f;
   }
   c.X_WB.linear() = R_WB;
   c.X_WB.translation() = p_WB;
-  const Eigen::Vector3d com = R_WB * centerOfMass(tree_, kin_) + p_WB;
+  const Eigen::Vector3d com = R_WB * com_B + p_WB;
 
+  // The velocity: each supporting sole's own COM motion, weighted as above. The difference of
+  // the blended position would add the two anchors' disagreement times the rate the weight
+  // moves over: a foot that touched down early, short of a landing the stepping then moved
+  // 2 cm on, made 0.2 m/s of sideways COM velocity that was not there through the 0.1 s double
+  // support (the 10 N·s push to the left; docs/control-tick.md §8).
   if (started_) {
-    const Eigen::Vector3d raw = (com - estimate_.p_W_com) / dt_;
+    Eigen::Vector3d raw = Eigen::Vector3d::Zero();
+    for (int f = 0; f < 2; ++f)
+      if (weight[f] != 0) raw += weight[f] * (com_via[f] - com_via_[f]) / dt_;
     estimate_.v_W_com += alpha_ * (raw - estimate_.v_W_com);
   }
+  com_via_[0] = com_via[0];
+  com_via_[1] = com_via[1];
   started_ = true;
   estimate_.p_W_com = com;
   return estimate_;

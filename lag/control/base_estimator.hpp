@@ -2,7 +2,9 @@
 // joint encoders, the torso IMU's orientation, and which feet support it. The base
 // orientation comes from the IMU (through the waist joint); its position from leg
 // kinematics, anchored where the plan put the supporting soles (in double support, the mean
-// of both anchors). The COM velocity is a low-passed derivative of the COM.
+// of both anchors, weighted by the plan's load share). The COM velocity is a low-passed
+// derivative of the COM as each supporting sole's kinematics move it, so that the anchor's
+// handover between soles the plan has a little apart is not taken for motion.
 #pragma once
 
 #include <Eigen/Core>
@@ -42,6 +44,7 @@ class BaseEstimator {
   double dt_, alpha_;
   TreeKinematics kin_;
   BaseEstimate estimate_;
+  Eigen::Vector3d com_via_[2];  // last tick's COM as each sole's anchor put it
   bool started_ = false;
 };
 

@@ -26,6 +26,7 @@ gtest_discover_tests(lag_tests)
 # whole-body reference, support torques and plan checks on the Rh-1 read from the MJCF
 add_executable(lag_mujoco_tests
   mujoco_models.cpp
+  control/base_estimator_test.cpp
   model/dynamics_test.cpp
   model/kinematics_test.cpp
   model/leg_ik_test.cpp
