@@ -186,7 +186,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     if (options.closed_loop && score > 0.0) score = std::min(score, options.closed_loop(trial));
     ++report.evaluations;
     const bool within = lag::withinPlanLimits(usage);
-    if ((within && !best_within) || (within == best_within && score > best)) {
+    if (std::make_pair(within, score) > std::make_pair(best_within, best)) {
       best = score;
       best_within = within;
       best_x = x;

@@ -15,13 +15,7 @@
 
 namespace {
 
-struct Rh1 {
-  rh1::ModelPtr model = rh1::testing::loadFloatingRh1();
-  rh1::RobotModel robot = rh1::readRobotModel(model.get(), "rh1.xml");
-  rh1::LagModel lag = rh1::buildLagModel(model.get(), "rh1.xml");
-  lag::Configuration home =
-      rh1::lagConfiguration(lag, model->key_qpos + robot.home_key * model->nq);
-};
+using Rh1 = rh1::testing::FloatingRh1;
 
 const Rh1& rh1Model() {
   static const Rh1 m;

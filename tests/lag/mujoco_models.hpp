@@ -9,6 +9,7 @@
 
 #include "app/world/lag_model_adapter.hpp"
 #include "app/world/mujoco_handles.hpp"
+#include "app/world/robot_model.hpp"
 #include "lag/model/kinematic_tree.hpp"
 
 namespace rh1::testing {
@@ -17,6 +18,13 @@ std::string rh1ModelPath();
 
 // rh1.xml with the floor added (world_builder's loadModelFile): free-floating pelvis.
 ModelPtr loadFloatingRh1();
+// That model with its robot description, lag model and home posture.
+struct FloatingRh1 {
+  ModelPtr model = loadFloatingRh1();
+  RobotModel robot = readRobotModel(model.get(), "rh1.xml");
+  LagModel lag = buildLagModel(model.get(), "rh1.xml");
+  lag::Configuration home = lagConfiguration(lag, model->key_qpos + robot.home_key * model->nq);
+};
 // rh1.xml without its <freejoint> (and the keyframe that sized qpos for it), compiled from
 // memory: the pelvis welded where the model puts it.
 ModelPtr loadFixedBaseRh1();

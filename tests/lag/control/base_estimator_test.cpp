@@ -4,8 +4,6 @@
 
 #include <Eigen/Geometry>
 
-#include "app/world/lag_model_adapter.hpp"
-#include "app/world/robot_model.hpp"
 #include "lag/control/base_estimator.hpp"
 #include "lag/whole_body/support_torques.hpp"
 #include "tests/lag/mujoco_models.hpp"
@@ -15,11 +13,7 @@ namespace {
 
 constexpr double kDt = 0.001;
 
-struct Rh1 {
-  ModelPtr model = loadFloatingRh1();
-  RobotModel robot = readRobotModel(model.get(), "rh1.xml");
-  LagModel lag = buildLagModel(model.get(), "rh1.xml");
-  lag::Configuration home = lagConfiguration(lag, model->key_qpos + robot.home_key * model->nq);
+struct Rh1 : FloatingRh1 {
   lag::FootSites feet = lag::FootSites::fromTree(lag.tree);
 };
 
@@ -79,13 +73,12 @@ TEST(BaseEstimator, ItsVelocityIsTheStanceLegsKinematics) {
     estimator.update(at(k).q, Eigen::Matrix3d::Identity(), left, right, lag::SupportPhase::kLeft);
   // the COM's velocity over the left sole held still, by a central difference of the model
   auto comOverLeftSole = [&](int k) {
-    const lag::Configuration c = at(k);
-    const auto [l, r] = solesOf(m, c);
+    lag::Configuration c = at(k);
+    c.X_WB = Eigen::Isometry3d::Identity();
     lag::TreeKinematics kin;
-    lag::Configuration at_origin = c;
-    at_origin.X_WB = Eigen::Isometry3d::Identity();
-    lag::forwardKinematics(m.lag.tree, at_origin, kin, false);
-    return Eigen::Vector3d(lag::centerOfMass(m.lag.tree, kin) - l.p_W);
+    lag::forwardKinematics(m.lag.tree, c, kin, false);
+    return Eigen::Vector3d(lag::centerOfMass(m.lag.tree, kin) -
+                           lag::framePose(kin, m.lag.tree.site(m.feet.left).frame).translation());
   };
   const Eigen::Vector3d expected = (comOverLeftSole(ticks + 1) - comOverLeftSole(ticks - 1)) / (2 * kDt);
   ASSERT_GT(expected.norm(), 0.01);

@@ -237,7 +237,6 @@ TEST(ShapingScoreTest, AFootOutOfReachScoresByItsShortfall) {
   EXPECT_EQ(bindingLimit(other), "incomplete");
 }
 
-}  // namespace
 TEST(ShapingScoreTest, APlanPastOnlyItsZmpTargetIsWithinThePlanLimitsAndOnePastARangeIsNot) {
   PlanUsage zmp_out;
   zmp_out.range_margin_rad = 1.0 * kPi / 180.0;
@@ -259,4 +258,5 @@ TEST(ShapingScoreTest, APlanPastOnlyItsZmpTargetIsWithinThePlanLimitsAndOnePastA
   EXPECT_FALSE(withinPlanLimits(torque));
 }
 
+}  // namespace
 }  // namespace lag
