@@ -42,9 +42,10 @@ std::pair<double, double> PlannedSupport::bearingPart(int side) const {
 // part (its toe edge, or the edge its toe overhangs); below that the compliant contact still
 // carries the heel. A foot whose toe overhangs lower ground turns about that edge instead,
 // with no toe patch ahead of it: its heel is off once it has risen by more than the contact's
-// give under the body's weight (0.4 mm measured under a trailing sole on the 5° ramp). Counted
-// from 1°, the plan had 2.5 mm of margin up the 10° ramp where the run's ZMP stopped on the
-// top edge for 20 ms, the trailing heel 0.34° up with the reference still behind the edge.
+// give under the body's weight (0.4 mm under course_mixed's loaded trailing sole on its 5°
+// ramp). Counted from 1°, the plan had 2.5 mm of margin up the 10° ramp where the run's ZMP
+// stopped on the top edge for 20 ms, the trailing heel 0.34-0.57° up with the reference still
+// behind the edge.
 double PlannedSupport::margin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp) {
   constexpr double kHeelUp_rad = lag::degToRad(1.0), kHeelOffEdge_m = 5e-4;
   std::vector<Eigen::Vector2d> points;
