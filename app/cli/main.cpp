@@ -264,6 +264,9 @@ void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagMode
   if (!std::isnan(plan.min_dynamic_zmp_margin))
     std::printf("  dynamic ZMP:     %.1f mm inside the planned support at worst, t = %.3f s\n",
                 plan.min_dynamic_zmp_margin * 1000, plan.min_dynamic_zmp_margin_t);
+  if (!std::isnan(plan.min_toe_bearing_margin))
+    std::printf("  toe bearing:     %.1f mm inside the other sole at worst, t = %.3f s\n",
+                plan.min_toe_bearing_margin * 1000, plan.min_toe_bearing_margin_t);
   if (!std::isnan(plan.min_leg_reach_margin_m))
     std::printf("  leg reach:       %.2f mm short of a straight knee at worst, t = %.3f s\n",
                 plan.min_leg_reach_margin_m * 1000, plan.min_leg_reach_margin_t);

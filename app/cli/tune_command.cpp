@@ -42,10 +42,11 @@ double closedLoopScore(Scenario trial) {
 
 void printFigures(const char* label, const lag::PlanUsage& u) {
   std::printf("  %s: score %.3f (binding %s); range margin %.2f deg, speed %.3f x, torque %.3f "
-              "x, dynamic ZMP %.1f mm, leg reach %.1f mm\n",
+              "x, dynamic ZMP %.1f mm, toe bearing %.1f mm, leg reach %.1f mm\n",
               label, lag::shapingScore(u), lag::bindingLimit(u).c_str(),
               lag::radToDeg(u.range_margin_rad), u.speed_ratio, u.torque_ratio,
-              u.dynamic_zmp_margin_m * 1000.0, u.leg_reach_margin_m * 1000.0);
+              u.dynamic_zmp_margin_m * 1000.0, u.toe_bearing_margin_m * 1000.0,
+              u.leg_reach_margin_m * 1000.0);
 }
 
 }  // namespace

@@ -104,6 +104,7 @@ lag::PlanUsage planUsage(const WalkPlan& plan, const RobotModel& robot, const La
   u.speed_ratio = peak.speed_ratio;
   u.torque_ratio = peak.has_torque ? peak.torque_ratio : 0.0;
   if (!std::isnan(plan.min_dynamic_zmp_margin)) u.dynamic_zmp_margin_m = plan.min_dynamic_zmp_margin;
+  if (!std::isnan(plan.min_toe_bearing_margin)) u.toe_bearing_margin_m = plan.min_toe_bearing_margin;
   u.terrain_clearance_m = std::min(plan.terrain_clearance.clearance_m, 1.0);
   if (!std::isnan(plan.min_leg_reach_margin_m)) u.leg_reach_margin_m = plan.min_leg_reach_margin_m;
   for (const lag::PlanViolation& v : plan.violations)

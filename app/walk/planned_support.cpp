@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 #include "app/judge/support_polygon.hpp"
@@ -37,6 +38,39 @@ std::pair<double, double> PlannedSupport::bearingPart(int side) const {
   return s.bearing;
 }
 
+bool PlannedSupport::heelUp(int side, const lag::FootState& foot) const {
+  constexpr double kHeelUp_rad = lag::degToRad(1.0), kHeelOffEdge_m = 5e-4;
+  const auto [from, to] = bearingPart(side);
+  const double turned = std::abs(foot.pose.rpy.y() - standing_[side].pitch);
+  const bool on_edge = to < sole_.half_length_m - 1e-9;
+  return on_edge ? turned * (to - from) > kHeelOffEdge_m : turned > kHeelUp_rad;
+}
+
+double PlannedSupport::toeBearingMargin(const lag::GaitSample& sample,
+                                       const Eigen::Vector2d& zmp) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (sample.support != lag::SupportPhase::kDouble) return kInf;
+  const bool up[2] = {heelUp(0, sample.left), heelUp(1, sample.right)};
+  if (up[0] == up[1]) return kInf;
+  const int toe = up[0] ? 0 : 1, other = 1 - toe;
+  const lag::FootState& t = toe == 0 ? sample.left : sample.right;
+  const lag::FootState& o = toe == 0 ? sample.right : sample.left;
+  const double share_toe = toe == 0 ? 1.0 - sample.right_share : sample.right_share;
+  const double share_other = 1.0 - share_toe;
+  auto point = [&](const lag::FootState& f, double x) -> Eigen::Vector2d {
+    return (f.pose.X_W() * Eigen::Vector3d(sole_.offset_m.x() + x, sole_.offset_m.y(), 0.0))
+        .head<2>();
+  };
+  const Eigen::Vector2d p_toe = point(t, bearingPart(toe).second);
+  const auto [from, to] = bearingPart(other);
+  const Eigen::Vector2d back = point(o, from), front = point(o, to);
+  const Eigen::Vector2d axis = (front - back).normalized();
+  // the other sole's centre of pressure that, with the toe's, makes the ZMP at the split
+  const double along =
+      (zmp - share_toe * p_toe - share_other * back).dot(axis) / std::max(share_other, 1e-3);
+  return std::min(along, (front - back).norm() - along);
+}
+
 // A standing foot whose pitch has left the ground's by more than 1° (its heel about 4 mm up)
 // is raising its heel before lift-off and bears load only along the front of its bearing
 // part (its toe edge, or the edge its toe overhangs); below that the compliant contact still
@@ -47,15 +81,12 @@ std::pair<double, double> PlannedSupport::bearingPart(int side) const {
 // stopped on the top edge for 20 ms, the trailing heel 0.34-0.57° up with the reference still
 // behind the edge.
 double PlannedSupport::margin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp) {
-  constexpr double kHeelUp_rad = lag::degToRad(1.0), kHeelOffEdge_m = 5e-4;
   std::vector<Eigen::Vector2d> points;
   auto add = [&](int side, const lag::FootState& foot) {
     const bool still = foot.v_W.norm() < 1e-9 && foot.rpy_rate.norm() < 1e-9;
     if (still) standsAt(side, foot.pose);
     const auto [from, to] = bearingPart(side);
-    const double turned = std::abs(foot.pose.rpy.y() - standing_[side].pitch);
-    const bool on_edge = to < sole_.half_length_m - 1e-9;
-    const bool heel_up = on_edge ? turned * (to - from) > kHeelOffEdge_m : turned > kHeelUp_rad;
+    const bool heel_up = heelUp(side, foot);
     const Eigen::Isometry3d X = foot.pose.X_W();
     const Eigen::Vector2d c = sole_.offset_m;
     // an explicit Vector2d: `auto` would return a block of the destroyed product

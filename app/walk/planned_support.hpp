@@ -23,6 +23,12 @@ class PlannedSupport {
   // time order: a foot's rest pitch and bearing part come from where it last stood still.
   double margin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp);
 
+  // [m] With both feet down and one heel up, that sole bears on its toe line alone: how far
+  // inside its own bearing part, along its length, the other sole's centre of pressure must
+  // then be for the two to make `zmp` with the sample's split (negative: past an end, the
+  // split and the ZMP cannot both hold). +inf where no heel is up. Call after margin().
+  double toeBearingMargin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp) const;
+
   // [m along the sole from its rectangle's centre] the part of the sole that bore where the
   // foot (0 left, 1 right) last stood still: all of it, or on one face of a convex edge (the
   // top of a ramp) only the part on that face
@@ -30,6 +36,7 @@ class PlannedSupport {
 
  private:
   void standsAt(int side, const lag::FootPose& foot);
+  bool heelUp(int side, const lag::FootState& foot) const;
 
   struct Standing {
     bool known = false;

@@ -79,6 +79,11 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
   PlannedSupport support(setup.terrain, setup.sole, sole);
   for (size_t i = 0; i < plan.samples.size(); ++i) {
     const double margin = support.margin(plan.samples[i], plan.zmp_dynamics[i]);
+    const double toe = support.toeBearingMargin(plan.samples[i], plan.zmp_dynamics[i]);
+    if (std::isfinite(toe) && !(toe >= plan.min_toe_bearing_margin)) {
+      plan.min_toe_bearing_margin = toe;
+      plan.min_toe_bearing_margin_t = plan.samples[i].t_s;
+    }
     if (!(margin >= plan.min_dynamic_zmp_margin)) {
       plan.min_dynamic_zmp_margin = margin;
       plan.min_dynamic_zmp_margin_t = plan.samples[i].t_s;

@@ -34,6 +34,7 @@ struct WalkPlan {
   // bears on the ground; a foot whose heel is up by more than 1° only along the front of that
   // part: PlannedSupport) that ZMP stays at worst (negative: outside), and when [s]
   double min_dynamic_zmp_margin = std::nan(""), min_dynamic_zmp_margin_t = 0;
+  double min_toe_bearing_margin = std::nan(""), min_toe_bearing_margin_t = 0;
   // [m] how far the hip-to-ankle distance stays short of thigh + shank (a straight knee) at
   // worst over both legs, and when [s]. Near a straight knee the leg's reach changes with the
   // square of its bend: 2 deg is 0.1 mm of reach, less than a landing's error against its plan,

@@ -233,6 +233,7 @@ std::vector<Term> terms(const PlanUsage& u, const ShapingTargets& t) {
           {"zmp", u.dynamic_zmp_margin_m / t.dynamic_zmp_m},
           {"terrain", (u.terrain_clearance_m + t.terrain_depth_m) / t.terrain_depth_m},
           {"leg_reach", u.leg_reach_margin_m / t.leg_reach_m},
+          {"toe", u.toe_bearing_margin_m / t.toe_bearing_m},
           {"feet", u.feet_clear ? 1e9 : -10.0},
           {"incomplete", u.complete ? 1e9 : -10.0}};
 }
@@ -261,7 +262,8 @@ double shapingScore(const PlanUsage& usage, const ShapingTargets& targets) {
 bool withinPlanLimits(const PlanUsage& usage, const ShapingTargets& targets) {
   if (!usage.complete) return false;
   for (const Term& term : terms(usage, targets))
-    if (std::string(term.name) != "zmp" && !(term.value >= 0.0)) return false;
+    if (std::string(term.name) != "zmp" && std::string(term.name) != "toe" && !(term.value >= 0.0))
+      return false;
   return true;
 }
 

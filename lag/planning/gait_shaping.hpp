@@ -79,6 +79,10 @@ struct PlanUsage {
   double speed_ratio = 0.0;       // peak |q̇| / limit
   double torque_ratio = 0.0;      // peak predicted |τ| / nominal
   double dynamic_zmp_margin_m = 0.1;  // the multibody ZMP inside the planned support
+  // [m] with one heel up in a double support (that sole bears on its toe line alone), how far
+  // inside its own sole the other sole's centre of pressure must be for the split and the
+  // multibody ZMP to hold together (negative: they cannot)
+  double toe_bearing_margin_m = 0.1;
   double terrain_clearance_m = 0.0;   // the swing soles above the terrain (negative: inside)
   double leg_reach_margin_m = 0.1;    // hip-to-ankle distance short of a straight leg
   bool feet_clear = true;             // swing sole kept from the support sole
@@ -102,6 +106,12 @@ struct ShapingTargets {
   // failed on a fraction of a percent
   double torque = 0.20;
   double dynamic_zmp_m = 0.010;           // 10 mm inside the planned support
+  // 10 mm inside the other sole while one bears on its toe. Up the 10° ramp the shaping raised
+  // the heel through the whole 0.1 s double support: 150 N still on the trailing toe, with a
+  // flat foot's planned ankle torque (2 N·m for the 20 it takes), and the run's hip pitch
+  // 1.127 × nominal against 0.925 × planned; scoring this figure, the search keeps the heel
+  // down longer (0.067 s) and the run meets 1.057 ×.
+  double toe_bearing_m = 0.010;
   double terrain_depth_m = 0.002;         // the plan check's own tolerance into the terrain
   // [m] of leg reach kept short of a straight knee, for the closed loop's corrections. The
   // range target keeps the knee 2 deg bent, only 0.1 mm of reach: up the 10 deg ramp, plans
@@ -112,20 +122,20 @@ struct ShapingTargets {
 };
 
 // The worst normalised margin: min over (range margin / target, (1 − speed ratio) / target,
-// (1 − torque ratio) / target, ZMP margin / target, (clearance + depth) / depth, leg reach
-// margin / target), each term floored at −10; an incomplete plan or swing feet that meet
+// (1 − torque ratio) / target, ZMP margin / target, toe bearing margin / target,
+// (clearance + depth) / depth, leg reach margin / target), each term floored at −10; an incomplete plan or swing feet that meet
 // count −10. Past a limit (a term < 0), the sum of the negative terms instead, so each broken
 // limit counts. A plan stopped by a foot out of reach scores −10 − shortfall /
 // kReachShortfallUnit_m (down to −20) alone.
 double shapingScore(const PlanUsage& usage, const ShapingTargets& targets = {});
 // Whether the plan keeps every limit the plan check refuses a walk for: every term but the
-// ZMP's at 0 or above. The multibody ZMP outside the planned support is a figure the search
+// ZMP's and the toe bearing's at 0 or above. The multibody ZMP outside the planned support is a figure the search
 // aims to keep, not a refusal: a plan within every limit but that one is a better pick than
 // one past a joint's range by less than the ZMP term's shortfall (course_mixed's shaping
 // picked an ankle 0.00007 rad past its bound that way once the plan counted a heel rising
 // off a ramp's edge as bearing on the edge alone).
 bool withinPlanLimits(const PlanUsage& usage, const ShapingTargets& targets = {});
-// The term that sets the score, by name ("range", "speed", "torque", "zmp", "terrain",
+// The term that sets the score, by name ("range", "speed", "torque", "zmp", "toe", "terrain",
 // "leg_reach", "feet", "incomplete", "reach"), for `plan` and `tune` to say what binds.
 std::string bindingLimit(const PlanUsage& usage, const ShapingTargets& targets = {});
 

@@ -1,6 +1,7 @@
 // The plan's support is the part of each standing sole that bears: closed-form margins of a
 // ZMP over a sole on level ground, over one whose heel overhangs the top edge of a slope, and
-// over one raising its heel, on level ground and with its toe over the top edge of a slope.
+// over one raising its heel, on level ground and with its toe over the top edge of a slope; and
+// where the other sole's centre of pressure must be while one bears on its toe.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,6 +107,41 @@ TEST(PlannedSupport, OnLevelGroundAHeelTurnedLessThanADegreeStillBears) {
   // the toe patch's compliance keeps the heel loaded: the ZMP at the sole centre keeps the
   // half-width to the sides
   EXPECT_NEAR(support.margin(rising, {0.0, 0.0}), 0.065, 1e-3);
+}
+
+// both feet down on level ground, still: the left at (0, 0.09), the right 0.2 m ahead at
+// (0.2, -0.09), the plan's split `right_share`; the left heel turned toe-down by `turned`
+lag::GaitSample bothStand(double right_share, double turned = 0.0) {
+  lag::GaitSample s;
+  s.support = lag::SupportPhase::kDouble;
+  s.right_share = right_share;
+  s.left.pose.p_W = Eigen::Vector3d(0, 0.09, 0);
+  s.left.pose.rpy = Eigen::Vector3d(0, turned, 0);
+  if (turned != 0.0) s.left.rpy_rate = Eigen::Vector3d(0, 1.0, 0);
+  s.right.pose.p_W = Eigen::Vector3d(0.2, -0.09, 0);
+  return s;
+}
+
+TEST(PlannedSupport, WhileOneSoleBearsOnItsToeTheOtherMustMakeTheRestOfTheZmp) {
+  const lag::FootholdOptions ground;
+  PlannedSupport support(kLevel, ground, rh1Sole());
+  support.margin(bothStand(0.5), {0.1, 0.0});  // both stand still, flat
+  // no heel up: nothing to say
+  EXPECT_TRUE(std::isinf(support.toeBearingMargin(bothStand(0.6), {0.15, -0.02})));
+  // the left heel 3° up: 0.4 of the load on its toe line at x = 0.11·cos 3°, so 0.6 on the
+  // right sole must be at x = (0.15 − 0.4·0.11·cos 3°) / 0.6 = 0.1768, 8.7 cm ahead of its heel
+  const double toe_x = 0.11 * std::cos(lag::degToRad(3));
+  const lag::GaitSample rising = bothStand(0.6, lag::degToRad(3));
+  support.margin(rising, {0.15, -0.02});
+  EXPECT_NEAR(support.toeBearingMargin(rising, {0.15, -0.02}),
+              (0.15 - 0.4 * toe_x) / 0.6 - 0.09, 1e-9);
+  // 0.8 on the toe with the ZMP at x = 0.10: the right sole would have to bear 2.9 cm behind
+  // its heel, the split and the ZMP cannot both hold
+  const lag::GaitSample early = bothStand(0.2, lag::degToRad(3));
+  support.margin(early, {0.10, 0.0});
+  EXPECT_NEAR(support.toeBearingMargin(early, {0.10, 0.0}), (0.10 - 0.8 * toe_x) / 0.2 - 0.09,
+              1e-9);
+  EXPECT_LT(support.toeBearingMargin(early, {0.10, 0.0}), -0.029);
 }
 
 }  // namespace

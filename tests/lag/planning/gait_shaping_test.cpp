@@ -258,5 +258,22 @@ TEST(ShapingScoreTest, APlanPastOnlyItsZmpTargetIsWithinThePlanLimitsAndOnePastA
   EXPECT_FALSE(withinPlanLimits(torque));
 }
 
+TEST(ShapingScoreTest, TheToeBearingCountsLikeTheZmpAFigureTheSearchKeepsNotARefusal) {
+  PlanUsage u;
+  u.range_margin_rad = 10.0 * kPi / 180.0;
+  u.terrain_clearance_m = 0.01;
+  u.leg_reach_margin_m = 0.05;
+  u.toe_bearing_margin_m = 0.06;  // six times its 10 mm target: the torque (5) binds
+  EXPECT_NE(bindingLimit(u), "toe");
+  PlanUsage short_toe = u;
+  short_toe.toe_bearing_margin_m = 0.002;  // 2 mm: a fifth of its target, the worst
+  EXPECT_EQ(bindingLimit(short_toe), "toe");
+  EXPECT_NEAR(shapingScore(short_toe), 0.2, 1e-12);
+  PlanUsage past = u;
+  past.toe_bearing_margin_m = -0.005;  // the other sole would bear 5 mm past its end
+  EXPECT_NEAR(shapingScore(past), -0.5, 1e-12);
+  EXPECT_TRUE(withinPlanLimits(past));
+}
+
 }  // namespace
 }  // namespace lag
