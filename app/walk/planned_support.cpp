@@ -38,6 +38,15 @@ std::pair<double, double> PlannedSupport::bearingPart(int side) const {
   return s.bearing;
 }
 
+// A standing foot whose pitch has left the ground's by more than 1° (its heel about 4 mm up)
+// is raising its heel before lift-off and bears load only along the front of its bearing
+// part (its toe edge, or the edge its toe overhangs); below that the compliant contact still
+// carries the heel. A foot whose toe overhangs lower ground turns about that edge instead,
+// with no toe patch ahead of it: its heel is off once it has risen by more than the contact's
+// give under the body's weight (0.4 mm under course_mixed's loaded trailing sole on its 5°
+// ramp). Counted from 1°, the plan had 2.5 mm of margin up the 10° ramp where the run's ZMP
+// stopped on the top edge for 20 ms, the trailing heel 0.34-0.57° up with the reference still
+// behind the edge.
 bool PlannedSupport::heelUp(int side, const lag::FootState& foot) const {
   constexpr double kHeelUp_rad = lag::degToRad(1.0), kHeelOffEdge_m = 5e-4;
   const auto [from, to] = bearingPart(side);
@@ -71,15 +80,7 @@ double PlannedSupport::toeBearingMargin(const lag::GaitSample& sample,
   return std::min(along, (front - back).norm() - along);
 }
 
-// A standing foot whose pitch has left the ground's by more than 1° (its heel about 4 mm up)
-// is raising its heel before lift-off and bears load only along the front of its bearing
-// part (its toe edge, or the edge its toe overhangs); below that the compliant contact still
-// carries the heel. A foot whose toe overhangs lower ground turns about that edge instead,
-// with no toe patch ahead of it: its heel is off once it has risen by more than the contact's
-// give under the body's weight (0.4 mm under course_mixed's loaded trailing sole on its 5°
-// ramp). Counted from 1°, the plan had 2.5 mm of margin up the 10° ramp where the run's ZMP
-// stopped on the top edge for 20 ms, the trailing heel 0.34-0.57° up with the reference still
-// behind the edge.
+// The convex hull of what bears (each heel up bearing along the front of its part only).
 double PlannedSupport::margin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp) {
   std::vector<Eigen::Vector2d> points;
   auto add = [&](int side, const lag::FootState& foot) {

@@ -36,6 +36,7 @@ class PlannedSupport {
 
  private:
   void standsAt(int side, const lag::FootPose& foot);
+  // whether the foot, standing still before, has turned its heel off the ground
   bool heelUp(int side, const lag::FootState& foot) const;
 
   struct Standing {
