@@ -1,8 +1,8 @@
 <scenario name="stairs_down_10.5cm" duration="34" version="1" expect="pass">
   <description>Down four 10.5 cm stairs walking backwards, on stairs_down_10cm's footholds
     (the climb's in reverse). Above 10 cm the support knee lowering the body onto the tread
-    below binds: 0.97 x its nominal torque here, 0.985 x at 11.2 cm, and at 11.5 cm the
-    shaped plan needs 70.4001 N.m of its 70.4 at the fourth step and is refused.
+    below binds: 0.97 x its nominal torque here, 0.99 x at 11.2 cm, and at 11.5 cm the
+    shaped plan needs 70.44 N.m of its 70.4 at the fourth step and is refused.
     Only format v1's gait is written: the planner shapes the toe-off, the ZMP point, the COM
     lag, the swing's vertical share and the lean (`rh1bench plan` prints each choice).</description>
   <terrain>

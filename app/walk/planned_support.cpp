@@ -59,7 +59,12 @@ double PlannedSupport::toeBearingMargin(const lag::GaitSample& sample,
                                        const Eigen::Vector2d& zmp) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (sample.support != lag::SupportPhase::kDouble) return kInf;
-  const bool up[2] = {heelUp(0, sample.left), heelUp(1, sample.right)};
+  // a heel rising before lift-off; one lowering after a landing on the toe bears little yet
+  auto rising = [&](int side, const lag::FootState& foot) {
+    return heelUp(side, foot) &&
+           (foot.pose.rpy.y() - standing_[side].pitch) * foot.rpy_rate.y() > 0.0;
+  };
+  const bool up[2] = {rising(0, sample.left), rising(1, sample.right)};
   if (up[0] == up[1]) return kInf;
   const int toe = up[0] ? 0 : 1, other = 1 - toe;
   const lag::FootState& t = toe == 0 ? sample.left : sample.right;

@@ -23,7 +23,8 @@ class PlannedSupport {
   // time order: a foot's rest pitch and bearing part come from where it last stood still.
   double margin(const lag::GaitSample& sample, const Eigen::Vector2d& zmp);
 
-  // [m] With both feet down and one heel up, that sole bears on its toe line alone: how far
+  // [m] With both feet down and one heel rising (before that foot's lift-off; not one lowering
+  // after a landing on the toe), that sole bears on its toe line alone: how far
   // inside its own bearing part, along its length, the other sole's centre of pressure must
   // then be for the two to make `zmp` with the sample's split (negative: past an end, the
   // split and the ZMP cannot both hold). +inf where no heel is up. Call after margin().

@@ -79,7 +79,7 @@ struct PlanUsage {
   double speed_ratio = 0.0;       // peak |q̇| / limit
   double torque_ratio = 0.0;      // peak predicted |τ| / nominal
   double dynamic_zmp_margin_m = 0.1;  // the multibody ZMP inside the planned support
-  // [m] with one heel up in a double support (that sole bears on its toe line alone), how far
+  // [m] with one heel rising in a double support (that sole bears on its toe line alone), how far
   // inside its own sole the other sole's centre of pressure must be for the split and the
   // multibody ZMP to hold together (negative: they cannot)
   double toe_bearing_margin_m = 0.1;

@@ -142,6 +142,10 @@ TEST(PlannedSupport, WhileOneSoleBearsOnItsToeTheOtherMustMakeTheRestOfTheZmp) {
   EXPECT_NEAR(support.toeBearingMargin(early, {0.10, 0.0}), (0.10 - 0.8 * toe_x) / 0.2 - 0.09,
               1e-9);
   EXPECT_LT(support.toeBearingMargin(early, {0.10, 0.0}), -0.029);
+  // the same heel lowering (after a landing on the toe): not counted
+  lag::GaitSample lowering = early;
+  lowering.left.rpy_rate = Eigen::Vector3d(0, -1.0, 0);
+  EXPECT_TRUE(std::isinf(support.toeBearingMargin(lowering, {0.10, 0.0})));
 }
 
 }  // namespace
