@@ -47,10 +47,19 @@ std::pair<double, double> PlannedSupport::bearingPart(int side) const {
 // ramp). Counted from 1°, the plan had 2.5 mm of margin up the 10° ramp where the run's ZMP
 // stopped on the top edge for 20 ms, the trailing heel 0.34-0.57° up with the reference still
 // behind the edge.
+double PlannedSupport::turnedFromRest(int side, const lag::FootState& foot) const {
+  return foot.pose.rpy.y() - standing_[side].pitch;
+}
+
+Eigen::Vector2d PlannedSupport::solePoint(const lag::FootPose& foot, double x, double y) const {
+  return (foot.X_W() * Eigen::Vector3d(sole_.offset_m.x() + x, sole_.offset_m.y() + y, 0.0))
+      .head<2>();
+}
+
 bool PlannedSupport::heelUp(int side, const lag::FootState& foot) const {
   constexpr double kHeelUp_rad = lag::degToRad(1.0), kHeelOffEdge_m = 5e-4;
   const auto [from, to] = bearingPart(side);
-  const double turned = std::abs(foot.pose.rpy.y() - standing_[side].pitch);
+  const double turned = std::abs(turnedFromRest(side, foot));
   const bool on_edge = to < sole_.half_length_m - 1e-9;
   return on_edge ? turned * (to - from) > kHeelOffEdge_m : turned > kHeelUp_rad;
 }
@@ -61,8 +70,7 @@ double PlannedSupport::toeBearingMargin(const lag::GaitSample& sample,
   if (sample.support != lag::SupportPhase::kDouble) return kInf;
   // a heel rising before lift-off; one lowering after a landing on the toe bears little yet
   auto rising = [&](int side, const lag::FootState& foot) {
-    return heelUp(side, foot) &&
-           (foot.pose.rpy.y() - standing_[side].pitch) * foot.rpy_rate.y() > 0.0;
+    return heelUp(side, foot) && turnedFromRest(side, foot) * foot.rpy_rate.y() > 0.0;
   };
   const bool up[2] = {rising(0, sample.left), rising(1, sample.right)};
   if (up[0] == up[1]) return kInf;
@@ -71,13 +79,9 @@ double PlannedSupport::toeBearingMargin(const lag::GaitSample& sample,
   const lag::FootState& o = toe == 0 ? sample.right : sample.left;
   const double share_toe = toe == 0 ? 1.0 - sample.right_share : sample.right_share;
   const double share_other = 1.0 - share_toe;
-  auto point = [&](const lag::FootState& f, double x) -> Eigen::Vector2d {
-    return (f.pose.X_W() * Eigen::Vector3d(sole_.offset_m.x() + x, sole_.offset_m.y(), 0.0))
-        .head<2>();
-  };
-  const Eigen::Vector2d p_toe = point(t, bearingPart(toe).second);
+  const Eigen::Vector2d p_toe = solePoint(t.pose, bearingPart(toe).second, 0.0);
   const auto [from, to] = bearingPart(other);
-  const Eigen::Vector2d back = point(o, from), front = point(o, to);
+  const Eigen::Vector2d back = solePoint(o.pose, from, 0.0), front = solePoint(o.pose, to, 0.0);
   const Eigen::Vector2d axis = (front - back).normalized();
   // the other sole's centre of pressure that, with the toe's, makes the ZMP at the split
   const double along =
@@ -92,19 +96,12 @@ double PlannedSupport::margin(const lag::GaitSample& sample, const Eigen::Vector
     const bool still = foot.v_W.norm() < 1e-9 && foot.rpy_rate.norm() < 1e-9;
     if (still) standsAt(side, foot.pose);
     const auto [from, to] = bearingPart(side);
-    const bool heel_up = heelUp(side, foot);
-    const Eigen::Isometry3d X = foot.pose.X_W();
-    const Eigen::Vector2d c = sole_.offset_m;
-    // an explicit Vector2d: `auto` would return a block of the destroyed product
-    auto at = [&](double x, double y) -> Eigen::Vector2d {
-      return (X * Eigen::Vector3d(c.x() + x, c.y() + y, 0.0)).head<2>();
-    };
     const double w = sole_.half_width_m;
-    points.push_back(at(to, w));
-    points.push_back(at(to, -w));
-    if (!heel_up) {
-      points.push_back(at(from, w));
-      points.push_back(at(from, -w));
+    points.push_back(solePoint(foot.pose, to, w));
+    points.push_back(solePoint(foot.pose, to, -w));
+    if (!heelUp(side, foot)) {
+      points.push_back(solePoint(foot.pose, from, w));
+      points.push_back(solePoint(foot.pose, from, -w));
     }
   };
   if (sample.support != lag::SupportPhase::kRight) add(0, sample.left);

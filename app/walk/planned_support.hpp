@@ -37,8 +37,12 @@ class PlannedSupport {
 
  private:
   void standsAt(int side, const lag::FootPose& foot);
-  // whether the foot, standing still before, has turned its heel off the ground
+  // [rad] how far the foot's pitch has turned from the ground's where it last stood still
+  double turnedFromRest(int side, const lag::FootState& foot) const;
+  // whether that turn has taken its heel off the ground
   bool heelUp(int side, const lag::FootState& foot) const;
+  // [m] the point (x, y) from the sole rectangle's centre, on the ground plane
+  Eigen::Vector2d solePoint(const lag::FootPose& foot, double x, double y) const;
 
   struct Standing {
     bool known = false;

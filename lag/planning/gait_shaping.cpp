@@ -224,16 +224,19 @@ namespace {
 struct Term {
   const char* name;
   double value;
+  // past 0, the plan check refuses the walk; the multibody ZMP and the toe bearing are figures
+  // the search keeps, not refusals
+  bool refusal = true;
 };
 
 std::vector<Term> terms(const PlanUsage& u, const ShapingTargets& t) {
   return {{"range", u.range_margin_rad / t.range_rad},
           {"speed", (1.0 - u.speed_ratio) / t.speed},
           {"torque", (1.0 - u.torque_ratio) / t.torque},
-          {"zmp", u.dynamic_zmp_margin_m / t.dynamic_zmp_m},
+          {"zmp", u.dynamic_zmp_margin_m / t.dynamic_zmp_m, false},
           {"terrain", (u.terrain_clearance_m + t.terrain_depth_m) / t.terrain_depth_m},
           {"leg_reach", u.leg_reach_margin_m / t.leg_reach_m},
-          {"toe", u.toe_bearing_margin_m / t.toe_bearing_m},
+          {"toe", u.toe_bearing_margin_m / t.toe_bearing_m, false},
           {"feet", u.feet_clear ? 1e9 : -10.0},
           {"incomplete", u.complete ? 1e9 : -10.0}};
 }
@@ -262,8 +265,7 @@ double shapingScore(const PlanUsage& usage, const ShapingTargets& targets) {
 bool withinPlanLimits(const PlanUsage& usage, const ShapingTargets& targets) {
   if (!usage.complete) return false;
   for (const Term& term : terms(usage, targets))
-    if (std::string(term.name) != "zmp" && std::string(term.name) != "toe" && !(term.value >= 0.0))
-      return false;
+    if (term.refusal && !(term.value >= 0.0)) return false;
   return true;
 }
 

@@ -79,8 +79,8 @@ struct PlanUsage {
   double speed_ratio = 0.0;       // peak |q̇| / limit
   double torque_ratio = 0.0;      // peak predicted |τ| / nominal
   double dynamic_zmp_margin_m = 0.1;  // the multibody ZMP inside the planned support
-  // [m] with one heel rising in a double support (that sole bears on its toe line alone), how far
-  // inside its own sole the other sole's centre of pressure must be for the split and the
+  // [m] with one heel rising in a double support (that sole bears on its toe line alone), how
+  // far inside its own sole the other sole's centre of pressure must be for the split and the
   // multibody ZMP to hold together (negative: they cannot)
   double toe_bearing_margin_m = 0.1;
   double terrain_clearance_m = 0.0;   // the swing soles above the terrain (negative: inside)
@@ -123,14 +123,14 @@ struct ShapingTargets {
 
 // The worst normalised margin: min over (range margin / target, (1 − speed ratio) / target,
 // (1 − torque ratio) / target, ZMP margin / target, toe bearing margin / target,
-// (clearance + depth) / depth, leg reach margin / target), each term floored at −10; an incomplete plan or swing feet that meet
-// count −10. Past a limit (a term < 0), the sum of the negative terms instead, so each broken
+// (clearance + depth) / depth, leg reach margin / target), each term floored at −10; an
+// incomplete plan or swing feet that meet count −10. Past a limit (a term < 0), the sum of the negative terms instead, so each broken
 // limit counts. A plan stopped by a foot out of reach scores −10 − shortfall /
 // kReachShortfallUnit_m (down to −20) alone.
 double shapingScore(const PlanUsage& usage, const ShapingTargets& targets = {});
 // Whether the plan keeps every limit the plan check refuses a walk for: every term but the
-// ZMP's and the toe bearing's at 0 or above. The multibody ZMP outside the planned support is a figure the search
-// aims to keep, not a refusal: a plan within every limit but that one is a better pick than
+// ZMP's and the toe bearing's at 0 or above. The multibody ZMP outside the planned support is a
+// figure the search aims to keep, not a refusal: a plan within every limit but that one is a better pick than
 // one past a joint's range by less than the ZMP term's shortfall (course_mixed's shaping
 // picked an ankle 0.00007 rad past its bound that way once the plan counted a heel rising
 // off a ramp's edge as bearing on the edge alone).
