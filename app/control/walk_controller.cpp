@@ -18,6 +18,13 @@ constexpr double kAnkleTorqueShare = 0.9;
 // (the 5 N·s push up the 5° ramp kept 7.0 mm with 8 mm here, 8.7 mm with 10, 10.4 with 12)
 constexpr double kSoleBearingMargin_m = 0.010;
 
+// step timing (WalkController::holdLiftOff): a lift-off waits in increments of kLiftOffHold_s,
+// at most kMaxLiftOffHold_s a step, for the measured DCM to be kLiftOffHoldMargin_m inside the
+// sole that will stand alone
+constexpr double kLiftOffHold_s = 0.05;
+constexpr double kMaxLiftOffHold_s = 0.5;
+constexpr double kLiftOffHoldMargin_m = 0.010;
+
 // [s] a flying leg pushed ahead moves onto its world-placed IK base over this time, and a leg
 // back onto the plan's pelvis over kWorldBaseRelease_s once its foot is down. Sooner is
 // better on the 10 N·s forward push (r_hip_pitch 0.969 x nominal at 0.01 s, 0.984 at 0.03,
@@ -145,6 +152,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
                      bears_left, bears_right, R_W_torso, heading, plan.pelvis_pitch_rad);
   clock_.mark(kPartStabilizer);
   adjustLanding(est, heading);
+  holdLiftOff(est);
   markPlanner();
   const double dz = splitWeight(state, stab, heading);
   clock_.mark(kPartStabilizer);
@@ -204,6 +212,41 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
       landing_shift_ += *moved;
     }
   }
+}
+
+// Step timing: at the end of a double support the trailing foot lifts only once the measured
+// DCM is kLiftOffHoldMargin_m inside the sole that will stand alone; until then the schedule
+// stops (GaitPlanner::holdLiftOff: slowed over 40 ms, held in kLiftOffHold_s increments, at most
+// kMaxLiftOffHold_s a step) and the support goes on on both feet. Pushed towards the stance
+// foot, the body leans out over it; the other foot lands, and the stance foot lifting on time
+// leaves the body over the landed sole's far edge (10 N·s from the right on push_lateral's
+// walk: the divergent component still 12 cm across from the landed sole's centre at 4.78 s).
+void WalkController::holdLiftOff(const lag::BaseEstimate& est) {
+  const double to_lift = planner_->timeToLiftOff();
+  if (to_lift < 0) return;
+  const int step = sample_[2].phase.step;
+  if (held_step_ != step) {
+    held_step_ = step;
+    held_s_ = 0;
+    hold_end_s_ = -1;
+  }
+  const double next_t = planner_->time();
+  // first when the schedule would begin slowing for this lift-off, then when the hold ends
+  const bool decide = hold_end_s_ < 0 ? to_lift <= 0.5 * lag::kHoldRamp_s + dt_
+                                      : next_t + 1.5 * dt_ >= hold_end_s_ && next_t < hold_end_s_;
+  if (!decide || held_s_ >= kMaxLiftOffHold_s) return;
+  const lag::FootPose& stand = planner_->footsteps().at(static_cast<size_t>(step) + 1).pose;
+  const Eigen::Vector2d dcm = (est.p_W_com + est.v_W_com / omega_).head<2>();
+  const double c = std::cos(stand.yaw()), s = std::sin(stand.yaw());
+  const Eigen::Vector2d d = dcm - stand.p_W.head<2>();
+  const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
+  if (std::abs(along) <= stabilizer_gains_.sole_half_length - kLiftOffHoldMargin_m &&
+      std::abs(across) <= stabilizer_gains_.sole_half_width - kLiftOffHoldMargin_m)
+    return;
+  planner_->holdLiftOff(kLiftOffHold_s);
+  hold_end_s_ = hold_end_s_ < 0 ? next_t + lag::kHoldRamp_s + kLiftOffHold_s
+                                : hold_end_s_ + kLiftOffHold_s;
+  held_s_ += kLiftOffHold_s;
 }
 
 double WalkController::splitWeight(const SensorState& state, const lag::StabilizerOutput& stab,
@@ -314,7 +357,9 @@ void WalkController::publishReference(const lag::BaseEstimate& est, double dz) {
   const lag::Configuration& c = config_[1];
   const lag::GaitSchedule& schedule = planner_->schedule();
   reference_.walk_begin_s = schedule.startDuration();
-  reference_.walk_end_s = schedule.endBegin() - planner_->params().double_support_s;
+  // in walk time: the schedule's end, later by the lift-offs held so far
+  reference_.walk_end_s =
+      schedule.endBegin() - planner_->params().double_support_s + planner_->heldTime();
   reference_.stride_s = 2 * schedule.stepTime();
   reference_.zmp = sample_[1].zmp_ref_W;
   reference_.load_ref_left = ff_.F_left[5];

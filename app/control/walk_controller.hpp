@@ -49,6 +49,7 @@ class WalkController : public Controller {
   void feedForward();
   void refitAtLanding(const SensorState& state);
   void adjustLanding(const lag::BaseEstimate& est, double heading);
+  void holdLiftOff(const lag::BaseEstimate& est);
   double splitWeight(const SensorState& state, const lag::StabilizerOutput& stab, double heading);
   void solveLegs(const lag::StabilizerOutput& stab, const lag::BaseEstimate& est, double heading,
                  double dz);
@@ -93,6 +94,9 @@ class WalkController : public Controller {
   // error ran ahead of the plan by more than the stepping's trigger
   int pushed_ahead_step_ = 0;
   double world_share_[2] = {0, 0};  // left, right: of its IK base each leg takes from there
+  // the step whose lift-off is being held, how long so far, and when the hold ends [s, walk time]
+  int held_step_ = -1;
+  double held_s_ = 0, hold_end_s_ = -1;
 
   // the bench's per-part breakdown (off unless timeParts() attached one)
   TickParts* parts_ = nullptr;

@@ -87,7 +87,7 @@ void GaitPlanner::rebuild() {
     f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(x, 0, 0);
   }
   zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>());
-  const double now = time();
+  const double now = scheduleTime(time());
   const QuinticState before = comHeightAt(now);
   com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m,
                             params_.com_height_lag_s);
@@ -97,7 +97,7 @@ void GaitPlanner::rebuild() {
     com_z_blend_ = HeightBlend{now, Quintic(params_.step_time_s, jump, {0.0, 0.0, 0.0})};
   pelvis_pitch_ = torsoLeanProfile(queue_.footsteps(), schedule_, params_.torso_lean);
   for (int j = 0; j < window_.size(); ++j) {
-    const Phase phase = schedule_.at(static_cast<double>(tick_ + j) * params_.dt_s);
+    const Phase phase = schedule_.at(scheduleTime(static_cast<double>(tick_ + j) * params_.dt_s));
     const Eigen::Vector2d p = zmp_.at(phase);
     const std::optional<Eigen::Vector2d> rate =
         j > 0 ? zmp_.rampRateBetween(far_phase_, phase) : std::nullopt;
@@ -124,7 +124,8 @@ QuinticState GaitPlanner::comHeightAt(double t_s) const {
 void GaitPlanner::pushFarSample() {
   // inside a double support's move the change is its rate times dt, so the window holds the
   // move as one run of equal change (PreviewWindow) instead of one per sample
-  const Phase phase = schedule_.at(static_cast<double>(tick_ + window_.size() - 1) * params_.dt_s);
+  const Phase phase = schedule_.at(
+      scheduleTime(static_cast<double>(tick_ + window_.size() - 1) * params_.dt_s));
   const Eigen::Vector2d p = zmp_.at(phase);
   if (const std::optional<Eigen::Vector2d> rate = zmp_.rampRateBetween(far_phase_, phase)) {
     window_.push(p, *rate * params_.dt_s);
@@ -188,8 +189,56 @@ double GaitPlanner::timeToLanding() const {
   return last_phase_.duration_s - last_phase_.t_s;
 }
 
+// the schedule's rate 1 − b(t), b rising 0 → 1 over kHoldRamp_s as 3x² − 2x³, 1 while stopped,
+// falling back; the delay is b's integral (of the rise r·(x³ − x⁴/2), r/2 in all)
+double GaitPlanner::Hold::delay(double t_s) const {
+  const double r = kHoldRamp_s;
+  const auto rise = [](double x) { return x * x * x - 0.5 * x * x * x * x; };
+  double x = (t_s - from_s) / r;
+  if (x <= 0) return 0.0;
+  if (x < 1) return r * rise(x);
+  double d = 0.5 * r;
+  const double stopped = t_s - from_s - r;
+  if (stopped < stop_s) return d + stopped;
+  d += stop_s;
+  x = (stopped - stop_s) / r;
+  if (x < 1) return d + r * (x - rise(x));
+  return d + 0.5 * r;
+}
+
+double GaitPlanner::scheduleTime(double t_s) const {
+  double delay = 0.0;
+  for (const Hold& h : holds_) delay += h.delay(t_s);
+  return t_s - delay;
+}
+
+double GaitPlanner::heldTime() const { return time() - scheduleTime(time()); }
+
+double GaitPlanner::timeToLiftOff() const {
+  if (last_phase_.kind != PhaseKind::kDouble || last_phase_.step >= schedule_.numSteps())
+    return -1.0;
+  return schedule_.singleSupportBegin(last_phase_.step + 1) - scheduleTime(time());
+}
+
+void GaitPlanner::holdLiftOff(double duration_s) {
+  if (!holds_.empty()) {
+    Hold& h = holds_.back();
+    const double t = time();
+    if (t >= h.from_s + kHoldRamp_s && t <= h.from_s + kHoldRamp_s + h.stop_s + 0.5 * params_.dt_s) {
+      h.stop_s += duration_s;
+      rebuild();
+      return;
+    }
+  }
+  const double to_lift = timeToLiftOff();
+  if (to_lift < 0 || to_lift > 0.5 * kHoldRamp_s + 1.5 * params_.dt_s)
+    throw std::logic_error("holdLiftOff: no lift-off within the hold's slowing");
+  holds_.push_back({time(), duration_s});
+  rebuild();
+}
+
 GaitSample GaitPlanner::step() {
-  const double t = time();
+  const double t = scheduleTime(time());
   const Phase phase = schedule_.at(t);
   const std::vector<Footstep>& feet = queue_.footsteps();
 
@@ -198,7 +247,7 @@ GaitSample GaitPlanner::step() {
   last_phase_ = phase;
 
   GaitSample sample;
-  sample.t_s = t;
+  sample.t_s = time();
   sample.phase = phase;
 
   // the feet: which one stands where, and the swing foot's state
@@ -256,7 +305,7 @@ GaitSample GaitPlanner::step() {
 
 // TwoStagePlanner::finished() repeats these tests on a sample: keep the two in step
 bool GaitPlanner::finished() const {
-  const double t = time();
+  const double t = scheduleTime(time());
   if (schedule_.at(t).kind != PhaseKind::kEnd) return false;
   return (controller_.position() - zmp_.finalPoint()).norm() < kRestPosition_m &&
          controller_.velocity().norm() < kRestVelocity_mps &&

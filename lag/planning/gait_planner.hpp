@@ -92,6 +92,11 @@ inline constexpr double kRestPosition_m = 1e-4;
 inline constexpr double kRestVelocity_mps = 1e-4;
 inline constexpr double kRestAcceleration_mps2 = 1e-3;
 
+// [s] a held lift-off's schedule slows to its stop, and later comes back to speed, over this
+// (GaitPlanner::holdLiftOff): stopped in one tick, a foot's speed jumps, and the feed-forward's
+// acceleration with it (a 3 x hip pitch spike)
+inline constexpr double kHoldRamp_s = 0.04;
+
 // Plans the walk tick by tick. The COM's x and y come from the preview controller running at
 // the planner tick dt over a window of preview_s / dt ZMP reference samples, refilled whenever
 // the future steps change; its z from ComHeightProfile. The COM starts at rest at p_W_com0; the
@@ -120,6 +125,21 @@ class GaitPlanner {
   // As above with a new list for the steps not yet started, which may change their number.
   // Throws std::logic_error when adding steps once the final double support has begun.
   void replaceFutureSteps(std::vector<StepParams> steps);
+
+  // Step timing: the next swing foot lifts later. From the next sample the schedule slows to
+  // a stop over kHoldRamp_s (walk time; it covers half of that), stays stopped `duration_s`
+  // and comes back to speed over kHoldRamp_s, so every later phase comes duration_s +
+  // kHoldRamp_s later and the references' rates stay continuous. Called while a hold is
+  // stopped, it stays stopped `duration_s` longer. Throws std::logic_error unless the
+  // schedule stops at or before the next lift-off (timeToLiftOff() <= kHoldRamp_s / 2) or a
+  // hold is stopped now.
+  void holdLiftOff(double duration_s);
+  // [s] schedule time from the next sample to the next lift-off; negative when none is ahead
+  // in this double support
+  double timeToLiftOff() const;
+  // [s] the schedule's time of walk time t_s: t_s less the holds before it
+  double scheduleTime(double t_s) const;
+  double heldTime() const;  // [s] all holds up to the next sample
 
   // the walk is over: every step done and the COM at rest over the final ZMP
   bool finished() const;
@@ -171,6 +191,12 @@ class GaitPlanner {
     Quintic share;  // [m] of the COM height added, from the jump to 0
   };
   std::optional<HeightBlend> com_z_blend_;
+  struct Hold {
+    double from_s;  // [s] walk time the schedule starts slowing
+    double stop_s;  // [s] how long it stays stopped
+    double delay(double t_s) const;  // [s] schedule time lost by walk time t_s
+  };
+  std::vector<Hold> holds_;
 };
 
 // The whole plan (for `rh1bench plan`): step() until finished(), plus the final resting sample.

@@ -215,6 +215,17 @@ void TwoStagePlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
   if (lookahead_) restartLookahead();
 }
 
+void TwoStagePlanner::holdLiftOff(double duration_s) {
+  catchUp();
+  now_.holdLiftOff(duration_s);
+  if (lookahead_) restartLookahead();
+}
+
+double TwoStagePlanner::timeToLiftOff() const {
+  catchUp();
+  return now_.timeToLiftOff();
+}
+
 double TwoStagePlanner::timeToLanding() const {
   if (behind_ == 0) return now_.timeToLanding();
   // GaitPlanner::timeToLanding() of the last sample's phase, which now_ would have
@@ -228,7 +239,7 @@ bool TwoStagePlanner::finished() const {
     // GaitPlanner::finished() of now_ caught up, without catching up: its cart state is what
     // the next sample reports (p, v, a of x, y, and the COM height's rate at that time), so
     // the same tests on the same numbers (keep in step with GaitPlanner::finished)
-    if (now_.schedule().at(time()).kind != PhaseKind::kEnd) return false;
+    if (now_.schedule().at(now_.scheduleTime(time())).kind != PhaseKind::kEnd) return false;
     const GaitSample& next = lookahead_->upcoming.front();
     const Eigen::Vector2d position = next.p_W_com.head<2>(), velocity = next.v_W_com.head<2>(),
                           acceleration = next.a_W_com.head<2>();

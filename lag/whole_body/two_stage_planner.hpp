@@ -53,6 +53,11 @@ class TwoStagePlanner {
   // GaitPlanner::shiftSwingLanding, then the look-ahead again from now
   void shiftSwingLanding(const Eigen::Vector3d& shift);
   double timeToLanding() const;
+  // GaitPlanner::holdLiftOff, then the look-ahead again from now
+  void holdLiftOff(double duration_s);
+  // GaitPlanner::timeToLiftOff of now_ caught up
+  double timeToLiftOff() const;
+  double heldTime() const { return time() - now_.scheduleTime(time()); }
   // the first stage at rest and the correction settled
   bool finished() const;
 

@@ -437,3 +437,61 @@ TEST(GaitPlannerTest, ALandingRaisedMidLevelChangeKeepsTheComHeightSmooth) {
 
 }  // namespace
 }  // namespace lag
+
+namespace lag {
+namespace {
+
+// Step timing: a held lift-off slows the schedule to a stop at the double support's end, stays
+// there, and goes on as planned that much later; the references stay smooth
+TEST(GaitPlannerHold, AHeldLiftOffStopsAtTheDoubleSupportsEndAndDelaysTheRest) {
+  GaitParams params;
+  GaitPlanner planner(params, standingWalk(straightSteps()));
+  GaitPlanner reference(params, standingWalk(straightSteps()));
+  std::vector<GaitSample> samples, planned;
+  while (planner.time() < 2.0 || planner.timeToLiftOff() < 0 ||
+         planner.timeToLiftOff() > 0.5 * kHoldRamp_s + 1e-9) {
+    samples.push_back(planner.step());
+    planned.push_back(reference.step());
+  }
+  const int step = samples.back().phase.step;
+  constexpr double kHold = 0.2;
+  planner.holdLiftOff(kHold);
+  const int ticks = static_cast<int>(std::lround((kHold + 2 * kHoldRamp_s) / params.dt_s));
+  for (int k = 0; k < ticks; ++k) {
+    samples.push_back(planner.step());
+    const GaitSample& s = samples.back();
+    EXPECT_TRUE(s.phase.kind == PhaseKind::kDouble || s.phase.t_s < 0.5 * kHoldRamp_s) << k;
+    EXPECT_GE(s.phase.step, step);
+  }
+  // after the hold, the walk as planned, kHold + kHoldRamp_s later
+  const int late = static_cast<int>(std::lround((kHold + kHoldRamp_s) / params.dt_s));
+  for (int k = 0; k < ticks - late; ++k) planned.push_back(reference.step());
+  for (int k = 0; k < 300; ++k) {
+    samples.push_back(planner.step());
+    planned.push_back(reference.step());
+    const GaitSample &s = samples.back(), &r = planned.back();
+    ASSERT_EQ(s.phase.kind, r.phase.kind) << k;
+    EXPECT_NEAR(s.phase.t_s, r.phase.t_s, 1e-9) << k;
+    EXPECT_TRUE(s.right.pose.p_W.isApprox(r.right.pose.p_W, 1e-9)) << k;
+  }
+  EXPECT_NEAR(planner.heldTime(), kHold + kHoldRamp_s, 1e-9);
+  // the feet's and the COM's speeds change no faster through the hold than in the walk
+  // (a stop in one tick is a jump of a foot's speed, and of the feed-forward's acceleration)
+  const auto speedChange = [](const std::vector<GaitSample>& v, auto of) {
+    double worst = 0;
+    for (std::size_t k = 1; k + 1 < v.size(); ++k)
+      worst = std::max(worst, (of(v[k + 1]) - 2 * of(v[k]) + of(v[k - 1])).norm());
+    return worst;
+  };
+  const auto left = [](const GaitSample& s) { return s.left.pose.p_W; };
+  const auto right = [](const GaitSample& s) { return s.right.pose.p_W; };
+  const auto com = [](const GaitSample& s) { return s.p_W_com; };
+  EXPECT_LT(speedChange(samples, left), 1.05 * speedChange(planned, left));
+  EXPECT_LT(speedChange(samples, right), 1.05 * speedChange(planned, right));
+  // the COM brakes for the new ZMP reference (a step's worth of preview changed at once), at
+  // under half a g; a jump would be v / dt, hundreds of m/s²
+  EXPECT_LT(speedChange(samples, com) / (params.dt_s * params.dt_s), 0.5 * params.gravity_mps2);
+}
+
+}  // namespace
+}  // namespace lag
