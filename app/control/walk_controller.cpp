@@ -10,7 +10,8 @@
 namespace rh1 {
 namespace {
 
-// the ankle stabilizer may take an ankle up to this share of its nominal torque
+// an ankle's command, the stabilizer's share and everything else, stays within this share of
+// its nominal torque
 constexpr double kAnkleTorqueShare = 0.9;
 
 // [m] the stance sole's centre of pressure is kept this far inside its edges: twice the ZMP
@@ -320,6 +321,26 @@ void WalkController::jointTorques(const SensorState& state, const lag::Stabilize
     addWithin(ankle_roll_[f], (*ankle[f])[1]);
   }
   bearOnStanceSole(state, stab, tau);
+  holdAnklesToTheirRating(tau);
+}
+
+// Not only the stabilizer's share: the ankle's whole command stays within kAnkleTorqueShare of
+// its rating. A body shoved sideways tilts the stance leg off the plan's geometry, and the
+// ankle roll's joint feedback, pulling it back, went to 2.4-2.5 x the 17.6 N·m rating (10 N·s
+// from either side on push_lateral's walk; 1.1-1.2 x at 5 N·s, push_lateral's envelope left
+// 4.375 and right 5 N·s). Held there, the ankle gives way as a torque-limited joint does, and
+// the failures that remain are the walk's own (the ZMP on the sole's edge, a fall): that
+// envelope then reaches 7.5 N·s from the left and 9.375 from the right, and the 5° ramp's 6.25
+// and 7.5 (5 and 5 before). Pushed from the right at 10 N·s the body then leans out further over
+// the stance foot, and it fell unless the next lift-off waits for it (holdLiftOff). No walk
+// without a push reached the cap.
+void WalkController::holdAnklesToTheirRating(Eigen::Ref<Eigen::VectorXd> tau) const {
+  for (int f = 0; f < 2; ++f) {
+    for (const int j : {ankle_pitch_[f], ankle_roll_[f]}) {
+      const double cap = kAnkleTorqueShare * robot_.joints[static_cast<size_t>(j)].nominal_torque;
+      tau[j] = std::clamp(tau[j], -cap, cap);
+    }
+  }
 }
 
 // In single support the stance ankle's torque is kept to what its sole bears with its centre of

@@ -1,10 +1,11 @@
-<scenario name="push_10Ns_left" duration="14" version="1" expect="fail" expect_reason="torque">
-  <description>push_lateral's walk with a 100 N shove on the torso for 0.1 s (10 N s) to the left, towards the flying foot. The stance ankle roll is at 0.9 x its 17.6 N m
-    rating 0.04 s after the push starts (that moves the ZMP 3.7 cm under the body's weight,
-    against a 5.5 cm jump of the divergent component); the body rolls, the swing foot lands
-    0.18 s early, the ZMP reaches an edge at t = 4.84 s and the ankle roll 2.9 x nominal at 4.89 s.
-    A finding (issue 13): 10 N s from any side needs step timing from the divergent component
-    and angular momentum from the hips and arms, which the controller does not have yet.</description>
+<scenario name="push_10Ns_left" duration="14" version="1" expect="fail" expect_reason="zmp_margin">
+  <description>push_lateral's walk with a 100 N shove on the torso for 0.1 s (10 N s) to the left, towards the flying foot. The ankles' whole command is held to 0.9 x their rating
+    (before that the stance ankle roll reached 2.47 x nominal), and no joint passes nominal;
+    but the swing foot lands 0.18 s early, 3 cm further out, the body runs 3 cm past the
+    plan's COM, and the legs pulling it back push the landed sole's centre of pressure onto its
+    outer edge (the ankle roll at its cap, 15.8 N m): no ZMP margin from t = 4.82 s.
+    A finding (issue 13): the arms' angular momentum, tried, moves the COM 1.5 cm but not
+    this (docs/control-tick.md).</description>
   <gait step_time="0.8" double_support="0.1" swing_height="0.025"/>
   <walk>
     <step lx="0.05" ly="0.18"/>

@@ -1,8 +1,11 @@
-<scenario name="push_10Ns_right" duration="14" version="1" expect="fail" expect_reason="torque">
-  <description>push_lateral's walk with a 100 N shove on the torso for 0.1 s (10 N s) to the right, towards the stance foot. As to the left, and the flying foot may move
-    only 3 cm inwards: the ZMP on an edge at t = 4.83 s, ankle roll 2.2 x nominal at 5.02 s.
-    A finding (issue 13): 10 N s from any side needs step timing from the divergent component
-    and angular momentum from the hips and arms, which the controller does not have yet.</description>
+<scenario name="push_10Ns_right" duration="14" version="1" expect="fail" expect_reason="zmp_margin">
+  <description>push_lateral's walk with a 100 N shove on the torso for 0.1 s (10 N s) to the right, towards the stance foot. The ankles' whole command is held to 0.9 x their rating
+    (before that the stance ankle roll reached 2.42 x nominal) and the next lift-off waits
+    0.3 s for the body to come over the landed foot, so the walk goes on and no joint passes
+    nominal; but in that long double support the ZMP touches the support's front edge for
+    3 ms at t = 5.117 s (the landed ankle pitch 48 N m toe-down) and the inner edge of the
+    landed sole as the other foot lifts at 5.23 s. Without the wait it falls.
+    A finding (issue 13).</description>
   <gait step_time="0.8" double_support="0.1" swing_height="0.025"/>
   <walk>
     <step lx="0.05" ly="0.18"/>

@@ -169,6 +169,20 @@ TEST_F(WalkTest, TenNewtonSecondsSidewaysIsSurvived) {
   EXPECT_FALSE(r.metrics.fell);
 }
 
+// 7.5 N·s from either side passes every criterion: the ankles' whole command is held to 0.9 x
+// their rating, so the stance ankle roll gives way instead of rolling the foot at 1.1-2.5 x
+// (push_lateral's envelope was 4.375 N·s from the left and 5 from the right before), and the
+// next lift-off waits for the body to come over the landed foot.
+TEST_F(WalkTest, SevenAndAHalfNewtonSecondsFromEitherSidePass) {
+  for (const double force_N : {75.0, -75.0}) {
+    const RunResult r = pushedWalk({0, force_N, 0});
+    EXPECT_TRUE(r.passed) << force_N << " N: "
+                          << (r.failures.empty() ? "" : r.failures.front().detail);
+    EXPECT_LE(r.metrics.torque_ratio.at("l_ankle_roll"), 0.9 + 1e-9);
+    EXPECT_LE(r.metrics.torque_ratio.at("r_ankle_roll"), 0.9 + 1e-9);
+  }
+}
+
 // stairs_up_6cm's walk swinging every axis at once (no vertical lift first): its toes meet the
 // first riser. The plan refuses it; run anyway, the judges call the stubbed toe a fall, as
 // the issue counts a sole catching an edge (the sole geom touching with a side, not its
