@@ -236,8 +236,14 @@ void WalkController::holdLiftOff(const lag::BaseEstimate& est) {
   const bool decide = hold_end_s_ < 0 ? to_lift <= 0.5 * lag::kHoldRamp_s + dt_
                                       : next_t + 1.5 * dt_ >= hold_end_s_ && next_t < hold_end_s_;
   if (!decide || held_s_ >= kMaxLiftOffHold_s) return;
-  const lag::FootPose& stand = planner_->footsteps().at(static_cast<size_t>(step) + 1).pose;
+  const lag::GaitSample& plan = sample_[1];
   const Eigen::Vector2d dcm = (est.p_W_com + est.v_W_com / omega_).head<2>();
+  // Only a body off its plan waits, by more than the stepping's trigger: the plan's own
+  // lift-offs are the plan check's business. Ungated, a lift-off up a 7.5 cm stair, where the
+  // plan's DCM is not 1 cm inside the next sole, waited and the climb fell (3 x hip pitch).
+  const Eigen::Vector2d dcm_ref = (plan.p_W_com + plan.v_W_com / omega_).head<2>();
+  if ((dcm - dcm_ref).norm() < step_gains_.trigger_m) return;
+  const lag::FootPose& stand = planner_->footsteps().at(static_cast<size_t>(step) + 1).pose;
   const double c = std::cos(stand.yaw()), s = std::sin(stand.yaw());
   const Eigen::Vector2d d = dcm - stand.p_W.head<2>();
   const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
