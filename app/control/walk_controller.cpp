@@ -19,6 +19,10 @@ constexpr double kAnkleTorqueShare = 0.9;
 // (the 5 N·s push up the 5° ramp kept 7.0 mm with 8 mm here, 8.7 mm with 10, 10.4 with 12)
 constexpr double kSoleBearingMargin_m = 0.010;
 
+// with both feet down, a foot bearing at least this share of the body's weight keeps its centre
+// of pressure kSoleBearingMargin_m inside its sole as well (WalkController::bearOnSoles)
+constexpr double kDoubleSupportBearingShare = 0.2;
+
 // step timing (WalkController::holdLiftOff): a lift-off waits in increments of kLiftOffHold_s,
 // at most kMaxLiftOffHold_s a step, for the measured DCM to be kLiftOffHoldMargin_m inside the
 // sole that will stand alone
@@ -326,7 +330,7 @@ void WalkController::jointTorques(const SensorState& state, const lag::Stabilize
     addWithin(ankle_pitch_[f], (*ankle[f])[0]);
     addWithin(ankle_roll_[f], (*ankle[f])[1]);
   }
-  bearOnStanceSole(state, stab, tau);
+  bearOnSoles(state, stab, tau);
   holdAnklesToTheirRating(tau);
 }
 
@@ -357,17 +361,33 @@ void WalkController::holdAnklesToTheirRating(Eigen::Ref<Eigen::VectorXd> tau) co
 // balance feedback's wanted ZMP lies past the sole's edge along an axis, the ankle cannot
 // catch the divergent component anyway, and that axis keeps its full torque: the foot's edge
 // is the last resort until the stepping lands (limited there, a 10 N·s push fell).
-void WalkController::bearOnStanceSole(const SensorState& state, const lag::StabilizerOutput& stab,
-                                      Eigen::Ref<Eigen::VectorXd> tau) const {
+void WalkController::bearOnSoles(const SensorState& state, const lag::StabilizerOutput& stab,
+                                 Eigen::Ref<Eigen::VectorXd> tau) const {
   const lag::GaitSample& plan = sample_[1];
-  if (plan.support == lag::SupportPhase::kDouble) return;
+  auto bounds = [&](int f, const lag::FootPose& foot) {
+    return lag::soleBearingBounds(
+        sole_, state.foot_force[f],
+        foot.R_W().transpose() * Eigen::Vector3d(0, 0, -planner_->params().gravity_mps2),
+        kSoleBearingMargin_m);
+  };
+  if (plan.support == lag::SupportPhase::kDouble) {
+    // With both feet down, each foot that bears a share of the weight keeps its own centre of
+    // pressure inside its sole: the other foot can take the rest. Left to its feedback, the
+    // ankle of a foot landed after a 10 N·s push from the right pushed its sole's front edge
+    // down while the lift-off waited (48 N·m toe-down, 0 mm of ZMP margin for 3 ms); held, that
+    // walk passes. A foot bearing less is landing or lifting, and keeps its torque.
+    const double weight = robot_.mass * planner_->params().gravity_mps2;
+    for (int f = 0; f < 2; ++f) {
+      if (-state.foot_force[f].z() < kDoubleSupportBearingShare * weight) continue;
+      const lag::AnkleTorqueBounds b = bounds(f, (f == 0 ? plan.left : plan.right).pose);
+      tau[ankle_pitch_[f]] = std::clamp(tau[ankle_pitch_[f]], b.pitch_lo, b.pitch_hi);
+      tau[ankle_roll_[f]] = std::clamp(tau[ankle_roll_[f]], b.roll_lo, b.roll_hi);
+    }
+    return;
+  }
   const int f = plan.support == lag::SupportPhase::kLeft ? 0 : 1;
   const lag::FootPose& stance = (f == 0 ? plan.left : plan.right).pose;
-  const Eigen::Matrix3d R_W_foot = stance.R_W();
-  const lag::AnkleTorqueBounds b = lag::soleBearingBounds(
-      sole_, state.foot_force[f],
-      R_W_foot.transpose() * Eigen::Vector3d(0, 0, -planner_->params().gravity_mps2),
-      kSoleBearingMargin_m);
+  const lag::AnkleTorqueBounds b = bounds(f, stance);
   // the wanted ZMP in the sole's heading frame, from its centre
   const double c = std::cos(stance.yaw()), s = std::sin(stance.yaw());
   const Eigen::Vector2d d = stab.zmp_wanted - stance.p_W.head<2>();

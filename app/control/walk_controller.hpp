@@ -55,8 +55,8 @@ class WalkController : public Controller {
                  double dz);
   void jointTorques(const SensorState& state, const lag::StabilizerOutput& stab,
                     Eigen::Ref<Eigen::VectorXd> tau);
-  void bearOnStanceSole(const SensorState& state, const lag::StabilizerOutput& stab,
-                        Eigen::Ref<Eigen::VectorXd> tau) const;
+  void bearOnSoles(const SensorState& state, const lag::StabilizerOutput& stab,
+                   Eigen::Ref<Eigen::VectorXd> tau) const;
   void holdAnklesToTheirRating(Eigen::Ref<Eigen::VectorXd> tau) const;
   void publishReference(const lag::BaseEstimate& est, double dz);
   // ends a lap of planner work: the look-ahead inside it is charged apart (by the planner)

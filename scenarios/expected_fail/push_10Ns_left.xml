@@ -3,7 +3,7 @@
     (before that the stance ankle roll reached 2.47 x nominal), and no joint passes nominal;
     but the swing foot lands 0.18 s early, 3 cm further out, the body runs 3 cm past the
     plan's COM, and the legs pulling it back push the landed sole's centre of pressure onto its
-    outer edge (the ankle roll at its cap, 15.8 N m): no ZMP margin from t = 4.82 s.
+    outer edge (the ankle roll at its cap, 15.8 N m): no ZMP margin from t = 4.86 s.
     A finding (issue 13): the arms' angular momentum, tried, moves the COM 1.5 cm but not
     this (docs/control-tick.md).</description>
   <gait step_time="0.8" double_support="0.1" swing_height="0.025"/>

@@ -162,11 +162,15 @@ TEST_F(WalkTest, PlanReportsHowFarInsideItsSupportTheDynamicZmpStays) {
   EXPECT_GT(back, 0.0);
 }
 
-// A 10 N·s shove sideways towards the stance foot is survived: the ankles answer it by loading
-// that foot, and the force-split control lets them (held to the plan's split, it fell).
-TEST_F(WalkTest, TenNewtonSecondsSidewaysIsSurvived) {
+// A 10 N·s shove sideways towards the stance foot passes every criterion. The ankles answer it
+// by loading that foot, and the force-split control lets them (held to the plan's split, it
+// fell). The ankles are held to their rating (it was 2.4 x); with that alone the walk fell, so
+// the next lift-off waits for the body, and during the wait each bearing foot keeps its centre
+// of pressure inside its sole (without that, 0 mm of ZMP margin for 3 ms).
+TEST_F(WalkTest, TenNewtonSecondsTowardsTheStanceFootPasses) {
   const RunResult r = pushedWalk({0, -100, 0});  // 100 N for 0.1 s
   EXPECT_FALSE(r.metrics.fell);
+  EXPECT_TRUE(r.passed) << (r.failures.empty() ? "" : r.failures.front().detail);
 }
 
 // 7.5 N·s from either side passes every criterion: the ankles' whole command is held to 0.9 x
