@@ -219,8 +219,9 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
   }
 }
 
-// Step timing: at the end of a double support the trailing foot lifts only once the measured
-// DCM is kLiftOffHoldMargin_m inside the sole that will stand alone; until then the schedule
+// Step timing: at the end of a double support, for a body pushed off its plan, the trailing foot
+// lifts only once the measured DCM is kLiftOffHoldMargin_m inside the sole that will stand alone;
+// until then the schedule
 // stops (GaitPlanner::holdLiftOff: slowed over 40 ms, held in kLiftOffHold_s increments, at most
 // kMaxLiftOffHold_s a step) and the support goes on on both feet. Pushed towards the stance
 // foot, the body leans out over it; the other foot lands, and the stance foot lifting on time
@@ -341,9 +342,10 @@ void WalkController::jointTorques(const SensorState& state, const lag::Stabilize
 // 4.375 and right 5 N·s). Held there, the ankle gives way as a torque-limited joint does, and
 // the failures that remain are the walk's own (the ZMP on the sole's edge, a fall): that
 // envelope then reaches 7.5 N·s from the left and 9.375 from the right, and the 5° ramp's 6.25
-// and 7.5 (5 and 5 before). Pushed from the right at 10 N·s the body then leans out further over
-// the stance foot, and it fell unless the next lift-off waits for it (holdLiftOff). No walk
-// without a push reached the cap.
+// and 7.5 (5 and 5 before); with both soles' bearing in a double support (bearOnSoles) 9.375
+// and 10. Pushed from the right at 10 N·s the body then leans out further over the stance foot,
+// and it fell unless the next lift-off waits for it (holdLiftOff). No walk without a push
+// reached the cap.
 void WalkController::holdAnklesToTheirRating(Eigen::Ref<Eigen::VectorXd> tau) const {
   for (int f = 0; f < 2; ++f) {
     for (const int j : {ankle_pitch_[f], ankle_roll_[f]}) {
