@@ -19,6 +19,19 @@ constexpr double kAnkleTorqueShare = 0.9;
 // (the 5 N·s push up the 5° ramp kept 7.0 mm with 8 mm here, 8.7 mm with 10, 10.4 with 12)
 constexpr double kSoleBearingMargin_m = 0.010;
 
+// [m] the divergent component of motion ξ = c + ċ/ω, horizontally
+Eigen::Vector2d dcmOf(const Eigen::Vector3d& p_com, const Eigen::Vector3d& v_com, double omega) {
+  return (p_com + v_com / omega).head<2>();
+}
+
+// [m] a world point's horizontal offset from a foot's centre, along its heading (x) and across
+// it (y)
+Eigen::Vector2d inSoleFrame(const lag::FootPose& foot, const Eigen::Vector2d& p_W) {
+  const double c = std::cos(foot.yaw()), s = std::sin(foot.yaw());
+  const Eigen::Vector2d d = p_W - foot.p_W.head<2>();
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+
 // with both feet down, a foot bearing at least this share of the body's weight keeps its centre
 // of pressure kSoleBearingMargin_m inside its sole as well (WalkController::bearOnSoles)
 constexpr double kDoubleSupportBearingShare = 0.2;
@@ -221,9 +234,9 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
 
 // Step timing: at the end of a double support, for a body pushed off its plan, the trailing foot
 // lifts only once the measured DCM is kLiftOffHoldMargin_m inside the sole that will stand alone;
-// until then the schedule
-// stops (GaitPlanner::holdLiftOff: slowed over 40 ms, held in kLiftOffHold_s increments, at most
-// kMaxLiftOffHold_s a step) and the support goes on on both feet. Pushed towards the stance
+// until then the schedule stops (GaitPlanner::holdLiftOff: slowed over 40 ms, held in
+// kLiftOffHold_s increments, at most kMaxLiftOffHold_s a step) and the support goes on on both
+// feet. Pushed towards the stance
 // foot, the body leans out over it; the other foot lands, and the stance foot lifting on time
 // leaves the body over the landed sole's far edge (10 N·s from the right on push_lateral's
 // walk: the divergent component still 12 cm across from the landed sole's centre at 4.78 s).
@@ -242,18 +255,15 @@ void WalkController::holdLiftOff(const lag::BaseEstimate& est) {
                                       : next_t + 1.5 * dt_ >= hold_end_s_ && next_t < hold_end_s_;
   if (!decide || held_s_ >= kMaxLiftOffHold_s) return;
   const lag::GaitSample& plan = sample_[1];
-  const Eigen::Vector2d dcm = (est.p_W_com + est.v_W_com / omega_).head<2>();
+  const Eigen::Vector2d dcm = dcmOf(est.p_W_com, est.v_W_com, omega_);
   // Only a body off its plan waits, by more than the stepping's trigger: the plan's own
   // lift-offs are the plan check's business. Ungated, a lift-off up a 7.5 cm stair, where the
   // plan's DCM is not 1 cm inside the next sole, waited and the climb fell (3 x hip pitch).
-  const Eigen::Vector2d dcm_ref = (plan.p_W_com + plan.v_W_com / omega_).head<2>();
-  if ((dcm - dcm_ref).norm() < step_gains_.trigger_m) return;
+  if ((dcm - dcmOf(plan.p_W_com, plan.v_W_com, omega_)).norm() < step_gains_.trigger_m) return;
   const lag::FootPose& stand = planner_->footsteps().at(static_cast<size_t>(step) + 1).pose;
-  const double c = std::cos(stand.yaw()), s = std::sin(stand.yaw());
-  const Eigen::Vector2d d = dcm - stand.p_W.head<2>();
-  const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
-  if (std::abs(along) <= stabilizer_gains_.sole_half_length - kLiftOffHoldMargin_m &&
-      std::abs(across) <= stabilizer_gains_.sole_half_width - kLiftOffHoldMargin_m)
+  const Eigen::Vector2d d = inSoleFrame(stand, dcm);
+  if (std::abs(d.x()) <= stabilizer_gains_.sole_half_length - kLiftOffHoldMargin_m &&
+      std::abs(d.y()) <= stabilizer_gains_.sole_half_width - kLiftOffHoldMargin_m)
     return;
   planner_->holdLiftOff(kLiftOffHold_s);
   hold_end_s_ = hold_end_s_ < 0 ? next_t + lag::kHoldRamp_s + kLiftOffHold_s
@@ -337,9 +347,9 @@ void WalkController::jointTorques(const SensorState& state, const lag::Stabilize
 
 // Not only the stabilizer's share: the ankle's whole command stays within kAnkleTorqueShare of
 // its rating. A body shoved sideways tilts the stance leg off the plan's geometry, and the
-// ankle roll's joint feedback, pulling it back, went to 2.4-2.5 x the 17.6 N·m rating (10 N·s
-// from either side on push_lateral's walk; 1.1-1.2 x at 5 N·s, push_lateral's envelope left
-// 4.375 and right 5 N·s). Held there, the ankle gives way as a torque-limited joint does, and
+// ankle roll's joint feedback, pulling it back, went to 2.42-2.47 x the 17.6 N·m rating (10 N·s
+// from either side on push_lateral's walk; 1.13 x at 5 N·s from the left and 1.24 x at 5.625
+// from the right, where push_lateral's envelope stopped at 4.375 and 5 N·s). Held there, the ankle gives way as a torque-limited joint does, and
 // the failures that remain are the walk's own (the ZMP on the sole's edge, a fall): that
 // envelope then reaches 7.5 N·s from the left and 9.375 from the right, and the 5° ramp's 6.25
 // and 7.5 (5 and 5 before); with both soles' bearing in a double support (bearOnSoles) 9.375
@@ -391,9 +401,8 @@ void WalkController::bearOnSoles(const SensorState& state, const lag::Stabilizer
   const lag::FootPose& stance = (f == 0 ? plan.left : plan.right).pose;
   const lag::AnkleTorqueBounds b = bounds(f, stance);
   // the wanted ZMP in the sole's heading frame, from its centre
-  const double c = std::cos(stance.yaw()), s = std::sin(stance.yaw());
-  const Eigen::Vector2d d = stab.zmp_wanted - stance.p_W.head<2>();
-  const double along = c * d.x() + s * d.y(), across = -s * d.x() + c * d.y();
+  const Eigen::Vector2d d = inSoleFrame(stance, stab.zmp_wanted);
+  const double along = d.x(), across = d.y();
   if (std::abs(along) <= stabilizer_gains_.sole_half_length)
     tau[ankle_pitch_[f]] = std::clamp(tau[ankle_pitch_[f]], b.pitch_lo, b.pitch_hi);
   if (std::abs(across) <= stabilizer_gains_.sole_half_width)

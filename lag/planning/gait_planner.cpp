@@ -224,7 +224,8 @@ void GaitPlanner::holdLiftOff(double duration_s) {
   if (!holds_.empty()) {
     Hold& h = holds_.back();
     const double t = time();
-    if (t >= h.from_s + kHoldRamp_s && t <= h.from_s + kHoldRamp_s + h.stop_s + 0.5 * params_.dt_s) {
+    const double stopped_from = h.from_s + kHoldRamp_s;
+    if (t >= stopped_from && t <= stopped_from + h.stop_s + 0.5 * params_.dt_s) {
       h.stop_s += duration_s;
       rebuild();
       return;

@@ -124,16 +124,16 @@ struct ShapingTargets {
 // The worst normalised margin: min over (range margin / target, (1 − speed ratio) / target,
 // (1 − torque ratio) / target, ZMP margin / target, toe bearing margin / target,
 // (clearance + depth) / depth, leg reach margin / target), each term floored at −10; an
-// incomplete plan or swing feet that meet count −10. Past a limit (a term < 0), the sum of the negative terms instead, so each broken
-// limit counts. A plan stopped by a foot out of reach scores −10 − shortfall /
-// kReachShortfallUnit_m (down to −20) alone.
+// incomplete plan or swing feet that meet count −10. Past a limit (a term < 0), the sum of the
+// negative terms instead, so each broken limit counts. A plan stopped by a foot out of reach
+// scores −10 − shortfall / kReachShortfallUnit_m (down to −20) alone.
 double shapingScore(const PlanUsage& usage, const ShapingTargets& targets = {});
 // Whether the plan keeps every limit the plan check refuses a walk for: every term but the
 // ZMP's and the toe bearing's at 0 or above. The multibody ZMP outside the planned support is a
-// figure the search aims to keep, not a refusal: a plan within every limit but that one is a better pick than
-// one past a joint's range by less than the ZMP term's shortfall (course_mixed's shaping
-// picked an ankle 0.00007 rad past its bound that way once the plan counted a heel rising
-// off a ramp's edge as bearing on the edge alone).
+// figure the search aims to keep, not a refusal: a plan within every limit but that one is a
+// better pick than one past a joint's range by less than the ZMP term's shortfall
+// (course_mixed's shaping picked an ankle 0.00007 rad past its bound that way once the plan
+// counted a heel rising off a ramp's edge as bearing on the edge alone).
 bool withinPlanLimits(const PlanUsage& usage, const ShapingTargets& targets = {});
 // The term that sets the score, by name ("range", "speed", "torque", "zmp", "toe", "terrain",
 // "leg_reach", "feet", "incomplete", "reach"), for `plan` and `tune` to say what binds.

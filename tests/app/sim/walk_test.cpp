@@ -164,9 +164,9 @@ TEST_F(WalkTest, PlanReportsHowFarInsideItsSupportTheDynamicZmpStays) {
 
 // A 10 N·s shove sideways towards the stance foot passes every criterion. The ankles answer it
 // by loading that foot, and the force-split control lets them (held to the plan's split, it
-// fell). The ankles are held to their rating (it was 2.4 x); with that alone the walk fell, so
-// the next lift-off waits for the body, and during the wait each bearing foot keeps its centre
-// of pressure inside its sole (without that, 0 mm of ZMP margin for 3 ms).
+// fell). The ankles are held to their rating (2.56 x with the wait alone); with that alone the
+// walk fell, so the next lift-off waits for the body, and during the wait each bearing foot
+// keeps its centre of pressure inside its sole (without that, 0 mm of ZMP margin at 5.07 s).
 TEST_F(WalkTest, TenNewtonSecondsTowardsTheStanceFootPasses) {
   const RunResult r = pushedWalk({0, -100, 0});  // 100 N for 0.1 s
   EXPECT_FALSE(r.metrics.fell);
@@ -174,9 +174,8 @@ TEST_F(WalkTest, TenNewtonSecondsTowardsTheStanceFootPasses) {
 }
 
 // 7.5 N·s from either side passes every criterion: the ankles' whole command is held to 0.9 x
-// their rating, so the stance ankle roll gives way instead of rolling the foot at 1.1-2.5 x
-// (push_lateral's envelope was 4.375 N·s from the left and 5 from the right before), and the
-// next lift-off waits for the body to come over the landed foot.
+// their rating, so the stance ankle roll gives way instead of rolling the foot (push_lateral's
+// envelope stopped at 4.375 N·s from the left and 5 from the right on ankle roll torque before).
 TEST_F(WalkTest, SevenAndAHalfNewtonSecondsFromEitherSidePass) {
   for (const double force_N : {75.0, -75.0}) {
     const RunResult r = pushedWalk({0, force_N, 0});

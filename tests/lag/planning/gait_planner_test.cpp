@@ -435,12 +435,6 @@ TEST(GaitPlannerTest, ALandingRaisedMidLevelChangeKeepsTheComHeightSmooth) {
   EXPECT_NEAR(samples.back().p_W_com.z(), 0.31 + params.com_height_m, 1e-9);
 }
 
-}  // namespace
-}  // namespace lag
-
-namespace lag {
-namespace {
-
 // Step timing: a held lift-off slows the schedule to a stop at the double support's end, stays
 // there, and goes on as planned that much later; the references stay smooth
 TEST(GaitPlannerHold, AHeldLiftOffStopsAtTheDoubleSupportsEndAndDelaysTheRest) {
