@@ -11,10 +11,14 @@
 #include <nlopt.hpp>
 
 #include "app/core/errors.hpp"
+#include "app/shaping/minimax_search.hpp"
 #include "lag/footsteps/footsteps.hpp"
 
 namespace rh1 {
 namespace {
+
+// [of com_height's range] where the rescue's bisection into reach stops: 1 mm of the usual 5 cm
+constexpr double kComBisectionTolerance = 0.02;
 
 // The shaping attributes of <gait> and <walk>, read and written by name (lag's variables are
 // named after them).
@@ -94,10 +98,12 @@ lag::LegGeometry legGeometry(const mjModel* m, const RobotModel& robot, const mj
 
 lag::PlanUsage planUsage(const WalkPlan& plan, const RobotModel& robot, const LagModel& lag_model) {
   lag::PlanUsage u;
-  if (plan.joints.empty() || plan.unreachable) {  // figures of a part of the walk only
+  // a foot out of reach: the figures are those of the walk before it (the rescue's margins
+  // read them; the score reads the shortfall alone)
+  if (plan.joints.empty() || plan.unreachable) {
     u.complete = false;
     if (plan.unreachable) u.reach_shortfall_m = plan.unreachable->distance_m - plan.unreachable->reach_m;
-    return u;
+    if (plan.joints.empty()) return u;
   }
   const lag::PeakUsage peak = lag::peakUsage(plan.joints, lagJointLimits(lag_model, robot));
   u.range_margin_rad = peak.range_margin_rad;
@@ -169,6 +175,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   double best = -1e300;
   bool best_within = false;  // lag::withinPlanLimits of the best: such a plan beats any other
   std::vector<double> best_x(free.size());
+  lag::PlanUsage last_usage;  // of the latest plan
   double dt = options.plan_dt_s;  // the coarse search's tick; 0 at the fine stage
   auto evaluate = [&](const std::vector<double>& x) {
     apply(x, trial);
@@ -183,6 +190,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     } catch (const std::exception&) {
       usage.complete = false;  // the COM never settles, or an IK that cannot be solved
     }
+    last_usage = usage;
     double score = lag::shapingScore(usage);
     if (options.closed_loop && score > 0.0) score = std::min(score, options.closed_loop(trial));
     ++report.evaluations;
@@ -238,6 +246,30 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
       search(nlopt::LN_SBPLX, best_x, until - report.evaluations, options.stop_score, 0.15, 0.005);
   };
 
+  // A foot out of reach at x: the highest com_height that reaches, by bisection between its
+  // lowest and x's (a lower hip brings every foot below it nearer). The search's margins go on
+  // through the reach's bound, but the first instant out of reach moves from step to step as
+  // the shortfall shrinks (up the 8 deg ramp the search met 0.005 mm short at one tick, then
+  // at another), so a search alone creeps along the bound.
+  auto lowerComIntoReach = [&](std::vector<double> x, const lag::PlanUsage at_x) {
+    auto out_of_reach = [](const lag::PlanUsage& u) {
+      return !u.complete && std::isfinite(u.reach_shortfall_m);
+    };
+    size_t k = 0;
+    while (k < free.size() && report.values[free[k]].attribute != "com_height") ++k;
+    if (k == free.size() || !out_of_reach(at_x)) return;
+    double reaches = 0.0, short_of = x[k];
+    x[k] = reaches;
+    evaluate(x);
+    if (out_of_reach(last_usage)) return;  // not a matter of the COM's height
+    while (short_of - reaches > kComBisectionTolerance) {
+      x[k] = 0.5 * (reaches + short_of);
+      evaluate(x);
+      (out_of_reach(last_usage) ? short_of : reaches) = x[k];
+    }
+    report.rescue.reach_com_height_m = lo[k] + reaches * (hi[k] - lo[k]);
+  };
+
   if (!free.empty() && report.score_start < options.stop_score && options.budget > 1) {
     const int left = options.budget - 1;
     if (options.global && left > 2) {
@@ -247,16 +279,47 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     }
   }
 
-  // the rescue of a walk that does not fit yet (ShapingOptions::rescue_budget), kept only if
+  // The rescue of a walk that does not fit yet (ShapingOptions::rescue_budget), kept only if
   // it fits: a walk that fits nowhere keeps the first search's result and its finding (a foot
-  // out of reach stays that, not some other limit the wider search traded it for)
+  // out of reach stays that, not some other limit the wider search traded it for).
   int fine_budget = options.fine_budget;
   if (!free.empty() && best < 0.0 && options.rescue_budget > 2) {
     const double first = best;
     const std::vector<double> first_x = best_x;
     const lag::PlanUsage first_usage = best_usage;
     const bool first_within = best_within;
-    globalThenLocal(best_x, options.rescue_budget, 0.0);  // the global part: to a first fit
+    report.rescue.ran = true;
+    report.rescue.first_score = best;
+    report.rescue.first_binding = lag::bindingLimit(best_usage);
+    int plans = report.evaluations;
+    lowerComIntoReach(best_x, best_usage);
+    report.rescue.reach_plans = report.evaluations - plans;
+    plans = report.evaluations;
+    // every limit a constraint of its own, to the first fit and rescue_refine plans past it
+    int fit_at = -1;
+    MinimaxSearchOptions minimax;
+    minimax.initial_step = options.rescue_step;
+    minimax.max_evaluations = options.rescue_local_budget;
+    minimax.stop_at = options.stop_score;
+    maximiseWorstMargin(
+        best_x, lag::shapingMargins(best_usage), minimax,
+        [&](const std::vector<double>& x) {
+          evaluate(x);
+          return lag::shapingMargins(last_usage);
+        },
+        [&] {
+          if (fit_at < 0 && best_within && best > 0.0) fit_at = report.evaluations;
+          return fit_at >= 0 && report.evaluations - fit_at >= options.rescue_refine;
+        });
+    // No fit near the first search's best: a global search over the whole box (seeded) from
+    // it to a first fit, then the local one. Up the 8 deg ramp only this finds one, after
+    // 155 plans, at a point far from where the local searches end (no lean on the way down,
+    // the lowest swing); from the COBYLA's best instead of the first search's, 240 did not.
+    report.rescue.local_plans = report.evaluations - plans;
+    plans = report.evaluations;
+    if (!(best > 0.0)) globalThenLocal(first_x, options.rescue_budget, 0.0);
+    report.rescue.global_plans = report.evaluations - plans;
+    report.rescue.fitted = best > 0.0;
     if (best > 0.0) {
       fine_budget = std::max(fine_budget, options.rescue_fine_budget);
     } else {
@@ -313,6 +376,18 @@ std::string shapingSummary(const ShapingReport& r) {
                 r.score_start, r.score, r.binding_start.c_str(), r.binding.c_str(), r.evaluations,
                 r.wall_s);
   out += buf;
+  if (r.rescue.ran) {
+    std::string parts;
+    if (r.rescue.reach_plans > 0)
+      parts += std::to_string(r.rescue.reach_plans) + " plans lowering com_height into reach, ";
+    parts += std::to_string(r.rescue.local_plans) + " of the search with each limit a constraint";
+    if (r.rescue.global_plans > 0)
+      parts += ", " + std::to_string(r.rescue.global_plans) + " of the global search";
+    std::snprintf(buf, sizeof(buf), "  rescue:          from %.2f (binding %s) after the first search: %s; %s\n",
+                  r.rescue.first_score, r.rescue.first_binding.c_str(), parts.c_str(),
+                  r.rescue.fitted ? "fits" : "no fit, the first search's values stand");
+    out += buf;
+  }
   for (const ShapedValue& v : r.values) {
     if (!v.given && !v.free && v.value == 0.0) continue;  // not needed by this walk
     if (v.given)

@@ -31,6 +31,18 @@ struct ShapedValue {
   std::string why;
 };
 
+// How the rescue of a walk the first search left refused went (ShapingOptions::rescue_budget).
+struct RescueReport {
+  bool ran = false;
+  double first_score = 0.0;  // the first search's best, which the rescue starts from
+  std::string first_binding;
+  int reach_plans = 0;   // the bisection of com_height into reach (0: the best was in reach)
+  double reach_com_height_m = std::nan("");  // where it stopped: the highest that reaches
+  int local_plans = 0;   // COBYLA, every limit a constraint
+  int global_plans = 0;  // CRS2, then Subplex (0: the local search fitted)
+  bool fitted = false;   // kept: the rescue's best fits
+};
+
 struct ShapingReport {
   bool applied = false;  // false: shaping="off" or no walk
   std::vector<ShapedValue> values;
@@ -38,6 +50,7 @@ struct ShapingReport {
   std::string binding_start, binding;     // the limit that sets each
   lag::PlanUsage usage;                   // of the chosen shaping (1 ms when the fine stage ran)
   int evaluations = 0;                    // plans the search ran, coarse and fine
+  RescueReport rescue;
   double wall_s = 0.0;
   // The chosen shaping's plan at the model's tick, when the fine stage made it: the very plan
   // the plan check would make again (planScenarioWalk of the shaped scenario), which
@@ -62,12 +75,19 @@ struct ShapingOptions {
   // 1.0 s scored 0.31 at 4 ms and ran 0.2 mm out of reach at 1 ms.
   int fine_budget = 10;
   // A search whose best still breaks a limit after `budget` would have the walk refused: a
-  // global search (seeded) and a local one then go on for up to this many plans more; if they
-  // find a fit, the fine stage gets at least rescue_fine_budget, and if not, the first search's
-  // result (and its finding) stands. Only walks that do not fit at once pay for it
-  // (nc_straight_0.9kmh: 201 coarse plans in all, 3.5 s for a 14 s walk, find one at 0.99 x
-  // the knee's speed that walks). 0: refuse after `budget`.
+  // rescue then goes on. A foot out of reach first gets the highest com_height that reaches
+  // (a bisection, 6-7 plans). Then NLopt's COBYLA maximises the worst margin with every limit a
+  // constraint of its own (minimax_search.hpp), from rescue_step, for up to rescue_local_budget
+  // plans, and stops rescue_refine plans after its first fit. If it finds none, the global
+  // search (CRS2, then Subplex) goes on for up to rescue_budget plans more. A fit found gives
+  // the fine stage at least rescue_fine_budget; no fit leaves the first search's result (and
+  // its finding). Only walks that do not fit at once pay for it: nc_straight_0.9kmh fits in 69
+  // plans in all (9.9 % of its walk, plan_bench), nc_ramp_6deg_plateau in 66 (12.0 %); up the
+  // 8 deg ramp only the global search fits (257 plans, 33 %). 0 budgets: refuse after `budget`.
   int rescue_budget = 160;
+  double rescue_step = 0.1;
+  int rescue_local_budget = 30;
+  int rescue_refine = 20;
   int rescue_fine_budget = 10;
   bool global = false;           // a global search first (tune), then the local one
   unsigned seed = 1;             // of the global search

@@ -262,6 +262,20 @@ double shapingScore(const PlanUsage& usage, const ShapingTargets& targets) {
   return worst < 0.0 ? broken : worst;
 }
 
+std::vector<double> shapingMargins(const PlanUsage& usage, const ShapingTargets& targets) {
+  const bool out_of_reach = !usage.complete && std::isfinite(usage.reach_shortfall_m);
+  PlanUsage figures = usage;
+  if (out_of_reach) figures.complete = true;  // its shortfall is the leg reach's term below
+  const double reach = -std::abs(usage.reach_shortfall_m) / targets.leg_reach_m;
+  std::vector<double> out;
+  for (const Term& term : terms(figures, targets)) {
+    double v = std::isfinite(term.value) ? term.value : -10.0;
+    if (out_of_reach) v = std::min(v, reach);
+    out.push_back(std::clamp(v, -10.0, 10.0));
+  }
+  return out;
+}
+
 bool withinPlanLimits(const PlanUsage& usage, const ShapingTargets& targets) {
   if (!usage.complete) return false;
   for (const Term& term : terms(usage, targets))

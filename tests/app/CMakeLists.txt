@@ -4,6 +4,7 @@
 add_executable(app_tests
   cli/input_errors_test.cpp
   control/gait_shaper_test.cpp
+  control/minimax_search_test.cpp
   control/nearest_fit_test.cpp
   control/plan_reach_test.cpp
   control/stripped_suite_test.cpp

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
     const LagModel& lag_model = world.lag_model;
     double best_shape = 1e300, best_plan = 1e300, walk_s = 0;
     int plans = 0;
+    RescueReport rescue;
     for (int r = 0; r < repeats; ++r) {
       Scenario s = as_written;
       // `run`'s own path (checkPlan): the shaping, then the plan it checks (the fine stage's
@@ -43,11 +44,17 @@ int main(int argc, char** argv) {
       best_plan = std::min(best_plan, total - check.shaping.wall_s);
       walk_s = check.plan.samples.empty() ? 0.0 : check.plan.samples.back().t_s;
       plans = check.shaping.evaluations;
+      rescue = check.shaping.rescue;
     }
     std::printf("%-22s walk %5.1f s: shaping %5.2f s (%2d plans) + plan check %5.3f s = %5.1f %% "
                 "of the walk (best of %d)\n",
                 as_written.name.c_str(), walk_s, best_shape, plans, best_plan,
                 100.0 * (best_shape + best_plan) / walk_s, repeats);
+    if (rescue.ran)
+      std::printf("%-22s rescue from %.3f (%s): %d plans into reach + %d constrained local + %d "
+                  "global: %s\n",
+                  "", rescue.first_score, rescue.first_binding.c_str(), rescue.reach_plans,
+                  rescue.local_plans, rescue.global_plans, rescue.fitted ? "fits" : "no fit");
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "plan_bench: %s\n", e.what());

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -122,8 +123,51 @@ TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
   const ShapingReport fitted = shapeScenario(rescued, w.m(), w.robot, w.data.get(), w.lag_model);
   EXPECT_GT(fitted.score, 0.0);
   EXPECT_GT(fitted.evaluations, no_rescue.budget);
+  // the local search with each limit a constraint fits it; the global one is not needed
+  const ShapingOptions defaults;
+  EXPECT_TRUE(fitted.rescue.ran);
+  EXPECT_TRUE(fitted.rescue.fitted);
+  EXPECT_GT(fitted.rescue.local_plans, 0);
+  EXPECT_LE(fitted.rescue.local_plans, defaults.rescue_local_budget);
+  EXPECT_EQ(fitted.rescue.global_plans, 0);
+  EXPECT_NE(shapingSummary(fitted).find("rescue:"), std::string::npos);
   const WalkPlan plan = planScenarioWalk(w.m(), w.robot, rescued, w.data.get(), w.lag_model);
   EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
+  EXPECT_FALSE(plan.unreachable);
+}
+
+// The same walk from the rules' start alone (no first search): its foot 0.5 mm out of reach.
+// The rescue first lowers com_height by bisection until it reaches, then fits the rest.
+TEST(GaitShaperTest, TheRescueLowersTheComIntoReachFirst) {
+  const std::string file = std::string(RH1_SOURCE_DIR) + "/scenarios/newcomer/nc_straight_0.9kmh.xml";
+  Scenario s = parseScenarioFile(file);
+  const PlacedScenario w = placeScenario(s);
+  ShapingOptions from_the_start;
+  from_the_start.budget = 1;
+  Scenario start = s;
+  ShapingOptions nothing = from_the_start;
+  nothing.rescue_budget = 0;
+  const ShapingReport refused =
+      shapeScenario(start, w.m(), w.robot, w.data.get(), w.lag_model, nothing);
+  ASSERT_EQ(refused.binding, "reach");
+  const double rule_com = start.gait.com_height.value();
+  Scenario rescued = s;
+  const ShapingReport fitted =
+      shapeScenario(rescued, w.m(), w.robot, w.data.get(), w.lag_model, from_the_start);
+  EXPECT_GE(fitted.rescue.reach_plans, 3);  // its lowest, then halving towards the start
+  EXPECT_LE(fitted.rescue.reach_plans, 8);
+  EXPECT_TRUE(fitted.rescue.fitted);
+  EXPECT_GT(fitted.score, 0.0);
+  // where the bisection stopped, the rules' walk reaches; 2 mm higher (twice its tolerance)
+  // it does not
+  const double reaching = fitted.rescue.reach_com_height_m;
+  ASSERT_TRUE(std::isfinite(reaching));
+  EXPECT_LT(reaching, rule_com);
+  Scenario at = start;
+  at.gait.com_height = reaching;
+  EXPECT_FALSE(planScenarioWalk(w.m(), w.robot, at, w.data.get(), w.lag_model, 0.004).unreachable);
+  at.gait.com_height = reaching + 0.002;
+  EXPECT_TRUE(planScenarioWalk(w.m(), w.robot, at, w.data.get(), w.lag_model, 0.004).unreachable);
 }
 
 // 0.2 m steps at 1.0 s on the flat, a walk whose shaping takes the fine stage

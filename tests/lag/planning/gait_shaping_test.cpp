@@ -275,5 +275,42 @@ TEST(ShapingScoreTest, TheToeBearingCountsLikeTheZmpAFigureTheSearchKeepsNotARef
   EXPECT_TRUE(withinPlanLimits(past));
 }
 
+// The rescue's margins, one per kind of limit: their worst is the score within every limit, and
+// through the reach's bound they go on from the leg reach margin instead of jumping to -10
+TEST(ShapingMarginsTest, TheirWorstIsTheScoreWithinTheLimitsAndTheReachBoundIsNoCliff) {
+  PlanUsage u;
+  u.range_margin_rad = 3.0 * kPi / 180.0;  // 1.5 targets
+  u.speed_ratio = 0.95;                     // 0.5 of the 10 % target
+  u.dynamic_zmp_margin_m = 0.05;
+  u.terrain_clearance_m = 0.01;
+  u.leg_reach_margin_m = 0.004;             // 0.8 of the 5 mm target
+  const std::vector<double> m = shapingMargins(u);
+  ASSERT_EQ(m.size(), 9u);
+  EXPECT_NEAR(m[0], 1.5, 1e-12);  // range
+  EXPECT_NEAR(m[1], 0.5, 1e-12);  // speed
+  EXPECT_NEAR(m[5], 0.8, 1e-12);  // leg reach
+  EXPECT_DOUBLE_EQ(m[7], 10.0);   // feet clear: held to the margins' bound
+  EXPECT_NEAR(*std::min_element(m.begin(), m.end()), shapingScore(u), 1e-12);
+
+  // the leg at full stretch from either side: 0 for both, where the score jumps by 10
+  PlanUsage straight = u;
+  straight.leg_reach_margin_m = 0.0;
+  PlanUsage just_short = u;
+  just_short.complete = false;
+  just_short.reach_shortfall_m = 1e-9;
+  EXPECT_NEAR(shapingMargins(straight)[5], 0.0, 1e-12);
+  EXPECT_NEAR(shapingMargins(just_short)[5], 0.0, 1e-6);
+  EXPECT_LT(shapingScore(just_short), shapingScore(straight) - 9.9);
+  // farther out, every margin is at most the reach's (the figures before the foot are only
+  // part of the walk), down to -10
+  PlanUsage short_by_2mm = u;
+  short_by_2mm.complete = false;
+  short_by_2mm.reach_shortfall_m = 0.002;
+  for (double v : shapingMargins(short_by_2mm)) EXPECT_LE(v, -0.4 + 1e-12);
+  EXPECT_NEAR(shapingMargins(short_by_2mm)[5], -0.4, 1e-12);
+  short_by_2mm.reach_shortfall_m = 0.5;
+  EXPECT_DOUBLE_EQ(shapingMargins(short_by_2mm)[5], -10.0);
+}
+
 }  // namespace
 }  // namespace lag
