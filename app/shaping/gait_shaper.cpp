@@ -296,28 +296,37 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     report.rescue.reach_plans = report.evaluations - plans;
     plans = report.evaluations;
     // every limit a constraint of its own, to the first fit and rescue_refine plans past it
-    int fit_at = -1;
-    MinimaxSearchOptions minimax;
-    minimax.initial_step = options.rescue_step;
-    minimax.max_evaluations = options.rescue_local_budget;
-    minimax.stop_at = options.stop_score;
-    maximiseWorstMargin(
-        best_x, lag::shapingMargins(best_usage), minimax,
-        [&](const std::vector<double>& x) {
-          evaluate(x);
-          return lag::shapingMargins(last_usage);
-        },
-        [&] {
-          if (fit_at < 0 && best_within && best > 0.0) fit_at = report.evaluations;
-          return fit_at >= 0 && report.evaluations - fit_at >= options.rescue_refine;
-        });
-    // No fit near the first search's best: a global search over the whole box (seeded) from
-    // it to a first fit, then the local one. Up the 8 deg ramp only this finds one, after
-    // 155 plans, at a point far from where the local searches end (no lean on the way down,
-    // the lowest swing); from the COBYLA's best instead of the first search's, 240 did not.
+    auto constrainedLocal = [&](int max_plans) {
+      int fit_at = -1;
+      MinimaxSearchOptions minimax;
+      minimax.initial_step = options.rescue_step;
+      minimax.max_evaluations = max_plans;
+      minimax.stop_at = options.stop_score;
+      maximiseWorstMargin(
+          best_x, lag::shapingMargins(best_usage), minimax,
+          [&](const std::vector<double>& x) {
+            evaluate(x);
+            return lag::shapingMargins(last_usage);
+          },
+          [&] {
+            if (fit_at < 0 && best_within && best > 0.0) fit_at = report.evaluations;
+            return fit_at >= 0 && report.evaluations - fit_at >= options.rescue_refine;
+          });
+    };
+    constrainedLocal(options.rescue_local_budget);
     report.rescue.local_plans = report.evaluations - plans;
     plans = report.evaluations;
-    if (!(best > 0.0)) globalThenLocal(first_x, options.rescue_budget, 0.0);
+    // No fit near the first search's best: NLopt's CRS2 over the whole box (seeded) from it,
+    // for two thirds of rescue_budget, to a first fit, then the constrained local search from
+    // CRS2's best. Up the 8 deg ramp the fit is far from where the local searches end (no lean
+    // on the way down, the lowest swing); CRS2 from COBYLA's best instead of the first
+    // search's found none in 160 or 240 plans.
+    if (!(best > 0.0)) {
+      const int until = report.evaluations + options.rescue_budget;
+      nlopt::srand(options.seed);
+      search(nlopt::GN_CRS2_LM, first_x, options.rescue_budget * 2 / 3, 0.0, 0.0, 0.0);
+      constrainedLocal(until - report.evaluations);
+    }
     report.rescue.global_plans = report.evaluations - plans;
     report.rescue.fitted = best > 0.0;
     if (best > 0.0) {

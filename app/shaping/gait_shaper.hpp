@@ -78,12 +78,13 @@ struct ShapingOptions {
   // rescue then goes on. A foot out of reach first gets the highest com_height that reaches
   // (a bisection, 6-7 plans). Then NLopt's COBYLA maximises the worst margin with every limit a
   // constraint of its own (minimax_search.hpp), from rescue_step, for up to rescue_local_budget
-  // plans, and stops rescue_refine plans after its first fit. If it finds none, the global
-  // search (CRS2, then Subplex) goes on for up to rescue_budget plans more. A fit found gives
-  // the fine stage at least rescue_fine_budget; no fit leaves the first search's result (and
-  // its finding). Only walks that do not fit at once pay for it: nc_straight_0.9kmh fits in 69
-  // plans in all (9.9 % of its walk, plan_bench), nc_ramp_6deg_plateau in 66 (12.0 %); up the
-  // 8 deg ramp only the global search fits (257 plans, 33 %). 0 budgets: refuse after `budget`.
+  // plans, and stops rescue_refine plans after its first fit. If it finds none, CRS2 searches
+  // the whole box for two thirds of rescue_budget, and COBYLA goes on from its best for the
+  // rest. A fit found gives the fine stage at least rescue_fine_budget; no fit leaves the first
+  // search's result (and its finding). Only walks that do not fit at once pay for it
+  // (plan_bench): nc_straight_0.9kmh fits in 68 plans in all (9.6 % of its walk),
+  // nc_ramp_6deg_plateau in 66 (11.7 %), the 8 deg ramp only after CRS2 (217, 21.5 %).
+  // 0 budgets: refuse after `budget`.
   int rescue_budget = 160;
   double rescue_step = 0.1;
   int rescue_local_budget = 30;

@@ -25,8 +25,9 @@ const std::set<std::string> kV1Gait = {"step_time", "double_support", "com_heigh
                                        "swing_height", "preview"};
 const std::set<std::string> kV1Walk = {"terrain", "first"};
 
-// not fitted by the shaping yet (README, gait shaping): what binds, stripped, in the note
-const std::set<std::string> kNotYetShaped = {"ramp_up_10deg"};
+// not fitted by the shaping yet (README, gait shaping): what binds, stripped, in the note.
+// Empty since the rescue's constrained search (ramp_up_10deg stripped: 1.061 -> 0.988 x).
+const std::set<std::string> kNotYetShaped = {};
 
 std::vector<std::string> passingScenarios() {
   std::vector<std::string> out;

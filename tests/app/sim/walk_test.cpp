@@ -193,15 +193,25 @@ TEST_F(WalkTest, SevenAndAHalfNewtonSecondsFromEitherSidePass) {
 TEST_F(WalkTest, ToeStubbingARiserIsAFall) {
   Scenario s = parseScenarioFile(kScenarios + "stairs_up_6cm.xml");
   ASSERT_TRUE(s.walk);
-  // as if the file wrote swing_vertical="0": the shaping keeps it, and shapes the rest
+  s.duration = 11.0;  // past the first stair
+  // as if the file wrote swing_vertical="0": the shaping keeps it and shapes the rest. Its
+  // first search's values are the run's fixed gait here: the rescue would trade the toe's
+  // strike for an ankle 0.17 deg past its range at the model's tick, which the plan check
+  // refuses, and this test is of the strike
   s.gait.swing_vertical = 0.0;
   s.gait.given.insert("swing_vertical");
+  {
+    const PlacedScenario w = placeScenario(s);
+    ShapingOptions first_search_only;
+    first_search_only.rescue_budget = 0;
+    shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model, first_search_only);
+  }
+  s.gait.shaping_auto = false;
   bool in_terrain = false;
   for (const lag::PlanViolation& v : planOf(s).violations)
     in_terrain |= v.kind == lag::PlanViolation::Kind::kTerrainClearance;
   EXPECT_TRUE(in_terrain);
   s.walk->collision_check = false;
-  s.duration = 11.0;  // past the first stair
   const RunResult r = runScenario(s, {});
   EXPECT_TRUE(r.simulated);
   EXPECT_TRUE(r.metrics.fell);
