@@ -318,9 +318,9 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     plans = report.evaluations;
     // No fit near the first search's best: NLopt's CRS2 over the whole box (seeded) from it,
     // for two thirds of rescue_budget, to a first fit, then the constrained local search from
-    // CRS2's best. Up the 8 deg ramp the fit is far from where the local searches end (no lean
-    // on the way down, the lowest swing); CRS2 from COBYLA's best instead of the first
-    // search's found none in 160 or 240 plans.
+    // CRS2's best. Up the 8 deg ramp the fit is far from where the local searches end (next to
+    // no lean on the way down, the lowest swing); CRS2 from COBYLA's best instead of the
+    // first search's found none in 160 or 240 plans.
     if (!(best > 0.0)) {
       const int until = report.evaluations + options.rescue_budget;
       nlopt::srand(options.seed);

@@ -128,12 +128,12 @@ struct ShapingTargets {
 // negative terms instead, so each broken limit counts. A plan stopped by a foot out of reach
 // scores −10 − shortfall / kReachShortfallUnit_m (down to −20) alone.
 double shapingScore(const PlanUsage& usage, const ShapingTargets& targets = {});
-// Each kind of limit's normalised margin on its own, in terms() order (range, speed, torque,
-// zmp, terrain, leg_reach, toe, feet, incomplete), each held to [−10, 10]: a search that
-// treats every limit as a constraint of its own (ShapingOptions' rescue) reads these instead
-// of their worst. For a plan stopped by a foot out of reach, the figures cover the walk before
-// the foot, and the leg reach's margin is −shortfall / ShapingTargets::leg_reach_m: it goes
-// on from the complete plans' leg reach margin through 0 at full stretch, where
+// Each kind of limit's normalised margin on its own, in this order: range, speed, torque, zmp,
+// terrain, leg_reach, toe, feet, incomplete; each held to [−10, 10]. A search that treats
+// every limit as a constraint of its own (the app's shaping rescue) reads these instead of
+// their worst. For a plan stopped by a foot out of reach, every margin is at most
+// −shortfall / ShapingTargets::leg_reach_m (its figures cover only the walk before the foot):
+// the leg reach's margin goes on from the complete plans' through 0 at full stretch, where
 // shapingScore's −10 would put a cliff.
 std::vector<double> shapingMargins(const PlanUsage& usage, const ShapingTargets& targets = {});
 // Whether the plan keeps every limit the plan check refuses a walk for: every term but the
