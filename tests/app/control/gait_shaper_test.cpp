@@ -107,10 +107,13 @@ TEST(GaitShaperTest, TuneTurnsARefusedWalkIntoOneWithinEveryLimitTheSameWayForAS
   EXPECT_EQ(readFile(args.out), a);
 }
 
-// 0.19 m steps at 0.76 s: the first 40 plans leave a limit broken, the rescue search fits it
+// 0.19 m steps at 0.76 s (0.9 km/h), a walk at the edge of what fits
+const std::string kNarrowFit =
+    std::string(RH1_SOURCE_DIR) + "/scenarios/newcomer/nc_straight_0.9kmh.xml";
+
+// the first 40 plans leave a limit broken, the rescue search fits it
 TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
-  const std::string file = std::string(RH1_SOURCE_DIR) + "/scenarios/newcomer/nc_straight_0.9kmh.xml";
-  Scenario s = parseScenarioFile(file);
+  Scenario s = parseScenarioFile(kNarrowFit);
   const PlacedScenario w = placeScenario(s);
   ShapingOptions no_rescue;
   no_rescue.rescue_budget = 0;
@@ -139,8 +142,7 @@ TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
 // The same walk from the rules' start alone (no first search): its foot 0.5 mm out of reach.
 // The rescue first lowers com_height by bisection until it reaches, then fits the rest.
 TEST(GaitShaperTest, TheRescueLowersTheComIntoReachFirst) {
-  const std::string file = std::string(RH1_SOURCE_DIR) + "/scenarios/newcomer/nc_straight_0.9kmh.xml";
-  Scenario s = parseScenarioFile(file);
+  Scenario s = parseScenarioFile(kNarrowFit);
   const PlacedScenario w = placeScenario(s);
   ShapingOptions from_the_start;
   from_the_start.budget = 1;
