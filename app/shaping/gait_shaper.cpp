@@ -236,12 +236,16 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     }
   };
 
-  // NLopt's CRS2 over the whole box (seeded) for two thirds of `plans`, stopping at
-  // global_stop, then Subplex from the best point seen for the rest
+  // NLopt's CRS2 over the whole box (seeded) for up to `plans`, stopping at `stop`
+  auto globalSearch = [&](const std::vector<double>& from, int plans, double stop) {
+    nlopt::srand(options.seed);
+    search(nlopt::GN_CRS2_LM, from, plans, stop, 0.0, 0.0);
+  };
+  // the global search for two thirds of `plans`, stopping at global_stop, then Subplex from
+  // the best point seen for the rest
   auto globalThenLocal = [&](const std::vector<double>& from, int plans, double global_stop) {
     const int until = report.evaluations + plans;
-    nlopt::srand(options.seed);
-    search(nlopt::GN_CRS2_LM, from, plans * 2 / 3, global_stop, 0.0, 0.0);
+    globalSearch(from, plans * 2 / 3, global_stop);
     if (best < options.stop_score && until - report.evaluations > 1)
       search(nlopt::LN_SBPLX, best_x, until - report.evaluations, options.stop_score, 0.15, 0.005);
   };
@@ -251,21 +255,18 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   // through the reach's bound, but the first instant out of reach moves from step to step as
   // the shortfall shrinks (up the 8 deg ramp the search met 0.005 mm short at one tick, then
   // at another), so a search alone creeps along the bound.
-  auto lowerComIntoReach = [&](std::vector<double> x, const lag::PlanUsage at_x) {
-    auto out_of_reach = [](const lag::PlanUsage& u) {
-      return !u.complete && std::isfinite(u.reach_shortfall_m);
-    };
+  auto lowerComIntoReach = [&](std::vector<double> x) {
     size_t k = 0;
     while (k < free.size() && report.values[free[k]].attribute != "com_height") ++k;
-    if (k == free.size() || !out_of_reach(at_x)) return;
+    if (k == free.size()) return;
     double reaches = 0.0, short_of = x[k];
     x[k] = reaches;
     evaluate(x);
-    if (out_of_reach(last_usage)) return;  // not a matter of the COM's height
+    if (last_usage.outOfReach()) return;  // not a matter of the COM's height
     while (short_of - reaches > kComBisectionTolerance) {
       x[k] = 0.5 * (reaches + short_of);
       evaluate(x);
-      (out_of_reach(last_usage) ? short_of : reaches) = x[k];
+      (last_usage.outOfReach() ? short_of : reaches) = x[k];
     }
     report.rescue.reach_com_height_m = lo[k] + reaches * (hi[k] - lo[k]);
   };
@@ -292,7 +293,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     report.rescue.first_score = best;
     report.rescue.first_binding = lag::bindingLimit(best_usage);
     int plans = report.evaluations;
-    lowerComIntoReach(best_x, best_usage);
+    if (best_usage.outOfReach()) lowerComIntoReach(best_x);
     report.rescue.reach_plans = report.evaluations - plans;
     plans = report.evaluations;
     // every limit a constraint of its own, to the first fit and rescue_refine plans past it
@@ -323,8 +324,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     // first search's found none in 160 or 240 plans.
     if (!(best > 0.0)) {
       const int until = report.evaluations + options.rescue_budget;
-      nlopt::srand(options.seed);
-      search(nlopt::GN_CRS2_LM, first_x, options.rescue_budget * 2 / 3, 0.0, 0.0, 0.0);
+      globalSearch(first_x, options.rescue_budget * 2 / 3, 0.0);
       constrainedLocal(until - report.evaluations);
     }
     report.rescue.global_plans = report.evaluations - plans;

@@ -39,7 +39,7 @@ struct RescueReport {
   int reach_plans = 0;   // the bisection of com_height into reach (0: the best was in reach)
   double reach_com_height_m = std::nan("");  // where it stopped: the highest that reaches
   int local_plans = 0;   // COBYLA, every limit a constraint
-  int global_plans = 0;  // CRS2, then Subplex (0: the local search fitted)
+  int global_plans = 0;  // CRS2, then COBYLA again (0: the local search fitted)
   bool fitted = false;   // kept: the rescue's best fits
 };
 

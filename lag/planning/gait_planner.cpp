@@ -214,10 +214,9 @@ double GaitPlanner::scheduleTime(double t_s) const {
 
 double GaitPlanner::heldTime() const { return time() - scheduleTime(time()); }
 
-double GaitPlanner::timeToLiftOff() const {
-  if (last_phase_.kind != PhaseKind::kDouble || last_phase_.step >= schedule_.numSteps())
-    return -1.0;
-  return schedule_.singleSupportBegin(last_phase_.step + 1) - scheduleTime(time());
+double GaitPlanner::timeToLiftOff(const Phase& phase, double t_s) const {
+  if (phase.kind != PhaseKind::kDouble || phase.step >= schedule_.numSteps()) return -1.0;
+  return schedule_.singleSupportBegin(phase.step + 1) - scheduleTime(t_s);
 }
 
 void GaitPlanner::holdLiftOff(double duration_s) {

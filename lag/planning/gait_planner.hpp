@@ -136,7 +136,10 @@ class GaitPlanner {
   void holdLiftOff(double duration_s);
   // [s] schedule time from the next sample to the next lift-off; negative when none is ahead
   // in this double support
-  double timeToLiftOff() const;
+  double timeToLiftOff() const { return timeToLiftOff(last_phase_, time()); }
+  // the same for a sample of `phase` at walk time t_s (TwoStagePlanner asks for its look-ahead's
+  // last sample without stepping this stage up to it)
+  double timeToLiftOff(const Phase& phase, double t_s) const;
   // [s] the schedule's time of walk time t_s: t_s less the holds before it
   double scheduleTime(double t_s) const;
   double heldTime() const;  // [s] all holds up to the next sample

@@ -247,7 +247,7 @@ double shapingScore(const PlanUsage& usage, const ShapingTargets& targets) {
   // Out of reach, the other figures cover only the walk before the foot: the shortfall alone
   // says how near the plan is (without it every such plan scored −10 alike, and a search over
   // a forward stair descent, where the lead foot ran 0.1 to 3 mm short, had nothing to follow).
-  if (!usage.complete && std::isfinite(usage.reach_shortfall_m))
+  if (usage.outOfReach())
     return -10.0 - std::min(std::abs(usage.reach_shortfall_m) / kReachShortfallUnit_m, 10.0);
   double worst = 1e300, broken = 0.0;
   for (const Term& term : terms(usage, targets)) {
@@ -263,7 +263,7 @@ double shapingScore(const PlanUsage& usage, const ShapingTargets& targets) {
 }
 
 std::vector<double> shapingMargins(const PlanUsage& usage, const ShapingTargets& targets) {
-  const bool out_of_reach = !usage.complete && std::isfinite(usage.reach_shortfall_m);
+  const bool out_of_reach = usage.outOfReach();
   PlanUsage figures = usage;
   if (out_of_reach) figures.complete = true;  // its shortfall is the leg reach's term below
   const double reach = -std::abs(usage.reach_shortfall_m) / targets.leg_reach_m;
@@ -284,7 +284,7 @@ bool withinPlanLimits(const PlanUsage& usage, const ShapingTargets& targets) {
 }
 
 std::string bindingLimit(const PlanUsage& usage, const ShapingTargets& targets) {
-  if (!usage.complete && std::isfinite(usage.reach_shortfall_m)) return "reach";
+  if (usage.outOfReach()) return "reach";
   std::string name;
   double worst = 1e300;
   for (const Term& term : terms(usage, targets)) {

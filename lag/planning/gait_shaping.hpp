@@ -14,6 +14,7 @@
 // runs there; lag gives it the variables, their bounds and the objective.
 #pragma once
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -90,6 +91,8 @@ struct PlanUsage {
   // [m] an incomplete plan stopped by a foot out of reach: how far past the leg's reach (or
   // inside its shortest) that foot was; NaN for any other stop
   double reach_shortfall_m = std::numeric_limits<double>::quiet_NaN();
+  // a plan stopped by a foot out of reach (its shortfall known)
+  bool outOfReach() const { return !complete && std::isfinite(reach_shortfall_m); }
 };
 
 // [m] a plan whose foot is out of reach scores −10 less one per this much of shortfall (at

@@ -223,13 +223,10 @@ void TwoStagePlanner::holdLiftOff(double duration_s) {
 
 double TwoStagePlanner::timeToLiftOff() const {
   if (behind_ == 0) return now_.timeToLiftOff();
-  // GaitPlanner::timeToLiftOff() of the last sample's phase, which now_ would have, without
-  // catching up: the controller asks every tick, and catching up would step the first stage
-  // each tick (the one saving of handing out the look-ahead's samples)
-  const Phase& phase = last_.phase;
-  const GaitSchedule& schedule = now_.schedule();
-  if (phase.kind != PhaseKind::kDouble || phase.step >= schedule.numSteps()) return -1.0;
-  return schedule.singleSupportBegin(phase.step + 1) - now_.scheduleTime(time());
+  // of the last sample's phase, which now_ would have, without catching up: the controller
+  // asks every tick, and catching up would step the first stage each tick (the one saving of
+  // handing out the look-ahead's samples)
+  return now_.timeToLiftOff(last_.phase, time());
 }
 
 double TwoStagePlanner::timeToLanding() const {

@@ -55,7 +55,7 @@ class TwoStagePlanner {
   double timeToLanding() const;
   // GaitPlanner::holdLiftOff, then the look-ahead again from now
   void holdLiftOff(double duration_s);
-  // GaitPlanner::timeToLiftOff of now_ caught up (without catching up)
+  // GaitPlanner::timeToLiftOff as now_ caught up would give it, without catching it up
   double timeToLiftOff() const;
   double heldTime() const { return time() - now_.scheduleTime(time()); }
   // the first stage at rest and the correction settled
