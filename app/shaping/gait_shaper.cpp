@@ -254,21 +254,23 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   // lowest and x's (a lower hip brings every foot below it nearer). The search's margins go on
   // through the reach's bound, but the first instant out of reach moves from step to step as
   // the shortfall shrinks (up the 8 deg ramp the search met 0.005 mm short at one tick, then
-  // at another), so a search alone creeps along the bound.
+  // at another), so a search alone creeps along the bound. False: x is out of reach even at the
+  // lowest com_height (or the COM's height is not free).
   auto lowerComIntoReach = [&](std::vector<double> x) {
     size_t k = 0;
     while (k < free.size() && report.values[free[k]].attribute != "com_height") ++k;
-    if (k == free.size()) return;
+    if (k == free.size()) return false;
     double reaches = 0.0, short_of = x[k];
     x[k] = reaches;
     evaluate(x);
-    if (last_usage.outOfReach()) return;  // not a matter of the COM's height
+    if (last_usage.outOfReach()) return false;  // not a matter of the COM's height
     while (short_of - reaches > kComBisectionTolerance) {
       x[k] = 0.5 * (reaches + short_of);
       evaluate(x);
       (last_usage.outOfReach() ? short_of : reaches) = x[k];
     }
     report.rescue.reach_com_height_m = lo[k] + reaches * (hi[k] - lo[k]);
+    return true;
   };
 
   if (!free.empty() && report.score_start < options.stop_score && options.budget > 1) {
@@ -293,7 +295,12 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     report.rescue.first_score = best;
     report.rescue.first_binding = lag::bindingLimit(best_usage);
     int plans = report.evaluations;
-    if (best_usage.outOfReach()) lowerComIntoReach(best_x);
+    // From the rules' values, not from the first search's best: a best still out of reach was
+    // chosen by the shortfall alone, and its other quantities went wherever that led (up the
+    // 10 deg ramp a 27.5 deg toe-off and the ZMP point 1.5 cm further back than the rules').
+    // Lowered from there, the constrained search fitted the 10 deg ramp in 23 plans; from the
+    // first search's best it found no fit, and CRS2 took 129 plans more.
+    if (best_usage.outOfReach() && !lowerComIntoReach(x0)) lowerComIntoReach(best_x);
     report.rescue.reach_plans = report.evaluations - plans;
     plans = report.evaluations;
     // every limit a constraint of its own, to the first fit and rescue_refine plans past it
