@@ -95,7 +95,7 @@ int tuneCommand(const TuneArgs& args) {
     out.commit();
 
     std::printf("%s: tuned %zu shaping quantities in %d %s (%.1f s, seed %u)\n", s.name.c_str(),
-                after.values.size(), after.evaluations,
+                after.values.size(), after.plans(),
                 args.closed_loop ? "plans and runs" : "coarse plans", after.wall_s, args.seed);
     printFigures("as written (shaping off)", before);
     printFigures("tuned                   ", planUsage(plan, robot, lag_model));

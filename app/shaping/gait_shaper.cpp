@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <utility>
 #include <nlopt.hpp>
 
@@ -127,7 +128,9 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   report.applied = true;
 
   // the walk's geometry, from its footsteps as the file lays them out (terrain followed)
-  const WalkSetup setup = makeWalkSetup(m, robot, s, initial, options.plan_dt_s);
+  // one world for every plan's ray casts
+  const lag::GroundHeight terrain = terrainOf(m, initial);
+  const WalkSetup setup = makeWalkSetup(m, robot, s, initial, options.plan_dt_s, terrain);
   const std::vector<lag::Footstep> feet =
       lag::planFootsteps(setup.request.left0, setup.request.right0, setup.request.first_swing,
                          setup.request.steps);
@@ -177,12 +180,24 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   std::vector<double> best_x(free.size());
   lag::PlanUsage last_usage;  // of the latest plan
   double dt = options.plan_dt_s;  // the coarse search's tick; 0 at the fine stage
+  // Each point's score and usage, by tick: NLopt's Subplex starts by evaluating the point it
+  // is given, which the search has just planned, and comes back to points it has seen (a
+  // 29 s walk's plan is 45 ms at the coarse tick, 0.2 s at the fine one).
+  std::map<std::pair<double, std::vector<double>>, std::pair<double, lag::PlanUsage>> seen;
   auto evaluate = [&](const std::vector<double>& x) {
+    ++report.evaluations;
+    const auto known = seen.find({dt, x});
+    if (known != seen.end()) {
+      ++report.repeats;
+      last_usage = known->second.second;
+      if (options.progress) options.progress(report.evaluations, best);
+      return known->second.first;  // never better than the best: it was judged already
+    }
     apply(x, trial);
     lag::PlanUsage usage;
     std::optional<WalkPlan> plan;
     try {
-      plan = planScenarioWalk(m, robot, trial, initial, lag_model, dt);
+      plan = planScenarioWalk(m, robot, trial, initial, lag_model, dt, terrain);
       usage = planUsage(*plan, robot, lag_model);
       if (dt != 0.0) plan.reset();  // a coarse plan is only the search's
     } catch (const InputError&) {
@@ -193,7 +208,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     last_usage = usage;
     double score = lag::shapingScore(usage);
     if (options.closed_loop && score > 0.0) score = std::min(score, options.closed_loop(trial));
-    ++report.evaluations;
+    seen.emplace(std::make_pair(dt, x), std::make_pair(score, usage));
     const bool within = lag::withinPlanLimits(usage);
     if (std::make_pair(within, score) > std::make_pair(best_within, best)) {
       best = score;
@@ -389,7 +404,7 @@ std::string shapingSummary(const ShapingReport& r) {
   std::snprintf(buf, sizeof(buf),
                 "  shaping:         auto, worst normalised margin %.2f -> %.2f (binding %s -> "
                 "%s; 1 keeps every target), %d plans in %.2f s\n",
-                r.score_start, r.score, r.binding_start.c_str(), r.binding.c_str(), r.evaluations,
+                r.score_start, r.score, r.binding_start.c_str(), r.binding.c_str(), r.plans(),
                 r.wall_s);
   out += buf;
   if (r.rescue.ran) {

@@ -49,7 +49,9 @@ struct ShapingReport {
   double score_start = 0.0, score = 0.0;  // lag::shapingScore, before and after the search
   std::string binding_start, binding;     // the limit that sets each
   lag::PlanUsage usage;                   // of the chosen shaping (1 ms when the fine stage ran)
-  int evaluations = 0;                    // plans the search ran, coarse and fine
+  int evaluations = 0;  // points the searches asked for, coarse and fine (what budgets count)
+  int repeats = 0;      // of those, points planned before at the same tick: no plan made again
+  int plans() const { return evaluations - repeats; }
   RescueReport rescue;
   double wall_s = 0.0;
   // The chosen shaping's plan at the model's tick, when the fine stage made it: the very plan

@@ -14,8 +14,11 @@
 namespace rh1 {
 
 WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
-                  const mjData* initial, const LagModel& lag_model, double plan_dt_s) {
-  return planScenarioWalk(m, robot, s, prepareWalk(m, robot, s, initial, lag_model, plan_dt_s), lag_model);
+                  const mjData* initial, const LagModel& lag_model, double plan_dt_s,
+                  const lag::GroundHeight& terrain) {
+  return planScenarioWalk(m, robot, s,
+                          prepareWalk(m, robot, s, initial, lag_model, plan_dt_s, terrain),
+                          lag_model);
 }
 
 WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,

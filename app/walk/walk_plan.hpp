@@ -53,8 +53,10 @@ struct WalkPlan {
 // whole-body plan of a scenario (lag::planWalk is the first stage's alone, footsteps and COM).
 WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
                   const WalkSetup& setup, const LagModel& lag_model);
-// The same from the placed state; plan_dt_s > 0: at that tick instead of the model's timestep.
+// The same from the placed state; plan_dt_s > 0: at that tick instead of the model's timestep;
+// `terrain`: terrainOf(m, initial), shared by many plans (empty: one is made).
 WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
-                  const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0);
+                  const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0,
+                  const lag::GroundHeight& terrain = {});
 
 }  // namespace rh1

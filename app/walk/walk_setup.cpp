@@ -19,15 +19,17 @@ lag::FootPose solePose(const mjData* d, int site) {
 
 }  // namespace
 
-WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& s,
-                        const mjData* initial, double plan_dt_s) {
-  WalkSetup w;
-  // the terrain as the robot's "humanoid sensors" would see it: a private copy of the world
-  // for ray casts (static geoms only, so its state never matters)
+lag::GroundHeight terrainOf(const mjModel* m, const mjData* initial) {
   auto world = std::make_shared<DataPtr>(makeData(m));
   mj_copyData(world->get(), m, initial);
   auto probe = std::make_shared<const TerrainProbe>(m);
-  w.terrain = [world, probe](double x, double y) { return probe->height(world->get(), x, y); };
+  return [world, probe](double x, double y) { return probe->height(world->get(), x, y); };
+}
+
+WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& s,
+                        const mjData* initial, double plan_dt_s, const lag::GroundHeight& terrain) {
+  WalkSetup w;
+  w.terrain = terrain ? terrain : terrainOf(m, initial);
 
   w.request.left0 = solePose(initial, robot.sole_sites[0]);
   w.request.right0 = solePose(initial, robot.sole_sites[1]);
@@ -74,8 +76,9 @@ std::unique_ptr<lag::TwoStagePlanner> makePlanner(const WalkSetup& setup, const 
 }
 
 WalkSetup prepareWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
-                      const mjData* initial, const LagModel& lag_model, double plan_dt_s) {
-  WalkSetup setup = makeWalkSetup(m, robot, s, initial, plan_dt_s);
+                      const mjData* initial, const LagModel& lag_model, double plan_dt_s,
+                      const lag::GroundHeight& terrain) {
+  WalkSetup setup = makeWalkSetup(m, robot, s, initial, plan_dt_s, terrain);
   setup.whole_body.q_nominal = lagConfiguration(lag_model, m->key_qpos + robot.home_key * m->nq).q;
   return setup;
 }

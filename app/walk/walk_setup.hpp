@@ -33,12 +33,20 @@ struct WalkSetup {
   lag::WholeBodyParams whole_body;
 };
 
+// The terrain as the robot's "humanoid sensors" would see it: the height under (x, y) by ray
+// casts into a private copy of `initial`'s world (static geoms only, so its state never
+// matters). Copies share that world.
+lag::GroundHeight terrainOf(const mjModel* m, const mjData* initial);
+
 // `initial`: the placed start state. Throws InputError (naming the scenario) for a gait the
 // planner refuses.
 // plan_dt_s > 0 plans at that tick instead of the model's timestep (the shaping search's
 // coarse plans).
+// `terrain`: terrainOf(m, initial) made once for many plans of the same world (the shaping
+// search's: a world copy is 5 % of a coarse plan); empty, one is made.
 WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
-                        const mjData* initial, double plan_dt_s = 0.0);
+                        const mjData* initial, double plan_dt_s = 0.0,
+                        const lag::GroundHeight& terrain = {});
 // The planner of the scenario's gait; with <gait zmp_correction="on"> its second preview
 // stage works on the multibody ZMP of `lag_model` (which must outlive the planner).
 std::unique_ptr<lag::TwoStagePlanner> makePlanner(const WalkSetup& setup, const Scenario& scenario,
@@ -48,6 +56,7 @@ std::unique_ptr<lag::TwoStagePlanner> makePlanner(const WalkSetup& setup, const 
 // the plan check and the controller both plan from. A run prepares it once and hands the same
 // setup to both, so that the walk checked is the walk simulated.
 WalkSetup prepareWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
-                      const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0);
+                      const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0,
+                      const lag::GroundHeight& terrain = {});
 
 }  // namespace rh1

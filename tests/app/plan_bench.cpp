@@ -43,7 +43,7 @@ int main(int argc, char** argv) {
       best_shape = std::min(best_shape, check.shaping.wall_s);
       best_plan = std::min(best_plan, total - check.shaping.wall_s);
       walk_s = check.plan.samples.empty() ? 0.0 : check.plan.samples.back().t_s;
-      plans = check.shaping.evaluations;
+      plans = check.shaping.plans();
       rescue = check.shaping.rescue;
     }
     std::printf("%-22s walk %5.1f s: shaping %5.2f s (%2d plans) + plan check %5.3f s = %5.1f %% "

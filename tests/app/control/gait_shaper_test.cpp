@@ -122,6 +122,9 @@ TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
       shapeScenario(first, w.m(), w.robot, w.data.get(), w.lag_model, no_rescue);
   EXPECT_LT(refused.score, 0.0);
   EXPECT_LE(refused.evaluations, no_rescue.budget);
+  // Subplex's first point is the start, planned already: asked for again, not planned again
+  EXPECT_GE(refused.repeats, 1);
+  EXPECT_LT(refused.plans(), refused.evaluations);
   Scenario rescued = s;
   const ShapingReport fitted = shapeScenario(rescued, w.m(), w.robot, w.data.get(), w.lag_model);
   EXPECT_GT(fitted.score, 0.0);
