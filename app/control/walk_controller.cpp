@@ -51,6 +51,17 @@ constexpr double kLiftOffHoldMargin_m = 0.010;
 constexpr double kWorldBaseTake_s = 0.01;
 constexpr double kWorldBaseRelease_s = 0.1;
 
+// [m] a flying foot whose landing the stepping has moved by more than kRaiseAfterShift_m swings
+// kRaiseSwing_m higher (GaitPlanner::raiseSwing), once a step. Pushed from the left on
+// push_lateral's walk, the body rolls over the flying foot and brings it down before it
+// reaches its moved landing; placed in the world and raised 1.5 cm it lands there (without the
+// raise: a fall at 7.3 s). The forward push's landing, moved 6 cm, is raised too (10.8 -> 8.3
+// mm of ZMP margin, 0.968 -> 0.973 x nominal).
+constexpr double kRaiseAfterShift_m = 0.02;
+constexpr double kRaiseSwing_m = 0.015;
+// [s] not raised this close to its landing: the blend would be too quick to follow
+constexpr double kRaiseBeforeLanding_s = 0.1;
+
 // [m] sideways ZMP shifts of the stabilizer up to this leave the planned load split alone
 constexpr double kSplitDeadband_m = 0.02;
 
@@ -169,6 +180,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
                      plan.v_W_com, plan.zmp_ref_W, plan.left.pose, plan.right.pose, plan.support,
                      bears_left, bears_right, R_W_torso, heading, plan.pelvis_pitch_rad);
   clock_.mark(kPartStabilizer);
+  dcm_ = dcmOf(est.p_W_com, est.v_W_com, omega_);
   adjustLanding(est, heading);
   holdLiftOff(est);
   markPlanner();
@@ -219,6 +231,19 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
     // the 5 N·s backward push on the 5° ramp later landed a toe against the plateau's edge).
     const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
     if (dcm_error.dot(forward) > step_gains_.trigger_m) pushed_ahead_step_ = plan.phase.step;
+    // Outwards, towards the flying foot's own side, only in the step a push comes (the first
+    // step off the plan after one on it): in the steps after, the other foot flies and a body
+    // still off its plan rolls towards it, and that foot coming down early is what catches it
+    // (world-placed in every such step, the 10 N·s push from the right met 1.23 x r_knee_pitch;
+    // lag/control/swing_leg_base.hpp).
+    if (dcm_error.norm() > step_gains_.trigger_m) {
+      if (off_plan_step_ < plan.phase.step - 1) push_step_ = plan.phase.step;
+      off_plan_step_ = plan.phase.step;
+    }
+    const Eigen::Vector2d outwards =
+        (left_flies ? 1.0 : -1.0) * Eigen::Vector2d(-forward.y(), forward.x());
+    if (push_step_ == plan.phase.step && dcm_error.dot(outwards) > step_gains_.trigger_m)
+      pushed_out_step_ = plan.phase.step;
     const auto change =
         lag::landingAdjustment(step_gains_, omega_, dcm_error, planner_->timeToLanding(), heading,
                                landing_shift_, left_flies);
@@ -226,6 +251,12 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
     if (!setup_.follow_terrain) {
       planner_->shiftSwingLanding(Eigen::Vector3d(change->x(), change->y(), 0.0));
       landing_shift_ += *change;
+      // (on followed terrain the moved landing's ground is fitted again instead; not tried)
+      if (raised_step_ != plan.phase.step && landing_shift_.norm() > kRaiseAfterShift_m &&
+          planner_->timeToLanding() > kRaiseBeforeLanding_s) {
+        raised_step_ = plan.phase.step;
+        planner_->raiseSwing(kRaiseSwing_m);
+      }
     } else if (const auto moved = changes_->moveLanding(plan.phase.step, *change, *planner_)) {
       landing_shift_ += *moved;
     }
@@ -310,13 +341,16 @@ void WalkController::solveLegs(const lag::StabilizerOutput& stab, const lag::Bas
   Eigen::Isometry3d X_WB = c.X_WB;
   X_WB.linear() = stab.R_correction * X_WB.linear();
   const lag::WholeBodyLayout& layout = solver_->layout();
-  const bool pushed = pushed_ahead_step_ == plan.phase.step;
+  const bool out = pushed_out_step_ == plan.phase.step;
+  const bool pushed = pushed_ahead_step_ == plan.phase.step || out;
   const bool flies[2] = {pushed && plan.support == lag::SupportPhase::kRight,
                          pushed && plan.support == lag::SupportPhase::kLeft};
   auto base = [&](int f) {
     const double rate = flies[f] ? dt_ / kWorldBaseTake_s : -dt_ / kWorldBaseRelease_s;
     world_share_[f] = std::clamp(world_share_[f] + rate, 0.0, 1.0);
-    return lag::sagittalSwingBase(X_WB, est.config.X_WB, heading, world_share_[f]);
+    const Eigen::Isometry3d X =
+        lag::sagittalSwingBase(X_WB, est.config.X_WB, heading, world_share_[f]);
+    return out ? lag::lateralSwingBase(X, X_WB, est.config.X_WB, heading, world_share_[f]) : X;
   };
   lag::setLegAngles(layout.left, lag::solveLegIk(lag_.tree, layout.left, base(0), X_W_left), q_ref);
   lag::setLegAngles(layout.right, lag::solveLegIk(lag_.tree, layout.right, base(1), X_W_right),
@@ -341,7 +375,7 @@ void WalkController::jointTorques(const SensorState& state, const lag::Stabilize
     addWithin(ankle_pitch_[f], (*ankle[f])[0]);
     addWithin(ankle_roll_[f], (*ankle[f])[1]);
   }
-  bearOnSoles(state, stab, tau);
+  bearOnSoles(state, tau);
   holdAnklesToTheirRating(tau);
 }
 
@@ -370,11 +404,14 @@ void WalkController::holdAnklesToTheirRating(Eigen::Ref<Eigen::VectorXd> tau) co
 // rolls the foot onto an edge, and the ZMP criterion counts that as no margin. The ankle's
 // joint feedback, not the stabiliser (which aims 15 mm inside), is what pushes past it: on a
 // slope the ground's shear moves the centre of pressure back for the same torque. When the
-// balance feedback's wanted ZMP lies past the sole's edge along an axis, the ankle cannot
-// catch the divergent component anyway, and that axis keeps its full torque: the foot's edge
-// is the last resort until the stepping lands (limited there, a 10 N·s push fell).
-void WalkController::bearOnSoles(const SensorState& state, const lag::StabilizerOutput& stab,
-                                 Eigen::Ref<Eigen::VectorXd> tau) const {
+// estimated DCM lies past the sole's edge along an axis, the ankle cannot catch it anyway,
+// and that axis keeps its full torque: the foot's edge is the last resort until the stepping
+// lands (limited there too, a 10 N·s push fell). While the DCM is over the sole the ankle can
+// catch it with its centre of pressure inside: the wanted ZMP, p_ref + 2 (ξ − ξ_ref), passes
+// the edge long before (pushed backwards 10 N·s, −16 cm from the sole's centre with the DCM
+// at −8.4 cm and the heel at −11: held to the limit, the ZMP stayed 8–11 mm inside instead of
+// on the heel), and pushed from the left the walk then passes.
+void WalkController::bearOnSoles(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) const {
   const lag::GaitSample& plan = sample_[1];
   auto bounds = [&](int f, const lag::FootPose& foot) {
     return lag::soleBearingBounds(
@@ -400,8 +437,8 @@ void WalkController::bearOnSoles(const SensorState& state, const lag::Stabilizer
   const int f = plan.support == lag::SupportPhase::kLeft ? 0 : 1;
   const lag::FootPose& stance = (f == 0 ? plan.left : plan.right).pose;
   const lag::AnkleTorqueBounds b = bounds(f, stance);
-  // the wanted ZMP in the sole's heading frame, from its centre
-  const Eigen::Vector2d d = inSoleFrame(stance, stab.zmp_wanted);
+  // the estimated DCM in the sole's heading frame, from its centre
+  const Eigen::Vector2d d = inSoleFrame(stance, dcm_);
   const double along = d.x(), across = d.y();
   if (std::abs(along) <= stabilizer_gains_.sole_half_length)
     tau[ankle_pitch_[f]] = std::clamp(tau[ankle_pitch_[f]], b.pitch_lo, b.pitch_hi);

@@ -55,8 +55,7 @@ class WalkController : public Controller {
                  double dz);
   void jointTorques(const SensorState& state, const lag::StabilizerOutput& stab,
                     Eigen::Ref<Eigen::VectorXd> tau);
-  void bearOnSoles(const SensorState& state, const lag::StabilizerOutput& stab,
-                   Eigen::Ref<Eigen::VectorXd> tau) const;
+  void bearOnSoles(const SensorState& state, Eigen::Ref<Eigen::VectorXd> tau) const;
   void holdAnklesToTheirRating(Eigen::Ref<Eigen::VectorXd> tau) const;
   void publishReference(const lag::BaseEstimate& est, double dz);
   // ends a lap of planner work: the look-ahead inside it is charged apart (by the planner)
@@ -94,6 +93,11 @@ class WalkController : public Controller {
   // the step whose flying foot is placed in the world (lag/control/swing_leg_base): its DCM
   // error ran ahead of the plan by more than the stepping's trigger
   int pushed_ahead_step_ = 0;
+  // the step a push episode began in (the first off its plan after one on it), the latest step
+  // off its plan, the step whose flying foot a push drove outwards, the step whose swing was
+  // raised (adjustLanding)
+  int push_step_ = -1, off_plan_step_ = -10, pushed_out_step_ = -1, raised_step_ = -1;
+  Eigen::Vector2d dcm_ = Eigen::Vector2d::Zero();  // [m] this tick's estimated DCM, world
   double world_share_[2] = {0, 0};  // left, right: of its IK base each leg takes from there
   // the step whose lift-off is being held, how long so far, and when the hold ends [s, walk time]
   int held_step_ = -1;

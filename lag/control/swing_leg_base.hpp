@@ -26,4 +26,15 @@ Eigen::Isometry3d sagittalSwingBase(const Eigen::Isometry3d& X_W_plan,
                                     const Eigen::Isometry3d& X_W_estimate, double heading,
                                     double share);
 
+// The lateral part as well, for a flying foot that a push drives outwards, towards its own
+// side, in the step the push comes: X_W_base (sagittalSwingBase's) moved `share` of the way by
+// the estimate's roll about the heading and its sideways offset from the plan's pelvis. Pushed
+// that way, the body rolls over the flying foot and the plan's pelvis brings the foot down
+// early and short of the landing the stepping moved out (10 N·s from the left on
+// push_lateral's walk: 0.18 s early, 2.3 cm inside); placed in the world, it lands there.
+Eigen::Isometry3d lateralSwingBase(const Eigen::Isometry3d& X_W_base,
+                                   const Eigen::Isometry3d& X_W_plan,
+                                   const Eigen::Isometry3d& X_W_estimate, double heading,
+                                   double share);
+
 }  // namespace lag

@@ -184,6 +184,18 @@ void GaitPlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
   rebuild();
 }
 
+void GaitPlanner::raiseSwing(double height_m) {
+  if (last_phase_.kind != PhaseKind::kSingle || timeToLanding() <= 0)
+    throw std::logic_error("raiseSwing: no foot is flying");
+  swingFoot(last_phase_.step, last_phase_.t_s);  // the trajectory exists before it is blended
+  const double t0 = last_phase_.t_s, T = schedule_.singleSupportTime();
+  const double mid = 0.5 * (t0 + T);
+  const Eigen::Vector3d up(0.0, 0.0, height_m);
+  blends_.push_back({t0, up, Quintic(mid - t0, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0})});
+  blends_.push_back({mid, -up, Quintic(T - mid, {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0})});
+  rebuild();
+}
+
 double GaitPlanner::timeToLanding() const {
   if (last_phase_.kind != PhaseKind::kSingle) return 0.0;
   return last_phase_.duration_s - last_phase_.t_s;

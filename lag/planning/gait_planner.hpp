@@ -115,6 +115,12 @@ class GaitPlanner {
   // on ground of another height at the moved spot. Throws std::logic_error outside single
   // support.
   void shiftSwingLanding(const Eigen::Vector3d& shift);
+  // In single support: the flying foot's swing from now on `height_m` higher at the midpoint
+  // between now and its landing, the same at the landing, velocity and acceleration
+  // continuous (two quintic blends, up and down again). A foot whose landing a push moved
+  // has further to go, and a body rolled towards it lowers it onto the ground before it gets
+  // there. Throws std::logic_error outside single support.
+  void raiseSwing(double height_m);
   // [s] time left until the flying foot lands; 0 outside single support
   double timeToLanding() const;
 

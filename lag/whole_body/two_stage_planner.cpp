@@ -215,6 +215,12 @@ void TwoStagePlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
   if (lookahead_) restartLookahead();
 }
 
+void TwoStagePlanner::raiseSwing(double height_m) {
+  catchUp();
+  now_.raiseSwing(height_m);
+  if (lookahead_) restartLookahead();
+}
+
 void TwoStagePlanner::holdLiftOff(double duration_s) {
   catchUp();
   now_.holdLiftOff(duration_s);

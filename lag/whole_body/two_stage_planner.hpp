@@ -52,6 +52,8 @@ class TwoStagePlanner {
   void replaceFutureSteps(std::vector<StepParams> steps);
   // GaitPlanner::shiftSwingLanding, then the look-ahead again from now
   void shiftSwingLanding(const Eigen::Vector3d& shift);
+  // GaitPlanner::raiseSwing, then the look-ahead again from now
+  void raiseSwing(double height_m);
   double timeToLanding() const;
   // GaitPlanner::holdLiftOff, then the look-ahead again from now
   void holdLiftOff(double duration_s);

@@ -1,9 +1,12 @@
 <scenario name="push_10Ns_backward" duration="14" version="1" expect="fail" expect_reason="zmp_margin">
-  <description>push_lateral's walk with a 100 N shove on the torso for 0.1 s (10 N s) backwards. Within 0.15 s the ZMP reaches the stance heel (margin 0 from t = 4.45 s):
-    the divergent component runs 5-6 cm back, more than the heel's lever holds, and the landing,
-    moved 6 cm back, is still ahead of the stance foot.
-    A finding (issue 13): 10 N s from any side needs step timing from the divergent component
-    and angular momentum from the hips and arms, which the controller does not have yet.</description>
+  <description>push_lateral's walk with a 100 N shove on the torso for 0.1 s (10 N s) backwards, at mid single support. The stance ankle catches
+    the divergent component 2 cm inside its heel (at -9 cm from the sole's centre, 4.52 s) with
+    its centre of pressure 8-11 mm inside; the flying foot, its landing moved 6 cm back, still
+    lands 4 cm ahead, and the weight goes onto it while the DCM is still behind its heel. The
+    other foot lifts with the body 6 cm behind its plan, the new stance heel rises at 5.40 s (ZMP
+    margin 0; first under 5 mm at 5.22 s) and the walk falls at 7.2 s.
+    A finding (issue 13): it needs a plan started again from the pushed state, not a walk
+    whose references the body lags by 6 cm (docs/envelope.md).</description>
   <gait step_time="0.8" double_support="0.1" swing_height="0.025"/>
   <walk>
     <step lx="0.05" ly="0.18"/>

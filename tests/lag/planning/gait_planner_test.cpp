@@ -489,3 +489,58 @@ TEST(GaitPlannerHold, AHeldLiftOffStopsAtTheDoubleSupportsEndAndDelaysTheRest) {
 
 }  // namespace
 }  // namespace lag
+
+namespace lag {
+namespace {
+
+// A swing raised a third of the way through: from then on the flying foot is higher than the
+// unraised one's by the blend's share, the whole height at the midpoint to its landing, where
+// it lands as it would; nothing moves along or across, the velocity does not jump
+TEST(GaitPlannerTest, ARaisedSwingPeaksHigherHalfwayToItsLandingAndLandsAsPlanned) {
+  GaitParams params;
+  GaitPlanner planner(params, standingWalk(straightSteps()));
+  GaitPlanner reference(params, standingWalk(straightSteps()));
+  GaitSample s, r;
+  do {
+    s = planner.step();
+    r = reference.step();
+  } while (s.phase.kind != PhaseKind::kSingle || s.phase.step < 2 ||
+           s.phase.t_s < s.phase.duration_s / 3.0);
+  const int step = s.phase.step;
+  const bool left_flies = s.support == SupportPhase::kRight;
+  auto flying = [&](const GaitSample& g) -> const FootState& { return left_flies ? g.left : g.right; };
+  const double t0 = s.phase.t_s + params.dt_s, T = s.phase.duration_s;
+  const double mid = 0.5 * (t0 + T);
+  constexpr double kRaise = 0.015;
+  planner.raiseSwing(kRaise);
+  double peak = 0.0;
+  bool landed = false;
+  for (bool first = true; !landed; first = false) {
+    s = planner.step();
+    r = reference.step();
+    if (s.phase.step != step || s.phase.kind != PhaseKind::kSingle) {
+      // the landing, and the double support after it: as planned
+      EXPECT_LT((flying(s).pose.p_W - flying(r).pose.p_W).norm(), 1e-9);
+      landed = true;
+      break;
+    }
+    const Eigen::Vector3d d = flying(s).pose.p_W - flying(r).pose.p_W;
+    EXPECT_NEAR(d.head<2>().norm(), 0.0, 1e-12);
+    EXPECT_GE(d.z(), -1e-12);
+    EXPECT_LE(d.z(), kRaise + 1e-12);
+    peak = std::max(peak, d.z());
+    if (std::abs(s.phase.t_s - mid) < 0.5 * params.dt_s) {
+      EXPECT_NEAR(d.z(), kRaise, 1e-6);
+    }
+    if (first) {
+      EXPECT_LT((flying(s).v_W - flying(r).v_W).norm(), 1e-3);  // starts at rest
+    }
+  }
+  EXPECT_NEAR(peak, kRaise, 1e-6);
+  // in a double support no foot flies
+  while (planner.step().phase.kind != PhaseKind::kDouble) {}
+  EXPECT_THROW(planner.raiseSwing(kRaise), std::logic_error);
+}
+
+}  // namespace
+}  // namespace lag
