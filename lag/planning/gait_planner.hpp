@@ -189,7 +189,8 @@ class GaitPlanner {
   struct LandingBlend {
     double from_s;          // [s] local swing time the blend starts at
     Eigen::Vector3d shift;  // [m]
-    Quintic share;          // of the shift, 0 -> 1 from from_s to landing
+    Quintic share;          // of the shift, 0 -> 1 from from_s over its duration: to the
+                            // landing (a raise's two: to halfway, and from there to the landing)
   };
   std::vector<LandingBlend> blends_;  // of swing_step_
   // A landing moved in height while the COM is already changing level towards it would make
