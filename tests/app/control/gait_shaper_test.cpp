@@ -175,6 +175,23 @@ TEST(GaitShaperTest, TheRescueLowersTheComIntoReachFirst) {
   EXPECT_TRUE(planScenarioWalk(w.m(), w.robot, at, w.data.get(), w.lag_model, 0.004).unreachable);
 }
 
+// Up the 10° ramp the first search ends with a foot out of reach, at a best whose toe-off
+// (27.5°) and ZMP point went where the shortfall alone led. Lowered into reach from the rules'
+// values instead, the search with each limit a constraint fits it, and the global search is
+// not needed (from the first search's best it found no fit, and CRS2 took 129 plans more).
+TEST(GaitShaperTest, TheRescueLowersTheComFromTheRulesValuesAndFitsTheTenDegreeClimbLocally) {
+  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) + "/scenarios/ramp_up_10deg.xml");
+  const PlacedScenario w = placeScenario(s);
+  const ShapingReport r = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
+  ASSERT_TRUE(r.rescue.ran);
+  EXPECT_EQ(r.rescue.first_binding, "reach");
+  EXPECT_GT(r.rescue.reach_plans, 0);
+  EXPECT_TRUE(std::isfinite(r.rescue.reach_com_height_m));
+  EXPECT_TRUE(r.rescue.fitted);
+  EXPECT_EQ(r.rescue.global_plans, 0);
+  EXPECT_GT(r.score, 0.0);
+}
+
 // 0.2 m steps at 1.0 s on the flat, a walk whose shaping takes the fine stage
 std::string writeLongSteps() {
   const std::string path = ::testing::TempDir() + "long_steps.xml";
