@@ -55,7 +55,7 @@ constexpr double kWorldBaseRelease_s = 0.1;
 // kRaiseSwing_m higher (GaitPlanner::raiseSwing), once a step. Pushed from the left on
 // push_lateral's walk, the body rolls over the flying foot and brings it down before it
 // reaches its moved landing; placed in the world and raised 1.5 cm it lands there (without the
-// raise: a fall at 7.3 s). The forward push's landing, moved 6 cm, is raised too (10.8 -> 8.3
+// raise: a fall at 7.3 s). The 10 N·s forward push's moved landing is raised too (10.8 -> 8.3
 // mm of ZMP margin, 0.968 -> 0.973 x nominal).
 constexpr double kRaiseAfterShift_m = 0.02;
 constexpr double kRaiseSwing_m = 0.015;
@@ -182,7 +182,7 @@ void WalkController::compute(const SensorState& state, Eigen::Ref<Eigen::VectorX
   clock_.mark(kPartStabilizer);
   dcm_ = dcmOf(est.p_W_com, est.v_W_com, omega_);
   adjustLanding(est, heading);
-  holdLiftOff(est);
+  holdLiftOff();
   markPlanner();
   const double dz = splitWeight(state, stab, heading);
   clock_.mark(kPartStabilizer);
@@ -271,7 +271,7 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
 // foot, the body leans out over it; the other foot lands, and the stance foot lifting on time
 // leaves the body over the landed sole's far edge (10 N·s from the right on push_lateral's
 // walk: the divergent component still 12 cm across from the landed sole's centre at 4.78 s).
-void WalkController::holdLiftOff(const lag::BaseEstimate& est) {
+void WalkController::holdLiftOff() {
   const double to_lift = planner_->timeToLiftOff();
   if (to_lift < 0) return;
   const int step = sample_[2].phase.step;
@@ -286,13 +286,12 @@ void WalkController::holdLiftOff(const lag::BaseEstimate& est) {
                                       : next_t + 1.5 * dt_ >= hold_end_s_ && next_t < hold_end_s_;
   if (!decide || held_s_ >= kMaxLiftOffHold_s) return;
   const lag::GaitSample& plan = sample_[1];
-  const Eigen::Vector2d dcm = dcmOf(est.p_W_com, est.v_W_com, omega_);
   // Only a body off its plan waits, by more than the stepping's trigger: the plan's own
   // lift-offs are the plan check's business. Ungated, a lift-off up a 7.5 cm stair, where the
   // plan's DCM is not 1 cm inside the next sole, waited and the climb fell (3 x hip pitch).
-  if ((dcm - dcmOf(plan.p_W_com, plan.v_W_com, omega_)).norm() < step_gains_.trigger_m) return;
+  if ((dcm_ - dcmOf(plan.p_W_com, plan.v_W_com, omega_)).norm() < step_gains_.trigger_m) return;
   const lag::FootPose& stand = planner_->footsteps().at(static_cast<size_t>(step) + 1).pose;
-  const Eigen::Vector2d d = inSoleFrame(stand, dcm);
+  const Eigen::Vector2d d = inSoleFrame(stand, dcm_);
   if (std::abs(d.x()) <= stabilizer_gains_.sole_half_length - kLiftOffHoldMargin_m &&
       std::abs(d.y()) <= stabilizer_gains_.sole_half_width - kLiftOffHoldMargin_m)
     return;

@@ -49,7 +49,7 @@ class WalkController : public Controller {
   void feedForward();
   void refitAtLanding(const SensorState& state);
   void adjustLanding(const lag::BaseEstimate& est, double heading);
-  void holdLiftOff(const lag::BaseEstimate& est);
+  void holdLiftOff();
   double splitWeight(const SensorState& state, const lag::StabilizerOutput& stab, double heading);
   void solveLegs(const lag::StabilizerOutput& stab, const lag::BaseEstimate& est, double heading,
                  double dz);
@@ -97,7 +97,8 @@ class WalkController : public Controller {
   // off its plan, the step whose flying foot a push drove outwards, the step whose swing was
   // raised (adjustLanding)
   int push_step_ = -1, off_plan_step_ = -10, pushed_out_step_ = -1, raised_step_ = -1;
-  Eigen::Vector2d dcm_ = Eigen::Vector2d::Zero();  // [m] this tick's estimated DCM, world
+  // [m] this tick's estimated DCM, world (the lift-off hold and the soles' bearing read it)
+  Eigen::Vector2d dcm_ = Eigen::Vector2d::Zero();
   double world_share_[2] = {0, 0};  // left, right: of its IK base each leg takes from there
   // the step whose lift-off is being held, how long so far, and when the hold ends [s, walk time]
   int held_step_ = -1;

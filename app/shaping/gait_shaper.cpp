@@ -182,7 +182,8 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   double dt = options.plan_dt_s;  // the coarse search's tick; 0 at the fine stage
   // Each point's score and usage, by tick: NLopt's Subplex starts by evaluating the point it
   // is given, which the search has just planned, and comes back to points it has seen (a
-  // 29 s walk's plan is 45 ms at the coarse tick, 0.2 s at the fine one).
+  // 29 s walk's plan is 45 ms at the coarse 4 ms tick; the fine stage's has four times the
+  // ticks).
   std::map<std::pair<double, std::vector<double>>, std::pair<double, lag::PlanUsage>> seen;
   auto evaluate = [&](const std::vector<double>& x) {
     ++report.evaluations;

@@ -43,7 +43,7 @@ lag::GroundHeight terrainOf(const mjModel* m, const mjData* initial);
 // plan_dt_s > 0 plans at that tick instead of the model's timestep (the shaping search's
 // coarse plans).
 // `terrain`: terrainOf(m, initial) made once for many plans of the same world (the shaping
-// search's: a world copy is 5 % of a coarse plan); empty, one is made.
+// search's: sharing it saved 1.5 % of the 6° plateau walk's shaping); empty, one is made.
 WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
                         const mjData* initial, double plan_dt_s = 0.0,
                         const lag::GroundHeight& terrain = {});

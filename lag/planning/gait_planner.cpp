@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "lag/footsteps/step_down.hpp"
@@ -171,11 +172,15 @@ FootState GaitPlanner::swingFoot(int step, double t_s) {
   return applyToeOff(flat, t_s, T, params_.toe_off);
 }
 
-void GaitPlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
+int GaitPlanner::flyingStep(const char* caller) {
   if (last_phase_.kind != PhaseKind::kSingle || timeToLanding() <= 0)
-    throw std::logic_error("shiftSwingLanding: no foot is flying");
-  const int step = last_phase_.step;
-  swingFoot(step, last_phase_.t_s);  // the trajectory exists before it is blended
+    throw std::logic_error(std::string(caller) + ": no foot is flying");
+  swingFoot(last_phase_.step, last_phase_.t_s);  // the trajectory exists before it is blended
+  return last_phase_.step;
+}
+
+void GaitPlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
+  const int step = flyingStep("shiftSwingLanding");
   // 0 -> 1 from now to landing, at rest at both ends
   blends_.push_back(
       {last_phase_.t_s, shift,
@@ -185,9 +190,7 @@ void GaitPlanner::shiftSwingLanding(const Eigen::Vector3d& shift) {
 }
 
 void GaitPlanner::raiseSwing(double height_m) {
-  if (last_phase_.kind != PhaseKind::kSingle || timeToLanding() <= 0)
-    throw std::logic_error("raiseSwing: no foot is flying");
-  swingFoot(last_phase_.step, last_phase_.t_s);  // the trajectory exists before it is blended
+  flyingStep("raiseSwing");
   const double t0 = last_phase_.t_s, T = schedule_.singleSupportTime();
   const double mid = 0.5 * (t0 + T);
   const Eigen::Vector3d up(0.0, 0.0, height_m);

@@ -1,6 +1,6 @@
 <scenario name="push_10Ns_backward" duration="14" version="1" expect="fail" expect_reason="zmp_margin">
   <description>push_lateral's walk with a 100 N shove on the torso for 0.1 s (10 N s) backwards, at mid single support. The stance ankle catches
-    the divergent component 2 cm inside its heel (at -9 cm from the sole's centre, 4.52 s) with
+    the divergent component 2 cm inside its heel (at -9.1 cm from the sole's centre, 4.54 s) with
     its centre of pressure 8-11 mm inside; the flying foot, its landing moved 6 cm back, still
     lands 4 cm ahead, and the weight goes onto it while the DCM is still behind its heel. The
     other foot lifts with the body 6 cm behind its plan, the new stance heel rises at 5.40 s (ZMP

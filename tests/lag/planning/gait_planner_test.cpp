@@ -509,8 +509,10 @@ TEST(GaitPlannerTest, ARaisedSwingPeaksHigherHalfwayToItsLandingAndLandsAsPlanne
   const int step = s.phase.step;
   const bool left_flies = s.support == SupportPhase::kRight;
   auto flying = [&](const GaitSample& g) -> const FootState& { return left_flies ? g.left : g.right; };
-  const double t0 = s.phase.t_s + params.dt_s, T = s.phase.duration_s;
+  // the blends start at the phase time of the last sample (the planner's last_phase_)
+  const double t0 = s.phase.t_s, T = s.phase.duration_s;
   const double mid = 0.5 * (t0 + T);
+  double nearest_mid = 1e300, at_mid = 0.0;  // of the samples, the one nearest the midpoint
   constexpr double kRaise = 0.015;
   planner.raiseSwing(kRaise);
   double peak = 0.0;
@@ -529,14 +531,17 @@ TEST(GaitPlannerTest, ARaisedSwingPeaksHigherHalfwayToItsLandingAndLandsAsPlanne
     EXPECT_GE(d.z(), -1e-12);
     EXPECT_LE(d.z(), kRaise + 1e-12);
     peak = std::max(peak, d.z());
-    if (std::abs(s.phase.t_s - mid) < 0.5 * params.dt_s) {
-      EXPECT_NEAR(d.z(), kRaise, 1e-6);
+    if (std::abs(s.phase.t_s - mid) < nearest_mid) {
+      nearest_mid = std::abs(s.phase.t_s - mid);
+      at_mid = d.z();
     }
     if (first) {
       EXPECT_LT((flying(s).v_W - flying(r).v_W).norm(), 1e-3);  // starts at rest
     }
   }
   EXPECT_NEAR(peak, kRaise, 1e-6);
+  EXPECT_LE(nearest_mid, 0.5 * params.dt_s + 1e-12);
+  EXPECT_NEAR(at_mid, kRaise, 1e-6);  // the peak is halfway, not anywhere
   // in a double support no foot flies
   while (planner.step().phase.kind != PhaseKind::kDouble) {}
   EXPECT_THROW(planner.raiseSwing(kRaise), std::logic_error);
