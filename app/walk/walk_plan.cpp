@@ -71,7 +71,7 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
   }
   const std::vector<lag::SupportDynamics> torques =
       lag::supportTorques(lag_model.tree, lag::FootSites::fromTree(lag_model.tree), plan.configs,
-                          supports, setup.params.dt_s, shares);
+                          rates, supports, shares);
   const long n = static_cast<long>(robot.joints.size());
   for (size_t i = 0; i < plan.samples.size(); ++i) {
     plan.zmp_dynamics.push_back(torques[i].cop_W);
@@ -93,7 +93,8 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
     }
   }
   plan.violations = lag::firstViolationOfEachKind(plan.joints, lagJointLimits(lag_model, robot));
-  plan.terrain_clearance = lag::swingTerrainClearance(plan.samples, sole, setup.terrain);
+  plan.terrain_clearance = lag::swingTerrainClearance(plan.samples, sole, setup.terrain, 0.002,
+                                                         setup.terrain_ceiling);
   if (s.walk->collision_check) {
     if (auto clash = lag::checkSwingFootClearance(plan.samples, sole))
       plan.violations.push_back(*clash);

@@ -1,6 +1,7 @@
 #include "app/walk/walk_setup.hpp"
 
 #include <cmath>
+#include <cstdlib>
 
 #include "app/core/errors.hpp"
 #include "app/world/mujoco_handles.hpp"
@@ -26,10 +27,18 @@ lag::GroundHeight terrainOf(const mjModel* m, const mjData* initial) {
   return [world, probe](double x, double y) { return probe->height(world->get(), x, y); };
 }
 
+lag::GroundCeiling terrainCeilingOf(const mjModel* m) {
+  auto probe = std::make_shared<const TerrainProbe>(m);
+  return [probe](double x_min, double x_max, double y_min, double y_max) {
+    return probe->ceiling(x_min, x_max, y_min, y_max);
+  };
+}
+
 WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenario& s,
                         const mjData* initial, double plan_dt_s, const lag::GroundHeight& terrain) {
   WalkSetup w;
   w.terrain = terrain ? terrain : terrainOf(m, initial);
+  if (!std::getenv("RH1_NOCEIL")) w.terrain_ceiling = terrainCeilingOf(m);
 
   w.request.left0 = solePose(initial, robot.sole_sites[0]);
   w.request.right0 = solePose(initial, robot.sole_sites[1]);

@@ -28,6 +28,7 @@ struct WalkSetup {
   std::vector<PlannedStep> requested_steps;  // as the file asks, before terrain following
   bool follow_terrain = false;
   lag::GroundHeight terrain;
+  lag::GroundCeiling terrain_ceiling;  // over the same ground, from the model alone
   lag::FootholdOptions sole;
   std::string file;  // the scenario, for errors
   lag::WholeBodyParams whole_body;
@@ -37,6 +38,8 @@ struct WalkSetup {
 // casts into a private copy of `initial`'s world (static geoms only, so its state never
 // matters). Copies share that world.
 lag::GroundHeight terrainOf(const mjModel* m, const mjData* initial);
+// TerrainProbe::ceiling of the same terrain (`m` must outlive it).
+lag::GroundCeiling terrainCeilingOf(const mjModel* m);
 
 // `initial`: the placed start state. Throws InputError (naming the scenario) for a gait the
 // planner refuses.

@@ -13,6 +13,11 @@ namespace lag {
 
 // The ground's height under a point (x, y) [m], from whatever knows the terrain.
 using GroundHeight = std::function<double(double x, double y)>;
+// [m] a height the ground exceeds nowhere over the rectangle [x_min, x_max] x [y_min, y_max]
+// (+infinity: unknown). It lets a scan skip what cannot reach the ground without asking the
+// height under every point.
+using GroundCeiling =
+    std::function<double(double x_min, double x_max, double y_min, double y_max)>;
 
 // [m] ground under a sole farther than this from one plane: the sole would straddle an edge
 inline constexpr double kMaxFootholdUnevenness_m = 0.01;

@@ -171,6 +171,10 @@ std::optional<PlanViolation> checkSwingFootClearance(const std::vector<GaitSampl
     const bool left_swings = s.support == SupportPhase::kRight;
     const FootPose& swing = left_swings ? s.left.pose : s.right.pose;
     const FootPose& stance = left_swings ? s.right.pose : s.left.pose;
+    // each sole's corners lie within `reach` of its centre: soles whose centres are farther
+    // apart than twice that and the distance asked cannot be closer (no corner needed)
+    const double reach = sole.offset_m.norm() + std::hypot(sole.half_length_m, sole.half_width_m);
+    if ((swing.p_W - stance.p_W).head<2>().norm() - 2.0 * reach > min_distance_m + 1e-9) continue;
     const double d = polygonDistance(soleCorners(swing, sole), soleCorners(stance, sole));
     if (d < min_distance_m)
       return PlanViolation{PlanViolation::Kind::kFootClearance,
@@ -209,16 +213,43 @@ SoleClearance soleClearance(const FootPose& foot, const SoleRectangle& sole,
   return worst;
 }
 
+// the least clearance a sole's bottom face can have: its lowest corner (the samples lie on
+// the edges between corners) above the ground's ceiling over the corners' bounds in x and y
+double clearanceBound(const FootPose& foot, const SoleRectangle& sole,
+                      const GroundCeiling& ceiling) {
+  constexpr double kRounding_m = 1e-9;  // of the samples' positions between the corners
+  const Eigen::Isometry3d X = foot.X_W();
+  const double l = sole.half_length_m, w = sole.half_width_m;
+  double z_min = 1e300, x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
+  for (const double x : {-l, l})
+    for (const double y : {-w, w}) {
+      const Eigen::Vector3d p =
+          X * Eigen::Vector3d(sole.offset_m.x() + x, sole.offset_m.y() + y, 0.0);
+      z_min = std::min(z_min, p.z());
+      x_min = std::min(x_min, p.x());
+      x_max = std::max(x_max, p.x());
+      y_min = std::min(y_min, p.y());
+      y_max = std::max(y_max, p.y());
+    }
+  return z_min - ceiling(x_min, x_max, y_min, y_max) - kRounding_m;
+}
+
 }  // namespace
 
 TerrainClearance swingTerrainClearance(const std::vector<GaitSample>& plan,
                                        const SoleRectangle& sole, const GroundHeight& ground,
-                                       double depth_m) {
+                                       double depth_m, const GroundCeiling& ceiling) {
   TerrainClearance out;
   for (const GaitSample& s : plan) {
     if (s.support == SupportPhase::kDouble) continue;
     const bool left_swings = s.support == SupportPhase::kRight;
-    const SoleClearance c = soleClearance(left_swings ? s.left.pose : s.right.pose, sole, ground);
+    const FootPose& swing = left_swings ? s.left.pose : s.right.pose;
+    // neither the worst so far nor a violation can come from this tick
+    if (ceiling && out.clearance_m < 1e300) {
+      const double bound = clearanceBound(swing, sole, ceiling);
+      if (bound >= out.clearance_m && (out.first_violation || bound >= -depth_m)) continue;
+    }
+    const SoleClearance c = soleClearance(swing, sole, ground);
     const char* name = left_swings ? "l_sole" : "r_sole";
     if (c.clearance_m < out.clearance_m) {
       out.clearance_m = c.clearance_m;

@@ -91,7 +91,9 @@ std::optional<PlanViolation> checkSwingFootClearance(const std::vector<GaitSampl
 // and when, and the first tick a sole goes more than depth_m into the terrain (it would
 // strike it, and the bench counts a sole touching the terrain with a side as a fall) as a
 // kTerrainClearance violation (value: the clearance, limit: −depth_m). depth_m absorbs the
-// sampling at lift-off and landing, where the sole lies on the ground.
+// sampling at lift-off and landing, where the sole lies on the ground. With a `ceiling`, a
+// tick whose sole stays above the ceiling over it by more than the worst so far (and than
+// −depth_m) is not sampled: the result is the same, for a fraction of the height queries.
 struct TerrainClearance {
   double clearance_m = 1e300;
   double t_s = 0.0;
@@ -102,6 +104,7 @@ struct TerrainClearance {
 };
 TerrainClearance swingTerrainClearance(const std::vector<GaitSample>& plan,
                                        const SoleRectangle& sole, const GroundHeight& ground,
-                                       double depth_m = 0.002);
+                                       double depth_m = 0.002,
+                                       const GroundCeiling& ceiling = {});
 
 }  // namespace lag

@@ -104,11 +104,19 @@ std::vector<SupportDynamics> supportTorques(const KinematicTree& tree, const Foo
                                             const std::vector<Configuration>& motion,
                                             const std::vector<SupportPhase>& support, double dt_s,
                                             const std::vector<double>& right_shares) {
-  if (support.size() != motion.size())
-    throw std::invalid_argument("supportTorques: one support phase per sample is needed");
+  return supportTorques(tree, feet, motion, motionRates(tree, motion, dt_s), support,
+                        right_shares);
+}
+
+std::vector<SupportDynamics> supportTorques(const KinematicTree& tree, const FootSites& feet,
+                                            const std::vector<Configuration>& motion,
+                                            const MotionRates& rates,
+                                            const std::vector<SupportPhase>& support,
+                                            const std::vector<double>& right_shares) {
+  if (support.size() != motion.size() || rates.v.size() != motion.size())
+    throw std::invalid_argument("supportTorques: one support phase and rate per sample is needed");
   if (!right_shares.empty() && right_shares.size() != motion.size())
     throw std::invalid_argument("supportTorques: one right share per sample is needed");
-  const MotionRates rates = motionRates(tree, motion, dt_s);
   SupportWorkspace ws;
   std::vector<SupportDynamics> out(motion.size());
   for (size_t k = 0; k < motion.size(); ++k)

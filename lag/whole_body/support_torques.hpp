@@ -21,6 +21,7 @@
 #include "lag/model/dynamics.hpp"
 #include "lag/planning/gait_planner.hpp"
 #include "lag/model/kinematic_tree.hpp"
+#include "lag/model/motion_rates.hpp"
 
 namespace lag {
 
@@ -62,6 +63,12 @@ void feedForwardTorques(const KinematicTree& tree, const FootSites& feet,
 std::vector<SupportDynamics> supportTorques(const KinematicTree& tree, const FootSites& feet,
                                             const std::vector<Configuration>& motion,
                                             const std::vector<SupportPhase>& support, double dt_s,
+                                            const std::vector<double>& right_shares = {});
+// The same with the motion's rates already computed (motionRates(tree, motion, dt_s)).
+std::vector<SupportDynamics> supportTorques(const KinematicTree& tree, const FootSites& feet,
+                                            const std::vector<Configuration>& motion,
+                                            const MotionRates& rates,
+                                            const std::vector<SupportPhase>& support,
                                             const std::vector<double>& right_shares = {});
 
 }  // namespace lag

@@ -2,6 +2,7 @@
 // kind of terrain the suite builds, on and off the terrain geoms, robot overhead included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 
 #include "app/scenario/scenario_parser.hpp"
@@ -47,6 +48,35 @@ TEST_P(TerrainProbeTest, EqualsMujocoRayBitForBit) {
   if (GetParam() != "flat_straight_0.7kmh.xml") {
     EXPECT_GT(off_floor, 100);  // the terrain was met
   }
+}
+
+// The ceiling over a rectangle is never below a height inside it, and it is tight: within a
+// millimetre of the highest height met over level ground and over a slope's foot (a bound from
+// a ramp's highest point would be centimetres above there).
+TEST_P(TerrainProbeTest, CeilingIsAboveEveryHeightAndCloseToTheHighest) {
+  const ModelPtr model = buildWorld(parseScenarioFile(kScenarios + GetParam()));
+  const mjModel* m = model.get();
+  const DataPtr data = makeData(m);
+  mj_forward(m, data.get());
+  const TerrainProbe probe(m);
+  int tight = 0, rectangles = 0;
+  for (double x0 = -0.5; x0 <= 4.0; x0 += 0.037) {
+    for (double y0 = -0.6; y0 <= 0.6; y0 += 0.23) {
+      const double x1 = x0 + 0.24, y1 = y0 + 0.14;  // a sole's bounds, about
+      const double ceiling = probe.ceiling(x0, x1, y0, y1);
+      double highest = 0.0;
+      for (double x = x0; x <= x1 + 1e-12; x += 0.004)
+        for (double y = y0; y <= y1 + 1e-12; y += 0.014) {
+          const double h = probe.height(data.get(), x, y);
+          ASSERT_LE(h, ceiling) << "at (" << x << ", " << y << ")";
+          highest = std::max(highest, h);
+        }
+      ++rectangles;
+      tight += ceiling - highest < 1e-3;
+    }
+  }
+  // every kind of rectangle is tight but those across a riser's or a ramp's edge
+  EXPECT_GT(tight, rectangles * 8 / 10) << tight << " of " << rectangles;
 }
 
 INSTANTIATE_TEST_SUITE_P(Terrains, TerrainProbeTest,

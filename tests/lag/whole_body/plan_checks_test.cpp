@@ -145,6 +145,20 @@ TEST_F(PlanChecks, SwingFootPassingFiveMillimetresFromTheSupportFootFails) {
   EXPECT_FALSE(lag::checkSwingFootClearance(plan, sole_, 0.01));
 }
 
+// Corners meeting diagonally: the soles' centres are farther apart than a sole's length and
+// width, and only their corners' own distance (5 mm) finds the clash.
+TEST_F(PlanChecks, SoleCornersPassingFiveMillimetresDiagonallyFail) {
+  const double l = sole_.half_length_m, w = sole_.half_width_m, r = std::hypot(l, w);
+  lag::FootPose left, right;
+  left.p_W = {0.0, 0.0, 0.0};
+  right.p_W = {2 * l + 0.005 * l / r, -(2 * w + 0.005 * w / r), 0.02};
+  std::vector<lag::GaitSample> plan{sample(1.0, 4, lag::SupportPhase::kLeft, left, right)};
+  const auto v = lag::checkSwingFootClearance(plan, sole_, 0.01);
+  ASSERT_TRUE(v);
+  EXPECT_NEAR(v->value, 0.005, 1e-12);
+  EXPECT_FALSE(lag::checkSwingFootClearance(plan, sole_, 0.004));
+}
+
 // A 10 cm riser at x = 0.3: a sole turning about its toe, lifted 2.5 cm short of the riser,
 // that moves while it rises, and the same swing rising to 13 cm before it moves.
 TEST_F(PlanChecks, SwingSoleMeetingARiserIsFoundAndOneClearingItIsNot) {
@@ -185,6 +199,56 @@ TEST_F(PlanChecks, SwingSoleMeetingARiserIsFoundAndOneClearingItIsNot) {
   for (auto& s : standing) s.support = lag::SupportPhase::kDouble;
   EXPECT_FALSE(lag::swingTerrainClearance(standing, sole_, stairs).first_violation);
   EXPECT_EQ(lag::swingTerrainClearance(standing, sole_, stairs).clearance_m, 1e300);
+}
+
+// The ground's ceiling lets the scan skip ticks that cannot set the worst clearance or
+// strike the ground: the result is the same to the bit, for fewer height queries. Over the
+// whole riser swing (the stub strikes it, the lifted one clears it), and with a ceiling that
+// says nothing (+infinity).
+TEST_F(PlanChecks, TerrainClearanceWithACeilingIsTheSameForFewerQueries) {
+  int queries = 0;
+  const lag::GroundHeight stairs = [&](double x, double) {
+    ++queries;
+    return x >= 0.3 ? 0.1 : 0.0;
+  };
+  const lag::GroundCeiling exact = [](double, double x_max, double, double) {
+    return x_max >= 0.3 ? 0.1 : 0.0;
+  };
+  const lag::GroundCeiling unknown = [](double, double, double, double) { return 1e300; };
+  lag::FootPose left, right;
+  left.p_W = {0.3, 0.09, 0.1};
+  for (const double lift_before_moving : {0.0, 0.6}) {
+    std::vector<lag::GaitSample> plan;
+    for (int k = 0; k <= 40; ++k) {
+      const double s = k / 40.0, pitch = 25 * kDeg * std::sin(180 * kDeg * s);
+      const double move = std::clamp((s - lift_before_moving) / (1 - lift_before_moving), 0.0, 1.0);
+      right.p_W = {0.1 + 0.3 * move, -0.09, 0.13 * std::min(1.0, s / 0.6) + 0.11 * std::sin(pitch)};
+      right.rpy = {0.0, pitch, 0.0};
+      plan.push_back(sample(2.0 + 0.02 * k, 3, lag::SupportPhase::kLeft, left, right));
+    }
+    queries = 0;
+    const lag::TerrainClearance all = lag::swingTerrainClearance(plan, sole_, stairs);
+    const int all_queries = queries;
+    for (const bool known : {true, false}) {
+      const lag::GroundCeiling& ceiling = known ? exact : unknown;
+      queries = 0;
+      const lag::TerrainClearance fast =
+          lag::swingTerrainClearance(plan, sole_, stairs, 0.002, ceiling);
+      EXPECT_EQ(fast.clearance_m, all.clearance_m);
+      EXPECT_EQ(fast.t_s, all.t_s);
+      EXPECT_EQ(fast.point_W, all.point_W);
+      EXPECT_EQ(fast.sole, all.sole);
+      ASSERT_EQ(fast.first_violation.has_value(), all.first_violation.has_value());
+      if (all.first_violation) {
+        EXPECT_EQ(fast.first_violation->t_s, all.first_violation->t_s);
+        EXPECT_EQ(fast.first_violation->value, all.first_violation->value);
+      }
+      if (known)
+        EXPECT_LT(queries, all_queries / 2) << "lift " << lift_before_moving;
+      else
+        EXPECT_EQ(queries, all_queries);
+    }
+  }
 }
 
 TEST(PolygonDistance, RectanglesApartOverlappingAndTurned) {
