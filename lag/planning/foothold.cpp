@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -195,26 +196,45 @@ bool riserAhead(const Ground& ground, const Eigen::Vector2d& c, const Eigen::Vec
 // (the caller then refuses the landing).
 double edgeClearShift(const FootPose& support, const StepParams& level, Side side,
                       const GroundHeight& terrain, const FootholdOptions& sole) {
+  // how far the landing's ZMP point lies inside its support, moved by `shift`; nullopt where
+  // the sole does not rest (across an edge, or with `overhang` not even on one face) or its toe
+  // is short of a riser
+  auto clearanceAt = [&](double shift, bool overhang) -> std::optional<double> {
+    StepParams moved = level;
+    moved.lx += shift;
+    const FootPose flat = landingPose(support, moved, side);
+    const double heading = flat.yaw();
+    const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading));
+    const Ground ground = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole);
+    const double spread = overhang ? ground.plane.bearing_unevenness_m : ground.plane.unevenness_m;
+    if (spread > kMaxFootholdUnevenness_m) return std::nullopt;
+    if (sole.riser_clearance_m > 0 && riserAhead(ground, flat.p_W.head<2>(), fwd, terrain, sole))
+      return std::nullopt;
+    return supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
+  };
   for (const bool overhang : {false, true}) {
     double best_shift = 0, best_clearance = -1e9;
     for (double shift :
          {0.0, 0.01, -0.01, 0.02, -0.02, 0.03, -0.03, 0.04, -0.04, 0.05, -0.05, 0.06, -0.06}) {
-      StepParams moved = level;
-      moved.lx += shift;
-      const FootPose flat = landingPose(support, moved, side);
-      const double heading = flat.yaw();
-      const Eigen::Vector2d fwd(std::cos(heading), std::sin(heading));
-      const Ground ground = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole);
-      const double spread =
-          overhang ? ground.plane.bearing_unevenness_m : ground.plane.unevenness_m;
-      if (spread > kMaxFootholdUnevenness_m) continue;
-      const double clearance = supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
-      if (sole.riser_clearance_m > 0 && riserAhead(ground, flat.p_W.head<2>(), fwd, terrain, sole))
-        continue;
-      if (clearance >= sole.edge_clearance_m) return shift;
-      if (clearance > best_clearance) best_clearance = clearance, best_shift = shift;
+      const std::optional<double> clearance = clearanceAt(shift, overhang);
+      if (!clearance) continue;
+      if (*clearance >= sole.edge_clearance_m) return shift;
+      if (*clearance > best_clearance) best_clearance = *clearance, best_shift = shift;
     }
-    if (best_clearance > -1e9) return best_shift;
+    if (best_clearance > -1e9) {
+      // Within 6 cm no landing keeps its ZMP point inside the support: the sole would stand on
+      // an edge it cannot balance on (a 0.10 m step onto a 4 cm platform landed with its ZMP
+      // point 5.7 cm off the platform, and the walk fell). Further ahead, up to
+      // kMaxForwardShift_m, the sole may rest wholly on the next face. Only ahead: shortened
+      // instead, every step onto the platform came back beside the other foot, and the walk
+      // marked time before it.
+      for (int cm = 7; cm <= static_cast<int>(std::lround(100 * kMaxForwardShift_m)); ++cm)
+        for (const bool beyond_overhang : {false, true}) {
+          const std::optional<double> clearance = clearanceAt(0.01 * cm, beyond_overhang);
+          if (clearance && *clearance >= sole.edge_clearance_m) return 0.01 * cm;
+        }
+      return best_shift;
+    }
   }
   return 0.0;
 }

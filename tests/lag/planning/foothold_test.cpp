@@ -161,5 +161,35 @@ TEST(Foothold, TheShiftPrefersAWholeSoleThatBearsToAnOverhang) {
   EXPECT_NEAR(on_short.plane.height_m, -0.05, 1e-12);
 }
 
+// A 0.10 m step onto a 4 cm platform whose edge falls under the middle of the sole: within
+// 6 cm either way the sole straddles the edge, or its toe comes short of the riser by less than
+// asked. It moves ahead, onto the platform, by as little as puts its ZMP point the edge
+// clearance inside. Where nothing ahead rests either (treads shorter than the sole), the
+// nearest best of the 6 cm stands.
+TEST(Foothold, AStepOntoAPlatformNoNearShiftClearsMovesAheadOntoIt) {
+  const GroundHeight platform = [](double x, double) { return x >= 1.0 ? 0.04 : 0.0; };
+  FootholdOptions options;
+  options.keep_zmp_from_edges = true;
+  options.edge_clearance_m = 0.03;
+  options.support_point_x_m = -0.075;
+  options.riser_clearance_m = 0.025;
+  const Foothold f =
+      fitFoothold(standingAt(0.845, -0.09), forward(0.10), Side::kLeft, platform, options);
+  EXPECT_GT(f.lx_shift_m, 0.06);
+  EXPECT_LE(f.lx_shift_m, kMaxForwardShift_m + 1e-12);
+  EXPECT_TRUE(f.even());
+  EXPECT_NEAR(f.plane.height_m, 0.04, 1e-12);
+  const double zmp_point = 0.945 + f.lx_shift_m + options.support_point_x_m;
+  EXPECT_GE(zmp_point, 1.0 + options.edge_clearance_m - 1e-9);
+  EXPECT_LT(zmp_point, 1.0 + options.edge_clearance_m + 0.01 + 1e-9);  // the least such shift
+
+  const GroundHeight short_treads = [](double x, double) {
+    return x < 1.0 ? 0.0 : 0.04 * (1 + std::floor((x - 1.0) / 0.12));
+  };
+  const Foothold g =
+      fitFoothold(standingAt(0.845, -0.09), forward(0.10), Side::kLeft, short_treads, options);
+  EXPECT_LE(std::abs(g.lx_shift_m), 0.06 + 1e-12);
+}
+
 }  // namespace
 }  // namespace lag
