@@ -121,11 +121,38 @@ struct Ground {
   Edges edges;
   RestingPlane plane;
 };
+// [m] how far the ground under the sole's centre line and long edges, every 1 cm, rises above
+// `plane` at most: a bump narrower than the grid's 5.5 cm spacing (a bar across the path) that
+// the grid steps over
+double bumpAbove(const RestingPlane& plane, const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+                 const GroundHeight& terrain, const FootholdOptions& sole) {
+  constexpr double kStep = 0.01;  // [m]
+  const Eigen::Vector2d left(-fwd.y(), fwd.x());
+  const int n = static_cast<int>(std::lround(sole.half_length_m / kStep));
+  double bump = 0.0;
+  for (const double v : {-sole.half_width_m, 0.0, sole.half_width_m})
+    for (int i = -n; i <= n; ++i) {
+      const double u = i * kStep;
+      const Eigen::Vector2d q = c + u * fwd + v * left;
+      const double h = terrain(q.x(), q.y());
+      bump = std::max(bump, h - (plane.height_m + plane.rise_fwd * u + plane.rise_left * v));
+    }
+  return bump;
+}
+
 Ground groundUnder(const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
                    const GroundHeight& terrain, const FootholdOptions& sole) {
   Ground g;
   g.edges = edgesUnder(c, fwd, terrain, sole);
   g.plane = restingPlane(gridUnder(c, fwd, terrain, sole), g.edges.convex);
+  // A bump the grid missed that stands more than the unevenness allowed above the plane: the
+  // sole would rest on it, not on the plane (a 2 cm bar 4 cm deep between two grid points: the
+  // landing was planned flat on the floor, its swing sole 20 mm inside the bar)
+  const double bump = bumpAbove(g.plane, c, fwd, terrain, sole);
+  if (bump > kMaxFootholdUnevenness_m) {
+    g.plane.unevenness_m = std::max(g.plane.unevenness_m, bump);
+    g.plane.bearing_unevenness_m = std::max(g.plane.bearing_unevenness_m, bump);
+  }
   return g;
 }
 
@@ -212,6 +239,19 @@ double edgeClearShift(const FootPose& support, const StepParams& level, Side sid
       return std::nullopt;
     return supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
   };
+  // Within 6 cm no landing keeps its ZMP point inside the support: the sole would stand on an
+  // edge it cannot balance on (a 0.10 m step onto a 4 cm platform landed with its ZMP point 5.7
+  // cm off the platform, and the walk fell). Further ahead, up to kMaxForwardShift_m, the sole
+  // may rest wholly on the next face. Only ahead: shortened instead, every step onto the
+  // platform came back beside the other foot, and the walk marked time before it.
+  auto shiftAhead = [&]() -> std::optional<double> {
+    for (int cm = 7; cm <= static_cast<int>(std::lround(100 * kMaxForwardShift_m)); ++cm)
+      for (const bool overhang : {false, true}) {
+        const std::optional<double> clearance = clearanceAt(0.01 * cm, overhang);
+        if (clearance && *clearance >= sole.edge_clearance_m) return 0.01 * cm;
+      }
+    return std::nullopt;
+  };
   for (const bool overhang : {false, true}) {
     double best_shift = 0, best_clearance = -1e9;
     for (double shift :
@@ -222,20 +262,13 @@ double edgeClearShift(const FootPose& support, const StepParams& level, Side sid
       if (*clearance > best_clearance) best_clearance = *clearance, best_shift = shift;
     }
     if (best_clearance > -1e9) {
-      // Within 6 cm no landing keeps its ZMP point inside the support: the sole would stand on
-      // an edge it cannot balance on (a 0.10 m step onto a 4 cm platform landed with its ZMP
-      // point 5.7 cm off the platform, and the walk fell). Further ahead, up to
-      // kMaxForwardShift_m, the sole may rest wholly on the next face. Only ahead: shortened
-      // instead, every step onto the platform came back beside the other foot, and the walk
-      // marked time before it.
-      for (int cm = 7; cm <= static_cast<int>(std::lround(100 * kMaxForwardShift_m)); ++cm)
-        for (const bool beyond_overhang : {false, true}) {
-          const std::optional<double> clearance = clearanceAt(0.01 * cm, beyond_overhang);
-          if (clearance && *clearance >= sole.edge_clearance_m) return 0.01 * cm;
-        }
+      if (const std::optional<double> ahead = shiftAhead()) return *ahead;
       return best_shift;
     }
   }
+  // Nothing within 6 cm rests (a bar under each): refused, naming the step. Moved ahead
+  // instead, a 0.12 m step over a 4 cm bar became a 0.28 m one, which no shaping brings within
+  // reach, and the refusal named the first step the shaping's last try broke, not that one.
   return 0.0;
 }
 

@@ -191,5 +191,28 @@ TEST(Foothold, AStepOntoAPlatformNoNearShiftClearsMovesAheadOntoIt) {
   EXPECT_LE(std::abs(g.lx_shift_m), 0.06 + 1e-12);
 }
 
+// A 2 cm bar, 4 cm deep, across the path under a sole, between the points of the 5 x 3 grid
+// the resting plane is fitted on (a sole centred at 0.875: grid rows at 0.765, 0.82, 0.875,
+// 0.93 and 0.985): the sole would stand on the bar, so it does not rest flat on the floor.
+// Without the bar it does.
+TEST(Foothold, ABarNarrowerThanTheGridUnderTheSoleIsSeen) {
+  const GroundHeight bar = [](double x, double) { return x >= 0.88 && x <= 0.92 ? 0.02 : 0.0; };
+  const GroundHeight floor = [](double, double) { return 0.0; };
+  FootholdOptions options;
+  const SoleGround on_bar = groundUnderSole({0.875, 0.09}, 0.0, bar, options);
+  EXPECT_NEAR(on_bar.plane.unevenness_m, 0.02, 1e-9);
+  EXPECT_NEAR(on_bar.plane.bearing_unevenness_m, 0.02, 1e-9);
+  const SoleGround on_floor = groundUnderSole({0.875, 0.09}, 0.0, floor, options);
+  EXPECT_EQ(on_floor.plane.unevenness_m, 0.0);
+  EXPECT_EQ(on_floor.plane.height_m, 0.0);
+  // a landing there is not kept flat on the floor: moved (here ahead, past the bar) or refused
+  options.keep_zmp_from_edges = true;
+  options.support_point_x_m = -0.045;
+  const Foothold f =
+      fitFoothold(standingAt(0.755, -0.09), forward(0.12), Side::kLeft, bar, options);
+  const double heel = 0.875 + f.lx_shift_m - options.half_length_m;
+  EXPECT_TRUE(!f.rests() || heel > 0.92) << f.lx_shift_m;
+}
+
 }  // namespace
 }  // namespace lag
