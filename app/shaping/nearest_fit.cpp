@@ -19,15 +19,20 @@ constexpr int kBisections = 5;
 constexpr int kTerrainBisections = 3;
 constexpr int kShapingBudget = 12;  // per candidate: a short search, as for a step changed online
 
-// the candidate shaped as `run` shapes it, then the plan check at the model's tick;
-// `rescue`: the shaping's second search for a walk its first one does not fit (off for the
-// terrain's candidates, each a world of its own: a search ten times as long per candidate)
+// How long a candidate's shaping searches
+enum class Search {
+  kShort,             // a short first search (kShapingBudget), then the rescue
+  kShortNoRescue,     // the terrain's candidates, each a world of its own: a tenth of the cost
+  kAsRun,             // exactly as `run` shapes
+};
+
+// the candidate shaped, then the plan check at the model's tick
 bool fits(Scenario candidate, const mjModel* m, const RobotModel& robot, const mjData* initial,
-          const LagModel& lag_model, bool rescue = true) {
+          const LagModel& lag_model, Search search = Search::kShort) {
   try {
     ShapingOptions options;
-    options.budget = kShapingBudget;
-    if (!rescue) options.rescue_budget = 0;
+    if (search != Search::kAsRun) options.budget = kShapingBudget;
+    if (search == Search::kShortNoRescue) options.rescue_budget = 0;
     ShapingReport shaping = shapeScenario(candidate, m, robot, initial, lag_model, options);
     const WalkPlan plan = shapedPlan(shaping, [&] {
       return planScenarioWalk(m, robot, candidate, initial, lag_model);
@@ -211,15 +216,17 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
   const double longest = longestStep(s), widest = widestStep(s);
   const bool lengthwise = longest > 0.02;
   const bool widthwise = std::abs(widest - kStandingWidth_m) > 0.02;
-  const bool try_steps = s.walk->terrain == TerrainMode::kFlat && (lengthwise || widthwise);
   const TerrainHeights heights = terrainHeights(s.terrain);
+  // followed terrain with nothing on it is flat ground too: scaled footholds meet no edge
+  const bool try_steps = (s.walk->terrain == TerrainMode::kFlat || !heights.any()) &&
+                         (lengthwise || widthwise);
   const bool try_terrain = s.walk->terrain == TerrainMode::kFollow && heights.any();
   // up to 18 s of plans on stairs: a bar for a person watching, candidate by candidate (the
   // most each direction can take; a scan that fits early ends sooner)
   std::optional<ProgressBar> bar;
   if (progress)
     bar.emplace("nearest fit", (try_steps ? 1 + kBisections : 0) +
-                                   (try_terrain ? 9 + kTerrainBisections : 0) + 1 + kBisections);
+                                   (try_terrain ? 10 + kTerrainBisections : 0) + 1 + kBisections);
   const auto tried_one = [&](const char* what, double x, bool fit) {
     char item[64];
     std::snprintf(item, sizeof(item), "%s %.2f: %s", what, x, fit ? "fits" : "no");
@@ -246,18 +253,26 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
     // (the terrain the plan's footholds are fitted to), the robot placed on it as at a start.
     // Scanned down before the bisection: lower is not always easier (stairs_up_10cm's walk
     // fits its 10 cm stairs, and on 1.4 cm ones puts the lead foot out of reach at step 7)
-    const double k = scanThenBisect(1.0, 0.1, [&](double x) {
+    const auto fitsLower = [&](double x, Search search) {
       const Scenario lower = withTerrainScaled(s, x);
       bool fit = false;
       try {
         const PlacedScenario world = placeScenario(lower);
-        fit = fits(lower, world.m(), world.robot, world.data.get(), world.lag_model,
-                   /*rescue=*/false);
+        fit = fits(lower, world.m(), world.robot, world.data.get(), world.lag_model, search);
       } catch (const std::exception&) {
         // a lower world the bench cannot build does not fit
       }
-      return tried_one("terrain", x, fit);
-    });
+      return tried_one(search == Search::kAsRun ? "terrain as run" : "terrain", x, fit);
+    };
+    double k = scanThenBisect(1.0, 0.1, [&](double x) { return fitsLower(x, Search::kShortNoRescue); });
+    // None fits with the short search: the lowest shaped exactly as `run` shapes it, and up
+    // from there in tenths while that fits (a walk down 2 cm stairs in 0.20 m steps fitted
+    // nowhere with the short search, and at a tenth as `run` shapes it). Only then is "no
+    // terrain fits" what `run` would find.
+    if (std::isnan(k) && fitsLower(0.1, Search::kAsRun)) {
+      k = 0.1;
+      while (k < 0.85 && fitsLower(k + 0.1, Search::kAsRun)) k += 0.1;
+    }
     if (!std::isnan(k)) {
       out.found = true;
       out.text = lowerTerrainText(k, heights);
