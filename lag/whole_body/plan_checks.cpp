@@ -52,6 +52,9 @@ std::string PlanViolation::message() const {
   std::ostringstream out;
   out << kindName(kind) << ": " << what << " at step " << step << ", t = " << t_s << " s: " << value
       << " beyond the limit " << limit;
+  if (has_worst)
+    out << "; at worst " << worst_what << " at step " << worst_step << ", t = " << worst_t_s
+        << " s: " << worst_value << " beyond the limit " << worst_limit;
   return out.str();
 }
 
@@ -61,36 +64,53 @@ std::vector<PlanViolation> firstViolationOfEachKind(const std::vector<PlannedJoi
   if (limits.lo.size() != n || limits.hi.size() != n || limits.max_speed.size() != n ||
       limits.nominal_torque.size() != n)
     throw std::invalid_argument("checkJointLimits: every limit needs one entry per joint");
-  // one scan in time order; a kind is recorded the first time it is broken, so the list
-  // comes out earliest first (within a tick: range, then speed, then torque)
-  std::vector<PlanViolation> out;
-  bool range = false, speed = false, torque = false;
+  // One scan in time order; a kind is recorded the first time it is broken, so the list
+  // comes out earliest first (within a tick: range, then speed, then torque). The scan goes
+  // on to the end for the worst of each kind: how far past its bound (range, rad), or its
+  // value over the bound (speed, torque).
+  constexpr int kKinds = 3;
+  std::optional<PlanViolation> first[kKinds], worst[kKinds];
+  double worst_by[kKinds] = {0.0, 1.0, 1.0};
+  std::vector<int> order;  // kinds in the order first met
   for (const PlannedJointSample& s : plan) {
     if (s.q.size() != n || s.qd.size() != n || (s.tau.size() != 0 && s.tau.size() != n))
       throw std::invalid_argument("checkJointLimits: a sample's size is not the joints'");
-    auto found = [&](PlanViolation::Kind kind, Eigen::Index j, double value, double limit) {
-      out.push_back({kind, s.step, s.t_s, limits.names[static_cast<size_t>(j)], value, limit});
+    auto met = [&](int kind, Eigen::Index j, double value, double limit, double by) {
+      const PlanViolation v{static_cast<PlanViolation::Kind>(kind), s.step, s.t_s,
+                            limits.names[static_cast<size_t>(j)], value, limit};
+      if (!first[kind]) {
+        first[kind] = v;
+        order.push_back(kind);
+      }
+      if (by > worst_by[kind]) worst_by[kind] = by, worst[kind] = v;
     };
-    for (Eigen::Index j = 0; j < n && !range; ++j) {
-      if (s.q[j] < limits.lo[j] || s.q[j] > limits.hi[j]) {
-        found(PlanViolation::Kind::kRange, j, s.q[j],
-              s.q[j] < limits.lo[j] ? limits.lo[j] : limits.hi[j]);
-        range = true;
-      }
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (s.q[j] < limits.lo[j])
+        met(0, j, s.q[j], limits.lo[j], limits.lo[j] - s.q[j]);
+      else if (s.q[j] > limits.hi[j])
+        met(0, j, s.q[j], limits.hi[j], s.q[j] - limits.hi[j]);
     }
-    for (Eigen::Index j = 0; j < n && !speed; ++j) {
-      if (std::abs(s.qd[j]) > limits.max_speed[j]) {
-        found(PlanViolation::Kind::kSpeed, j, s.qd[j], limits.max_speed[j]);
-        speed = true;
-      }
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (std::abs(s.qd[j]) > limits.max_speed[j])
+        met(1, j, s.qd[j], limits.max_speed[j], std::abs(s.qd[j]) / limits.max_speed[j]);
+    for (Eigen::Index j = 0; j < s.tau.size(); ++j)
+      if (std::abs(s.tau[j]) > limits.nominal_torque[j])
+        met(2, j, s.tau[j], limits.nominal_torque[j],
+            std::abs(s.tau[j]) / limits.nominal_torque[j]);
+  }
+  std::vector<PlanViolation> out;
+  for (const int kind : order) {
+    PlanViolation v = *first[kind];
+    const PlanViolation& w = *worst[kind];
+    if (w.t_s != v.t_s || w.what != v.what) {
+      v.has_worst = true;
+      v.worst_step = w.step;
+      v.worst_t_s = w.t_s;
+      v.worst_what = w.what;
+      v.worst_value = w.value;
+      v.worst_limit = w.limit;
     }
-    for (Eigen::Index j = 0; j < s.tau.size() && !torque; ++j) {
-      if (std::abs(s.tau[j]) > limits.nominal_torque[j]) {
-        found(PlanViolation::Kind::kTorque, j, s.tau[j], limits.nominal_torque[j]);
-        torque = true;
-      }
-    }
-    if (range && speed && torque) break;
+    out.push_back(v);
   }
   return out;
 }

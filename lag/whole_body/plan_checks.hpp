@@ -6,6 +6,7 @@
 #include <array>
 #include <functional>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -35,12 +36,23 @@ struct PlannedJointSample {
 
 struct PlanViolation {
   enum class Kind { kRange, kSpeed, kTorque, kFootClearance, kTerrainClearance };
+  PlanViolation() = default;
+  PlanViolation(Kind k, int at_step, double t, std::string name, double v, double bound)
+      : kind(k), step(at_step), t_s(t), what(std::move(name)), value(v), limit(bound) {}
   Kind kind = Kind::kRange;
   int step = 0;
   double t_s = 0.0;    // [s]
   std::string what;    // the joint's name, or "l_sole" / "r_sole" for the swing foot
   double value = 0.0;  // [rad], [rad/s], [N·m] or [m]
   double limit = 0.0;  // the bound it crosses, same unit
+  // Range, speed and torque: the worst of the same kind over the whole plan, when it is not
+  // the first (the first is often a hair past the bound, the worst far past it: a stance
+  // ankle 0.008 deg past -25 deg at 8.39 s and 17.9 deg past at 9.57 s)
+  bool has_worst = false;
+  int worst_step = 0;
+  double worst_t_s = 0.0;
+  std::string worst_what;
+  double worst_value = 0.0, worst_limit = 0.0;
   std::string message() const;
 };
 

@@ -77,6 +77,35 @@ TEST_F(PlanChecks, NamesTheJointThatMovesTooFast) {
   EXPECT_EQ(v->step, 2);
   EXPECT_NEAR(v->value, -5.5, 1e-12);
   EXPECT_NEAR(v->limit, 5.0, 1e-12);
+  // the faster one later is the worst: named after the first (9 / 5.236 > 5.5 / 5)
+  ASSERT_TRUE(v->has_worst);
+  EXPECT_EQ(v->worst_what, "r_ankle_roll");
+  EXPECT_EQ(v->worst_step, 4);
+  EXPECT_NEAR(v->worst_t_s, 2.5, 1e-12);
+  EXPECT_NEAR(v->worst_value, 9.0, 1e-12);
+  EXPECT_NE(v->message().find("; at worst r_ankle_roll at step 4, t = 2.5 s: 9 beyond"),
+            std::string::npos)
+      << v->message();
+}
+
+// A hair past the bound first, far past it later: the refusal gives both. Alone (the first is
+// the worst) it gives the first only.
+TEST_F(PlanChecks, ARangeBrokenByAHairFirstAndFarLaterGivesTheWorstToo) {
+  const int ankle = joint("r_ankle_pitch");
+  plan_[100].q[ankle] = limits_.lo[ankle] - 0.0001;
+  const auto alone = lag::checkJointLimits(plan_, limits_);
+  ASSERT_TRUE(alone);
+  EXPECT_FALSE(alone->has_worst);
+  EXPECT_EQ(alone->message().find("at worst"), std::string::npos) << alone->message();
+  for (size_t k = 150; k < 160; ++k) plan_[k].q[ankle] = limits_.lo[ankle] - 0.05 * (k - 149);
+  const auto v = lag::checkJointLimits(plan_, limits_);
+  ASSERT_TRUE(v);
+  EXPECT_NEAR(v->t_s, 1.0, 1e-12);
+  ASSERT_TRUE(v->has_worst);
+  EXPECT_EQ(v->worst_what, "r_ankle_pitch");
+  EXPECT_NEAR(v->worst_t_s, 1.59, 1e-12);
+  EXPECT_NEAR(v->worst_value, limits_.lo[ankle] - 0.5, 1e-12);
+  EXPECT_NEAR(v->worst_limit, limits_.lo[ankle], 1e-12);
 }
 
 TEST_F(PlanChecks, NamesTheJointAboveItsNominalTorque) {
