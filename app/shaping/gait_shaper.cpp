@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <tuple>
 #include <utility>
 #include <nlopt.hpp>
 
@@ -103,7 +104,12 @@ lag::PlanUsage planUsage(const WalkPlan& plan, const RobotModel& robot, const La
   // read them; the score reads the shortfall alone)
   if (plan.joints.empty() || plan.unreachable) {
     u.complete = false;
-    if (plan.unreachable) u.reach_shortfall_m = plan.unreachable->distance_m - plan.unreachable->reach_m;
+    if (plan.unreachable) {
+      u.reach_shortfall_m = plan.unreachable->distance_m - plan.unreachable->reach_m;
+      // planned on past it (plan_past_reach): the walk's worst, not the first tick's
+      if (std::isfinite(plan.max_reach_shortfall_m))
+        u.reach_shortfall_m = std::max(u.reach_shortfall_m, plan.max_reach_shortfall_m);
+    }
     if (plan.joints.empty()) return u;
   }
   const lag::PeakUsage peak = lag::peakUsage(plan.joints, lagJointLimits(lag_model, robot));
@@ -124,6 +130,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
                             const ShapingOptions& options) {
   ShapingReport report;
   if (!s.walk || !s.gait.shaping_auto) return report;
+  const Scenario unshaped = s;  // for a retry (below)
   const auto wall_start = std::chrono::steady_clock::now();
   report.applied = true;
 
@@ -184,10 +191,12 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   // is given, which the search has just planned, and comes back to points it has seen (a
   // 29 s walk's plan is 45 ms at the coarse 4 ms tick; the fine stage's has four times the
   // ticks).
-  std::map<std::pair<double, std::vector<double>>, std::pair<double, lag::PlanUsage>> seen;
+  // (keyed by tick and by how a plan out of reach is scored: `past_reach`, below)
+  const bool past_reach = options.score_worst_reach;
+  std::map<std::tuple<double, bool, std::vector<double>>, std::pair<double, lag::PlanUsage>> seen;
   auto evaluate = [&](const std::vector<double>& x) {
     ++report.evaluations;
-    const auto known = seen.find({dt, x});
+    const auto known = seen.find({dt, past_reach, x});
     if (known != seen.end()) {
       ++report.repeats;
       last_usage = known->second.second;
@@ -198,7 +207,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     lag::PlanUsage usage;
     std::optional<WalkPlan> plan;
     try {
-      plan = planScenarioWalk(m, robot, trial, initial, lag_model, dt, terrain);
+      plan = planScenarioWalk(m, robot, trial, initial, lag_model, dt, terrain, past_reach);
       usage = planUsage(*plan, robot, lag_model);
       if (dt != 0.0) plan.reset();  // a coarse plan is only the search's
     } catch (const InputError&) {
@@ -209,7 +218,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     last_usage = usage;
     double score = lag::shapingScore(usage);
     if (options.closed_loop && score > 0.0) score = std::min(score, options.closed_loop(trial));
-    seen.emplace(std::make_pair(dt, x), std::make_pair(score, usage));
+    seen.emplace(std::make_tuple(dt, past_reach, x), std::make_pair(score, usage));
     const bool within = lag::withinPlanLimits(usage);
     if (std::make_pair(within, score) > std::make_pair(best_within, best)) {
       best = score;
@@ -388,6 +397,41 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   report.binding = lag::bindingLimit(best_usage);
   report.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+  // No fit anywhere, a foot out of reach at the rules' values or the first search's best: all
+  // of it again, with each plan out of reach scored by the walk's worst shortfall (planned on
+  // past the first tick out of reach, which is barely past the leg, a tick's travel, and
+  // leaves a search little to follow). Only then: scored so from the start, 42 of 44 flat
+  // walks of 0.14-0.20 m steps fitted instead of 40, but ramp_up_10deg and nc_platform_up_5cm
+  // found other fits, which failed in closed loop.
+  if (!options.score_worst_reach && options.worst_reach_retry && !(report.score > 0.0) &&
+      report.rescue.ran &&
+      (report.binding_start == "reach" || report.rescue.first_binding == "reach" ||
+       report.usage.outOfReach())) {
+    ShapingOptions again = options;
+    again.score_worst_reach = true;
+    Scenario retried = unshaped;
+    ShapingReport second = shapeScenario(retried, m, robot, initial, lag_model, again);
+    report.retry.ran = true;
+    report.retry.plans = second.plans();
+    report.retry.score = second.score;
+    report.retry.binding = second.binding;
+    if (second.score > 0.0) {
+      second.evaluations += report.evaluations;
+      second.repeats += report.repeats;
+      second.score_start = report.score_start;
+      second.binding_start = report.binding_start;
+      second.wall_s += report.wall_s;
+      second.retry = report.retry;
+      second.retry.first = report.rescue;
+      s = std::move(retried);
+      return second;
+    }
+    // the first try stands; what the retry cost is counted all the same
+    report.evaluations += second.evaluations;
+    report.repeats += second.repeats;
+    report.wall_s += second.wall_s;
+  }
   return report;
 }
 
@@ -415,9 +459,18 @@ std::string shapingSummary(const ShapingReport& r) {
     parts += std::to_string(r.rescue.local_plans) + " of the search with each limit a constraint";
     if (r.rescue.global_plans > 0)
       parts += ", " + std::to_string(r.rescue.global_plans) + " of the global search";
+
     std::snprintf(buf, sizeof(buf), "  rescue:          from %.2f (binding %s) after the first search: %s; %s\n",
                   r.rescue.first_score, r.rescue.first_binding.c_str(), parts.c_str(),
                   r.rescue.fitted ? "fits" : "no fit, the first search's values stand");
+    out += buf;
+  }
+  if (r.retry.ran) {
+    std::snprintf(buf, sizeof(buf),
+                  "  retry:           no fit with a foot out of reach scored by its first tick; "
+                  "scored by the walk's worst reach shortfall, %d plans: %s (%.2f, binding %s)\n",
+                  r.retry.plans, r.retry.score > 0.0 ? "fits" : "no fit, the first try stands",
+                  r.retry.score, r.retry.binding.c_str());
     out += buf;
   }
   for (const ShapedValue& v : r.values) {

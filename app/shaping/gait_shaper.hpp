@@ -53,6 +53,14 @@ struct ShapingReport {
   int repeats = 0;      // of those, points planned before at the same tick: no plan made again
   int plans() const { return evaluations - repeats; }
   RescueReport rescue;
+  // the retry scoring the walk's worst reach shortfall (ShapingOptions::worst_reach_retry)
+  struct Retry {
+    bool ran = false;
+    int plans = 0;
+    double score = 0.0;
+    std::string binding;
+    RescueReport first;  // of the try before it, when the retry's result is the one kept
+  } retry;
   double wall_s = 0.0;
   // The chosen shaping's plan at the model's tick, when the fine stage made it: the very plan
   // the plan check would make again (planScenarioWalk of the shaped scenario), which
@@ -92,6 +100,11 @@ struct ShapingOptions {
   int rescue_local_budget = 30;
   int rescue_refine = 20;
   int rescue_fine_budget = 10;
+  // A walk that neither search fits, a foot out of reach after the first: the whole shaping
+  // again with each plan out of reach scored by the walk's worst shortfall instead of the
+  // first tick's (score_worst_reach; WalkPlan::max_reach_shortfall_m), kept if it fits
+  bool worst_reach_retry = true;
+  bool score_worst_reach = false;
   bool global = false;           // a global search first (tune), then the local one
   unsigned seed = 1;             // of the global search
   // extra objective terms (tune --closed-loop): called with the shaped scenario, returns a

@@ -31,7 +31,10 @@ bool fits(Scenario candidate, const mjModel* m, const RobotModel& robot, const m
           const LagModel& lag_model, Search search = Search::kShort) {
   try {
     ShapingOptions options;
-    if (search != Search::kAsRun) options.budget = kShapingBudget;
+    if (search != Search::kAsRun) {
+      options.budget = kShapingBudget;
+      options.worst_reach_retry = false;  // a short search: no second try
+    }
     if (search == Search::kShortNoRescue) options.rescue_budget = 0;
     ShapingReport shaping = shapeScenario(candidate, m, robot, initial, lag_model, options);
     const WalkPlan plan = shapedPlan(shaping, [&] {

@@ -12,17 +12,37 @@
 #include "lag/whole_body/support_torques.hpp"
 
 namespace rh1 {
+namespace {
+
+// [m] the worst of hip-to-ankle distance past thigh + shank from tick k (sample, ref) to the
+// walk's end, planning on past the first foot out of reach (WalkPlan::max_reach_shortfall_m)
+double worstReachShortfall(lag::TwoStagePlanner& planner, StepChanges& changes,
+                           lag::WholeBodyReferenceSolver& solver, lag::GaitSample sample,
+                           lag::WholeBodyReference ref, const double full_reach[2], long k,
+                           long ticks) {
+  double worst = 0.0;
+  for (;;) {
+    worst = std::max({worst, ref.left.hip_to_ankle_m - full_reach[0],
+                      ref.right.hip_to_ankle_m - full_reach[1]});
+    if (++k >= ticks || planner.finished()) return worst;
+    changes.applyDue(planner.time(), planner);
+    sample = planner.step();
+    ref = solver.solve(sample);
+  }
+}
+
+}  // namespace
 
 WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
                   const mjData* initial, const LagModel& lag_model, double plan_dt_s,
-                  const lag::GroundHeight& terrain) {
+                  const lag::GroundHeight& terrain, bool plan_past_reach) {
   return planScenarioWalk(m, robot, s,
                           prepareWalk(m, robot, s, initial, lag_model, plan_dt_s, terrain),
-                          lag_model);
+                          lag_model, plan_past_reach);
 }
 
 WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& s,
-                  const WalkSetup& setup, const LagModel& lag_model) {
+                  const WalkSetup& setup, const LagModel& lag_model, bool plan_past_reach) {
   std::unique_ptr<lag::TwoStagePlanner> planner = makePlanner(setup, s, lag_model);
   StepChanges changes(setup, s);
   const lag::WholeBodyLayout layout = lag::WholeBodyLayout::fromTree(lag_model.tree);
@@ -48,6 +68,9 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
     if (!plan.unreachable) plan.unreachable = planner->unreachableAhead();
     if (plan.unreachable) {
       plan.unreachable_where = where(plan.unreachable->step);
+      if (plan_past_reach && !plan.unreachable->tooNear())
+        plan.max_reach_shortfall_m = worstReachShortfall(*planner, changes, solver, sample, ref,
+                                                         full_reach, k, ticks);
       break;
     }
     plan.samples.push_back(sample);

@@ -26,6 +26,12 @@ struct WalkPlan {
   // before the tick it is met on: every figure below covers only the ticks before it.
   std::optional<lag::UnreachableFoot> unreachable;
   std::string unreachable_where;
+  // [m] with a foot out of reach (too far, not too near) and `plan_past_reach`: how far past
+  // its leg's reach any planned ankle goes over the rest of the walk, planned on with the legs
+  // pointed at the feet they miss (NaN: not planned on). The first tick out of reach is barely
+  // past it (a tick's travel), which tells a search little about how far a shaping is from
+  // reaching; the walk's worst does.
+  double max_reach_shortfall_m = std::nan("");
   std::vector<lag::GaitSample> samples;
   std::vector<lag::Configuration> configs;
   std::vector<lag::PlannedJointSample> joints;  // q, q̇, predicted τ per tick
@@ -51,12 +57,14 @@ struct WalkPlan {
 
 // Plans until the walk is finished or the scenario's duration, whichever comes first: the
 // whole-body plan of a scenario (lag::planWalk is the first stage's alone, footsteps and COM).
+// `plan_past_reach`: on past a foot out of reach, for max_reach_shortfall_m alone (it costs the
+// rest of the walk's plan).
 WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
-                  const WalkSetup& setup, const LagModel& lag_model);
+                  const WalkSetup& setup, const LagModel& lag_model, bool plan_past_reach = false);
 // The same from the placed state; plan_dt_s > 0: at that tick instead of the model's timestep;
 // `terrain`: terrainOf(m, initial), shared by many plans (empty: one is made).
 WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scenario& scenario,
                   const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0,
-                  const lag::GroundHeight& terrain = {});
+                  const lag::GroundHeight& terrain = {}, bool plan_past_reach = false);
 
 }  // namespace rh1

@@ -142,6 +142,55 @@ TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
   EXPECT_FALSE(plan.unreachable);
 }
 
+// 0.2 m steps of 1.2 s: the first try (first search and rescue) ends with a foot out of reach,
+// its plans scored by the first tick's shortfall; the retry, scoring the walk's worst
+// shortfall, fits it, and its plan keeps every limit. Without the retry it is refused.
+TEST(GaitShaperTest, TheRetryScoringTheWorstReachShortfallFitsWhatTheFirstTryLeavesOutOfReach) {
+  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) +
+                                 "/scenarios/newcomer/nc_straight_0.2m_steps_1.2s.xml");
+  const PlacedScenario w = placeScenario(s);
+  ShapingOptions no_retry;
+  no_retry.worst_reach_retry = false;
+  Scenario first = s;
+  const ShapingReport refused =
+      shapeScenario(first, w.m(), w.robot, w.data.get(), w.lag_model, no_retry);
+  EXPECT_LT(refused.score, 0.0);
+  EXPECT_TRUE(refused.rescue.ran);
+  EXPECT_FALSE(refused.retry.ran);
+  Scenario retried = s;
+  const ShapingReport fitted = shapeScenario(retried, w.m(), w.robot, w.data.get(), w.lag_model);
+  EXPECT_TRUE(fitted.retry.ran);
+  EXPECT_GT(fitted.score, 0.0);
+  EXPECT_GT(fitted.retry.score, 0.0);
+  EXPECT_GT(fitted.evaluations, refused.evaluations);  // both tries counted
+  EXPECT_NE(shapingSummary(fitted).find("retry:"), std::string::npos);
+  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, retried, w.data.get(), w.lag_model);
+  EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
+  EXPECT_FALSE(plan.unreachable);
+}
+
+// Planned on past a foot out of reach, a plan gives the walk's worst shortfall, at least the
+// first tick's; by default it stops there and gives none.
+TEST(GaitShaperTest, APlanOnPastAFootOutOfReachGivesTheWalksWorstShortfall) {
+  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) +
+                                 "/scenarios/expected_fail/walk_step_too_long.xml");
+  s.gait.shaping_auto = false;
+  const PlacedScenario w = placeScenario(s);
+  const WalkPlan stopped = planScenarioWalk(w.m(), w.robot, s, w.data.get(), w.lag_model, 0.004);
+  ASSERT_TRUE(stopped.unreachable);
+  EXPECT_TRUE(std::isnan(stopped.max_reach_shortfall_m));
+  const WalkPlan on =
+      planScenarioWalk(w.m(), w.robot, s, w.data.get(), w.lag_model, 0.004, {}, true);
+  ASSERT_TRUE(on.unreachable);
+  const double first = on.unreachable->distance_m - on.unreachable->reach_m;
+  EXPECT_EQ(on.unreachable->t_s, stopped.unreachable->t_s);
+  // the 0.6 m steps take the ankle centimetres past the leg's 0.58 m, the first tick (one
+  // 4 ms tick's travel) a few millimetres
+  EXPECT_GT(first, 0.0);
+  EXPECT_GT(on.max_reach_shortfall_m, 0.02);
+  EXPECT_GT(on.max_reach_shortfall_m, 5 * first);
+}
+
 // The same walk from the rules' start alone (no first search): its foot 0.5 mm out of reach.
 // The rescue first lowers com_height by bisection until it reaches, then fits the rest.
 TEST(GaitShaperTest, TheRescueLowersTheComIntoReachFirst) {
