@@ -1,7 +1,6 @@
 #include "app/walk/walk_setup.hpp"
 
 #include <cmath>
-#include <cstdlib>
 
 #include "app/core/errors.hpp"
 #include "app/world/mujoco_handles.hpp"
@@ -38,7 +37,7 @@ WalkSetup makeWalkSetup(const mjModel* m, const RobotModel& robot, const Scenari
                         const mjData* initial, double plan_dt_s, const lag::GroundHeight& terrain) {
   WalkSetup w;
   w.terrain = terrain ? terrain : terrainOf(m, initial);
-  if (!std::getenv("RH1_NOCEIL")) w.terrain_ceiling = terrainCeilingOf(m);
+  w.terrain_ceiling = terrainCeilingOf(m);
 
   w.request.left0 = solePose(initial, robot.sole_sites[0]);
   w.request.right0 = solePose(initial, robot.sole_sites[1]);
