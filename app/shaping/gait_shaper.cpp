@@ -21,6 +21,10 @@ namespace {
 
 // [of com_height's range] where the rescue's bisection into reach stops: 1 mm of the usual 5 cm
 constexpr double kComBisectionTolerance = 0.02;
+// A first try's best above this (past its limits by at most two target margins in all) is near
+// enough to a fit for the worst-reach retry to look again (0.2 m steps of 1.2 s: -0.86, the
+// ankle's range, after a start out of reach; the retry fits them)
+constexpr double kRetryNear = -2.0;
 
 // The shaping attributes of <gait> and <walk>, read and written by name (lag's variables are
 // named after them).
@@ -404,10 +408,14 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   // leaves a search little to follow). Only then: scored so from the start, 42 of 44 flat
   // walks of 0.14-0.20 m steps fitted instead of 40, but ramp_up_10deg and nc_platform_up_5cm
   // found other fits, which failed in closed loop.
+  // A walk that started out of reach and ended past another limit is retried only when near a
+  // fit (above kRetryNear): 5 cm stairs down facing forward end 17.9 deg past the ankle's range
+  // (-8.95), where the retry found nothing in 222 plans and the refusal took 30 s instead of 18.
+  const bool ends_out_of_reach =
+      report.rescue.first_binding == "reach" || report.usage.outOfReach();
+  const bool near_after_out_of_reach = report.binding_start == "reach" && report.score > kRetryNear;
   if (!options.score_worst_reach && options.worst_reach_retry && !(report.score > 0.0) &&
-      report.rescue.ran &&
-      (report.binding_start == "reach" || report.rescue.first_binding == "reach" ||
-       report.usage.outOfReach())) {
+      report.rescue.ran && (ends_out_of_reach || near_after_out_of_reach)) {
     ShapingOptions again = options;
     again.score_worst_reach = true;
     Scenario retried = unshaped;
