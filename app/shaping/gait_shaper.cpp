@@ -410,7 +410,8 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   // found other fits, which failed in closed loop.
   // A walk that started out of reach and ended past another limit is retried only when near a
   // fit (above kRetryNear): 5 cm stairs down facing forward end 17.9 deg past the ankle's range
-  // (-8.95), where the retry found nothing in 222 plans and the refusal took 30 s instead of 18.
+  // (-8.95), where the retry found nothing in 222 plans and the refusal, nearest fit included,
+  // took 30 s (24 s without it).
   const bool ends_out_of_reach =
       report.rescue.first_binding == "reach" || report.usage.outOfReach();
   const bool near_after_out_of_reach = report.binding_start == "reach" && report.score > kRetryNear;
@@ -431,7 +432,6 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
       second.binding_start = report.binding_start;
       second.wall_s += report.wall_s;
       second.retry = report.retry;
-      second.retry.first = report.rescue;
       s = std::move(retried);
       return second;
     }
@@ -467,7 +467,6 @@ std::string shapingSummary(const ShapingReport& r) {
     parts += std::to_string(r.rescue.local_plans) + " of the search with each limit a constraint";
     if (r.rescue.global_plans > 0)
       parts += ", " + std::to_string(r.rescue.global_plans) + " of the global search";
-
     std::snprintf(buf, sizeof(buf), "  rescue:          from %.2f (binding %s) after the first search: %s; %s\n",
                   r.rescue.first_score, r.rescue.first_binding.c_str(), parts.c_str(),
                   r.rescue.fitted ? "fits" : "no fit, the first search's values stand");

@@ -59,7 +59,6 @@ struct ShapingReport {
     int plans = 0;
     double score = 0.0;
     std::string binding;
-    RescueReport first;  // of the try before it, when the retry's result is the one kept
   } retry;
   double wall_s = 0.0;
   // The chosen shaping's plan at the model's tick, when the fine stage made it: the very plan
