@@ -415,8 +415,12 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   const bool ends_out_of_reach =
       report.rescue.first_binding == "reach" || report.usage.outOfReach();
   const bool near_after_out_of_reach = report.binding_start == "reach" && report.score > kRetryNear;
+  // A plan within every limit is a fit for the plan check, whatever target margin it misses:
+  // the retry is for walks refused. (nc_platform_up_3cm's fine stage ends at -0.03, toe
+  // bearing, inside every limit; its retry found nothing better in 76 plans, 2.4 s.)
+  const bool refused = !lag::withinPlanLimits(report.usage);
   if (!options.score_worst_reach && options.worst_reach_retry && !(report.score > 0.0) &&
-      report.rescue.ran && (ends_out_of_reach || near_after_out_of_reach)) {
+      refused && report.rescue.ran && (ends_out_of_reach || near_after_out_of_reach)) {
     ShapingOptions again = options;
     again.score_worst_reach = true;
     Scenario retried = unshaped;

@@ -169,6 +169,22 @@ TEST(GaitShaperTest, TheRetryScoringTheWorstReachShortfallFitsWhatTheFirstTryLea
   EXPECT_FALSE(plan.unreachable);
 }
 
+// A first try that ends inside every limit, only short of a target margin, is a fit for the
+// plan check: it is not retried. The step onto the 3 cm platform started out of reach and ends
+// at -0.03 (toe bearing) inside every limit; its retry had found nothing better in 76 plans.
+TEST(GaitShaperTest, AFirstTryInsideEveryLimitIsNotRetried) {
+  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) +
+                                 "/scenarios/newcomer/nc_platform_up_3cm.xml");
+  const PlacedScenario w = placeScenario(s);
+  const ShapingReport r = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
+  ASSERT_EQ(r.binding_start, "reach");
+  ASSERT_TRUE(r.rescue.ran);
+  ASSERT_LE(r.score, 0.0);  // the case this test is about: short of a target, not of a limit
+  EXPECT_TRUE(lag::withinPlanLimits(r.usage));
+  EXPECT_FALSE(r.retry.ran);
+  EXPECT_EQ(shapingSummary(r).find("retry:"), std::string::npos);
+}
+
 // Planned on past a foot out of reach, a plan gives the walk's worst shortfall, at least the
 // first tick's; by default it stops there and gives none.
 TEST(GaitShaperTest, APlanOnPastAFootOutOfReachGivesTheWalksWorstShortfall) {
