@@ -25,6 +25,10 @@ constexpr double kComBisectionTolerance = 0.02;
 // enough to a fit for the worst-reach retry to look again (0.2 m steps of 1.2 s: -0.86, the
 // ankle's range, after a start out of reach; the retry fits them)
 constexpr double kRetryNear = -2.0;
+// The rescue's constrained local search starts again from its best, up to kLocalRestarts
+// times, while a run raised the worst normalised margin by kLocalRestartGain or more.
+constexpr int kLocalRestarts = 1;
+constexpr double kLocalRestartGain = 0.1;
 
 // The shaping attributes of <gait> and <walk>, read and written by name (lag's variables are
 // named after them).
@@ -302,6 +306,55 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     return true;
   };
 
+  // No fit, a foot out of reach at the rules' values or the first search's best: all of it
+  // again, with each plan out of reach scored by the walk's worst shortfall (planned on past
+  // the first tick out of reach, which is barely past the leg, a tick's travel, and leaves a
+  // search little to follow). Only then: scored so from the start, 42 of 44 flat walks of
+  // 0.14-0.20 m steps fitted instead of 40, but ramp_up_10deg and nc_platform_up_5cm found
+  // other fits, which failed in closed loop.
+  // A walk that started out of reach and ended past another limit is retried only when near a
+  // fit (above kRetryNear): 5 cm stairs down facing forward end 17.9 deg past the ankle's range
+  // (-8.95), where the retry found nothing in 222 plans and the refusal, nearest fit included,
+  // took 30 s (24 s without it).
+  // A plan within every limit is a fit for the plan check, whatever target margin it misses:
+  // the retry is for walks refused. (nc_platform_up_3cm's fine stage ends at -0.03, toe
+  // bearing, inside every limit; its retry found nothing better in 76 plans, 2.4 s.)
+  auto retryApplies = [&](double score, bool within, bool out_of_reach_now) {
+    if (options.score_worst_reach || !options.worst_reach_retry || report.retry.ran) return false;
+    if (score > 0.0 || within || !report.rescue.ran) return false;
+    const bool ends_out_of_reach = report.rescue.first_binding == "reach" || out_of_reach_now;
+    const bool near_after_out_of_reach = report.binding_start == "reach" && score > kRetryNear;
+    return ends_out_of_reach || near_after_out_of_reach;
+  };
+  std::optional<ShapingReport> retried_report;  // the retry's, when it fits
+  auto retry = [&] {
+    ShapingOptions again = options;
+    again.score_worst_reach = true;
+    again.rescue_global = false;  // the first try's comes after it
+    Scenario retried = unshaped;
+    ShapingReport second = shapeScenario(retried, m, robot, initial, lag_model, again);
+    report.retry.ran = true;
+    report.retry.plans = second.plans();
+    report.retry.score = second.score;
+    report.retry.binding = second.binding;
+    if (second.score > 0.0) {
+      second.evaluations += report.evaluations;
+      second.repeats += report.repeats;
+      second.score_start = report.score_start;
+      second.binding_start = report.binding_start;
+      second.wall_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+      second.retry = report.retry;
+      s = std::move(retried);
+      retried_report = std::move(second);
+      return true;
+    }
+    // the first try goes on or stands; what the retry cost is counted all the same
+    report.evaluations += second.evaluations;
+    report.repeats += second.repeats;
+    return false;
+  };
+
   if (!free.empty() && report.score_start < options.stop_score && options.budget > 1) {
     const int left = options.budget - 1;
     if (options.global && left > 2) {
@@ -350,15 +403,31 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
             return fit_at >= 0 && report.evaluations - fit_at >= options.rescue_refine;
           });
     };
-    constrainedLocal(options.rescue_local_budget);
+    // COBYLA from its own best again while a run still gains, before any global search: its
+    // budget, not a dead end, had stopped it. Up the 8 deg ramp the first run went from -10.0
+    // to -0.79; CRS2 then found nothing better in 106 plans, and COBYLA from the same best
+    // fitted it in 14 more.
+    for (int run = 0; run <= kLocalRestarts && !(best > 0.0); ++run) {
+      const double before = best;
+      constrainedLocal(options.rescue_local_budget);
+      if (!(best - before >= kLocalRestartGain)) break;
+    }
     report.rescue.local_plans = report.evaluations - plans;
     plans = report.evaluations;
     // No fit near the first search's best: NLopt's CRS2 over the whole box (seeded) from it,
     // for two thirds of rescue_budget, to a first fit, then the constrained local search from
-    // CRS2's best. Up the 8 deg ramp the fit is far from where the local searches end (next to
-    // no lean on the way down, the lowest swing); CRS2 from COBYLA's best instead of the
-    // first search's found none in 160 or 240 plans.
-    if (!(best > 0.0)) {
+    // CRS2's best. (With n quantities free CRS2 starts from 10 (n + 1) random points, so
+    // within that budget it samples the box at random.)
+    // A walk the retry (above) is for tries it before the global search: CRS2's 106 plans
+    // never fitted what the local search left out of reach, while the retry fitted 0.2 m
+    // steps of 1.2 s and the 1.1 cm forward descent. It is the same retry as after the first
+    // try, started earlier; what it leaves refused goes on here.
+    if (!(best > 0.0) && retryApplies(best, best_within, best_usage.outOfReach())) {
+      report.retry.early = true;
+      if (retry()) return std::move(*retried_report);
+      plans = report.evaluations;  // the retry's plans are its own (ShapingReport::Retry)
+    }
+    if (!(best > 0.0) && options.rescue_global) {
       const int until = report.evaluations + options.rescue_budget;
       globalSearch(first_x, options.rescue_budget * 2 / 3, 0.0);
       constrainedLocal(until - report.evaluations);
@@ -399,51 +468,13 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   report.usage = best_usage;
   report.plan = std::move(best_plan);
   report.binding = lag::bindingLimit(best_usage);
+
+  // the retry after the first try, for a walk it is for that the rescue left alone
+  if (retryApplies(report.score, lag::withinPlanLimits(report.usage), report.usage.outOfReach()) &&
+      retry())
+    return std::move(*retried_report);
   report.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-
-  // No fit anywhere, a foot out of reach at the rules' values or the first search's best: all
-  // of it again, with each plan out of reach scored by the walk's worst shortfall (planned on
-  // past the first tick out of reach, which is barely past the leg, a tick's travel, and
-  // leaves a search little to follow). Only then: scored so from the start, 42 of 44 flat
-  // walks of 0.14-0.20 m steps fitted instead of 40, but ramp_up_10deg and nc_platform_up_5cm
-  // found other fits, which failed in closed loop.
-  // A walk that started out of reach and ended past another limit is retried only when near a
-  // fit (above kRetryNear): 5 cm stairs down facing forward end 17.9 deg past the ankle's range
-  // (-8.95), where the retry found nothing in 222 plans and the refusal, nearest fit included,
-  // took 30 s (24 s without it).
-  const bool ends_out_of_reach =
-      report.rescue.first_binding == "reach" || report.usage.outOfReach();
-  const bool near_after_out_of_reach = report.binding_start == "reach" && report.score > kRetryNear;
-  // A plan within every limit is a fit for the plan check, whatever target margin it misses:
-  // the retry is for walks refused. (nc_platform_up_3cm's fine stage ends at -0.03, toe
-  // bearing, inside every limit; its retry found nothing better in 76 plans, 2.4 s.)
-  const bool refused = !lag::withinPlanLimits(report.usage);
-  if (!options.score_worst_reach && options.worst_reach_retry && !(report.score > 0.0) &&
-      refused && report.rescue.ran && (ends_out_of_reach || near_after_out_of_reach)) {
-    ShapingOptions again = options;
-    again.score_worst_reach = true;
-    Scenario retried = unshaped;
-    ShapingReport second = shapeScenario(retried, m, robot, initial, lag_model, again);
-    report.retry.ran = true;
-    report.retry.plans = second.plans();
-    report.retry.score = second.score;
-    report.retry.binding = second.binding;
-    if (second.score > 0.0) {
-      second.evaluations += report.evaluations;
-      second.repeats += report.repeats;
-      second.score_start = report.score_start;
-      second.binding_start = report.binding_start;
-      second.wall_s += report.wall_s;
-      second.retry = report.retry;
-      s = std::move(retried);
-      return second;
-    }
-    // the first try stands; what the retry cost is counted all the same
-    report.evaluations += second.evaluations;
-    report.repeats += second.repeats;
-    report.wall_s += second.wall_s;
-  }
   return report;
 }
 
@@ -478,9 +509,12 @@ std::string shapingSummary(const ShapingReport& r) {
   }
   if (r.retry.ran) {
     std::snprintf(buf, sizeof(buf),
-                  "  retry:           no fit with a foot out of reach scored by its first tick; "
+                  "  retry:           no fit with a foot out of reach scored by its first tick%s; "
                   "scored by the walk's worst reach shortfall, %d plans: %s (%.2f, binding %s)\n",
-                  r.retry.plans, r.retry.score > 0.0 ? "fits" : "no fit, the first try stands",
+                  r.retry.early ? " (before the global search)" : "", r.retry.plans,
+                  r.retry.score > 0.0 ? "fits"
+                  : r.retry.early     ? "no fit, the first try goes on"
+                                      : "no fit, the first try stands",
                   r.retry.score, r.retry.binding.c_str());
     out += buf;
   }

@@ -56,6 +56,7 @@ struct ShapingReport {
   // the retry scoring the walk's worst reach shortfall (ShapingOptions::worst_reach_retry)
   struct Retry {
     bool ran = false;
+    bool early = false;  // run by the rescue before its global search, not after the first try
     int plans = 0;
     double score = 0.0;
     std::string binding;
@@ -87,21 +88,24 @@ struct ShapingOptions {
   // rescue then goes on. A foot out of reach first gets the highest com_height that reaches
   // (a bisection, 6-7 plans). Then NLopt's COBYLA maximises the worst margin with every limit a
   // constraint of its own (minimax_search.hpp), from rescue_step, for up to rescue_local_budget
-  // plans, and stops rescue_refine plans after its first fit. If it finds none, CRS2 searches
+  // plans, and stops rescue_refine plans after its first fit; once more from its best if
+  // that gained 0.1 or more without a fit. If it finds none (and rescue_global), CRS2 searches
   // the whole box for two thirds of rescue_budget, and COBYLA goes on from its best for the
   // rest. A fit found gives the fine stage at least rescue_fine_budget; no fit leaves the first
   // search's result (and its finding). Only walks that do not fit at once pay for it
-  // (plan_bench): nc_straight_0.9kmh fits in 68 plans in all (9.6 % of its walk),
-  // nc_ramp_6deg_plateau in 66 (11.7 %), the 8 deg ramp only after CRS2 (217, 21.5 %).
+  // (plan_bench): nc_straight_0.9kmh fits in 67 plans in all (8.8 % of its walk),
+  // nc_ramp_6deg_plateau in 62 (9.6 %), the 8 deg ramp in 102 (8.7 %).
   // 0 budgets: refuse after `budget`.
   int rescue_budget = 160;
+  bool rescue_global = true;
   double rescue_step = 0.1;
   int rescue_local_budget = 30;
   int rescue_refine = 20;
   int rescue_fine_budget = 10;
   // A walk that neither search fits, a foot out of reach after the first: the whole shaping
   // again with each plan out of reach scored by the walk's worst shortfall instead of the
-  // first tick's (score_worst_reach; WalkPlan::max_reach_shortfall_m), kept if it fits
+  // first tick's (score_worst_reach; WalkPlan::max_reach_shortfall_m), kept if it fits. It
+  // runs before the first try's global search, and has none of its own.
   bool worst_reach_retry = true;
   bool score_worst_reach = false;
   bool global = false;           // a global search first (tune), then the local one

@@ -160,11 +160,34 @@ TEST(GaitShaperTest, TheRetryScoringTheWorstReachShortfallFitsWhatTheFirstTryLea
   Scenario retried = s;
   const ShapingReport fitted = shapeScenario(retried, w.m(), w.robot, w.data.get(), w.lag_model);
   EXPECT_TRUE(fitted.retry.ran);
+  EXPECT_TRUE(fitted.retry.early);  // before the first try's global search, which then never runs
   EXPECT_GT(fitted.score, 0.0);
   EXPECT_GT(fitted.retry.score, 0.0);
-  EXPECT_GT(fitted.evaluations, refused.evaluations);  // both tries counted
+  EXPECT_GT(fitted.evaluations, fitted.retry.plans);  // both tries counted
+  // and fewer than the first try alone with its global search (the retry comes before it)
+  EXPECT_LT(fitted.evaluations, refused.evaluations);
   EXPECT_NE(shapingSummary(fitted).find("retry:"), std::string::npos);
   const WalkPlan plan = planScenarioWalk(w.m(), w.robot, retried, w.data.get(), w.lag_model);
+  EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
+  EXPECT_FALSE(plan.unreachable);
+}
+
+// The rescue's constrained local search starts again from its best while a run gains: up the
+// 8 deg ramp across a plateau the first run ends at -0.79 and the second fits, so no global
+// search is needed (CRS2 had found nothing better than -0.79 in 106 plans).
+TEST(GaitShaperTest, TheRescuesLocalSearchStartsAgainWhileItGains) {
+  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) +
+                                 "/scenarios/newcomer/nc_ramp_8deg_plateau.xml");
+  const PlacedScenario w = placeScenario(s);
+  const ShapingOptions options;
+  const ShapingReport r = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model, options);
+  ASSERT_TRUE(r.rescue.ran);
+  EXPECT_TRUE(r.rescue.fitted);
+  EXPECT_GT(r.score, 0.0);
+  EXPECT_GT(r.rescue.local_plans, options.rescue_local_budget);  // a second run
+  EXPECT_EQ(r.rescue.global_plans, 0);
+  EXPECT_FALSE(r.retry.ran);
+  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, s, w.data.get(), w.lag_model);
   EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
   EXPECT_FALSE(plan.unreachable);
 }
