@@ -3,7 +3,12 @@
     onto each tread, the right one joins it. A finding about the planner: shaped, the
     0.30 m lead steps still ask the knee for 100 deg and 5.26 rad/s at the first step up, and
     no step time up to twice the asked fits (the plan check's nearest-fit search); at 5, 6
-    and 7 cm the same. The suite's stairs_up_5cm/6cm/10cm (lead 0.265 m, follow 0.035 m) pass. Written from the format v1 reference alone, as a
+    and 7 cm the same. The lead here is 0.30 m ahead of a foot 0.15 m behind the other. From
+    feet closed before the first riser (newcomer/nc_stairs_up_step_to_5cm) a tread-long lead
+    plans at 5-8 cm and passes at 5 cm on 0.27 m treads; at 6-8 cm the run meets 1.002-1.056 x
+    l_hip_pitch: the trailing foot unloads about 25 ms early after each lead landing, and the
+    lead hip lifts the body sooner than the plan predicts (0.889 x planned, 0.996 x run).
+    The suite's stairs_up_5cm/6cm/10cm (lead 0.265 m, follow 0.035 m) pass. Written from the format v1 reference alone, as a
     newcomer would: only v1's gait attributes, the planner shapes the rest.</description>
   <terrain>
     <stairs x="0.45" count="4" rise="0.08" tread="0.30" width="1.6"/>
