@@ -51,9 +51,8 @@ double PlannedSupport::turnedFromRest(int side, const lag::FootState& foot) cons
   return foot.pose.rpy.y() - standing_[side].pitch;
 }
 
-Eigen::Vector2d PlannedSupport::solePoint(const lag::FootPose& foot, double x, double y) const {
-  return (foot.X_W() * Eigen::Vector3d(sole_.offset_m.x() + x, sole_.offset_m.y() + y, 0.0))
-      .head<2>();
+Eigen::Vector2d PlannedSupport::solePoint(const Eigen::Isometry3d& X_W, double x, double y) const {
+  return (X_W * Eigen::Vector3d(sole_.offset_m.x() + x, sole_.offset_m.y() + y, 0.0)).head<2>();
 }
 
 bool PlannedSupport::heelUp(int side, const lag::FootState& foot) const {
@@ -79,9 +78,10 @@ double PlannedSupport::toeBearingMargin(const lag::GaitSample& sample,
   const lag::FootState& o = toe == 0 ? sample.right : sample.left;
   const double share_toe = toe == 0 ? 1.0 - sample.right_share : sample.right_share;
   const double share_other = 1.0 - share_toe;
-  const Eigen::Vector2d p_toe = solePoint(t.pose, bearingPart(toe).second, 0.0);
+  const Eigen::Vector2d p_toe = solePoint(t.pose.X_W(), bearingPart(toe).second, 0.0);
   const auto [from, to] = bearingPart(other);
-  const Eigen::Vector2d back = solePoint(o.pose, from, 0.0), front = solePoint(o.pose, to, 0.0);
+  const Eigen::Isometry3d X_o = o.pose.X_W();
+  const Eigen::Vector2d back = solePoint(X_o, from, 0.0), front = solePoint(X_o, to, 0.0);
   const Eigen::Vector2d axis = (front - back).normalized();
   // the other sole's centre of pressure that, with the toe's, makes the ZMP at the split
   const double along =
@@ -97,11 +97,12 @@ double PlannedSupport::margin(const lag::GaitSample& sample, const Eigen::Vector
     if (still) standsAt(side, foot.pose);
     const auto [from, to] = bearingPart(side);
     const double w = sole_.half_width_m;
-    points.push_back(solePoint(foot.pose, to, w));
-    points.push_back(solePoint(foot.pose, to, -w));
+    const Eigen::Isometry3d X_W = foot.pose.X_W();
+    points.push_back(solePoint(X_W, to, w));
+    points.push_back(solePoint(X_W, to, -w));
     if (!heelUp(side, foot)) {
-      points.push_back(solePoint(foot.pose, from, w));
-      points.push_back(solePoint(foot.pose, from, -w));
+      points.push_back(solePoint(X_W, from, w));
+      points.push_back(solePoint(X_W, from, -w));
     }
   };
   if (sample.support != lag::SupportPhase::kRight) add(0, sample.left);

@@ -42,7 +42,9 @@ class PlannedSupport {
   // whether that turn has taken its heel off the ground
   bool heelUp(int side, const lag::FootState& foot) const;
   // [m] the point (x, y) from the sole rectangle's centre, on the ground plane
-  Eigen::Vector2d solePoint(const lag::FootPose& foot, double x, double y) const;
+  // a point of the sole at (x, y) from its centre, the foot at X_W (FootPose::X_W(), formed
+  // once per foot: it costs three angle-axis rotations)
+  Eigen::Vector2d solePoint(const Eigen::Isometry3d& X_W, double x, double y) const;
 
   struct Standing {
     bool known = false;

@@ -9,6 +9,8 @@
 // q̇ alone. Jacobians have nv columns in that order.
 #pragma once
 
+#include <cassert>
+
 #include <limits>
 #include <string>
 #include <vector>
@@ -88,8 +90,16 @@ class KinematicTree {
   // column of joint j in v and in the Jacobians
   int dof(int joint) const { return baseDofs() + joint; }
 
-  const Body& body(int i) const { return bodies_.at(static_cast<size_t>(i)); }
-  const RevoluteJoint& joint(int j) const { return joints_.at(static_cast<size_t>(j)); }
+  // unchecked in release builds: the dynamics' inner loops call these for every body of every
+  // tick, and their indices come from the tree itself (at() cost 1.7 % of a plan, callgrind)
+  const Body& body(int i) const {
+    assert(i >= 0 && i < numBodies());
+    return bodies_[static_cast<size_t>(i)];
+  }
+  const RevoluteJoint& joint(int j) const {
+    assert(j >= 0 && j < numJoints());
+    return joints_[static_cast<size_t>(j)];
+  }
   const Site& site(int k) const { return sites_.at(static_cast<size_t>(k)); }
   const Eigen::Isometry3d& fixedBasePose() const { return X_WB_fixed_; }
   double totalMass() const { return total_mass_; }  // [kg]

@@ -1,5 +1,6 @@
 #include "lag/footsteps/footsteps.hpp"
 
+#include <cstring>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -110,6 +111,33 @@ TEST_F(FootstepsTest, ThirtySixTurnsOfTenDegreesCloseTheCircle) {
   // over a full turn, so the 36th landing (a right foot) is back where the right foot stood
   expectAt(feet.back(), Side::kRight, 0.0, -0.09, 0.0, 2 * kPi);
   EXPECT_NEAR(feet[19].pose.yaw(), kPi, kTol);
+}
+
+}  // namespace
+}  // namespace lag
+
+namespace lag {
+namespace {
+
+// rotationFromRpy keeps its last few results: whatever the order of the calls, each is the
+// three angle-axis rotations' product to the last bit (-0 and +0 kept apart).
+TEST(RotationFromRpy, RepeatedAndInterleavedCallsGiveTheSameBitsAsAFreshProduct) {
+  auto fresh = [](const Eigen::Vector3d& rpy) {
+    return Eigen::Matrix3d((Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                            Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                            Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                               .toRotationMatrix());
+  };
+  const std::vector<Eigen::Vector3d> poses = {
+      {0, 0, 0},       {0, 0, -0.0},    {0.1, -0.2, 0.3}, {0, 0.1745, 1.0},
+      {0.05, 0, -2.0}, {0, 0, 0.5},     {0.1, -0.2, 0.3}, {-0.3, 0.2, 3.0}};
+  for (int round = 0; round < 3; ++round)
+    for (size_t i = 0; i < poses.size(); ++i) {
+      const Eigen::Vector3d& rpy = poses[(i * (round + 1)) % poses.size()];
+      const Eigen::Matrix3d R = rotationFromRpy(rpy), expected = fresh(rpy);
+      EXPECT_EQ(std::memcmp(R.data(), expected.data(), sizeof(double) * 9), 0)
+          << rpy.transpose() << " in round " << round;
+    }
 }
 
 }  // namespace
