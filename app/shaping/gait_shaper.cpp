@@ -446,8 +446,11 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
 
   // The fine stage: the plan check `run` makes works at the model's tick, where a level
   // change's accelerations come out sharper than at the coarse one (on stairs a coarse fit by
-  // 3 mm of dynamic ZMP was 70 mm out at 1 ms). If the coarse best breaks a limit there, the
-  // local search goes on at that tick for a few more plans.
+  // 3 mm of dynamic ZMP was 70 mm out at 1 ms). If the coarse best scores below 0 there (a
+  // limit broken, or the multibody ZMP or toe bearing outside the support), the local search
+  // goes on at that tick for a few more plans. Only for a broken limit instead, the step onto
+  // the 5 cm platform kept a 1 ms plan at -0.37 (toe bearing) and its run's ZMP margin fell
+  // from 18.1 to 5.1 mm.
   // (a coarse best that keeps every target margin is left alone: 2° of range and 20 % of
   // torque cover the difference)
   // The best at 1 ms is kept even when it scores below 0: what scores below 0 without
