@@ -41,9 +41,8 @@ class PlannedSupport {
   double turnedFromRest(int side, const lag::FootState& foot) const;
   // whether that turn has taken its heel off the ground
   bool heelUp(int side, const lag::FootState& foot) const;
-  // [m] the point (x, y) from the sole rectangle's centre, on the ground plane
-  // a point of the sole at (x, y) from its centre, the foot at X_W (FootPose::X_W(), formed
-  // once per foot: it costs three angle-axis rotations)
+  // [m] the point (x, y) from the sole rectangle's centre, on the ground plane, the foot at
+  // X_W (FootPose::X_W(), formed once per foot: it costs three angle-axis rotations)
   Eigen::Vector2d solePoint(const Eigen::Isometry3d& X_W, double x, double y) const;
 
   struct Standing {

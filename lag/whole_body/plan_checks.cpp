@@ -68,16 +68,18 @@ std::vector<PlanViolation> firstViolationOfEachKind(const std::vector<PlannedJoi
   // comes out earliest first (within a tick: range, then speed, then torque). The scan goes
   // on to the end for the worst of each kind: how far past its bound (range, rad), or its
   // value over the bound (speed, torque).
-  constexpr int kKinds = 3;
+  using Kind = PlanViolation::Kind;
+  constexpr int kKinds = 3;  // kRange, kSpeed, kTorque: the enum's first three
+  static_assert(static_cast<int>(Kind::kTorque) == kKinds - 1);
   std::optional<PlanViolation> first[kKinds], worst[kKinds];
   double worst_by[kKinds] = {0.0, 1.0, 1.0};
   std::vector<int> order;  // kinds in the order first met
   for (const PlannedJointSample& s : plan) {
     if (s.q.size() != n || s.qd.size() != n || (s.tau.size() != 0 && s.tau.size() != n))
       throw std::invalid_argument("checkJointLimits: a sample's size is not the joints'");
-    auto met = [&](int kind, Eigen::Index j, double value, double limit, double by) {
-      const PlanViolation v{static_cast<PlanViolation::Kind>(kind), s.step, s.t_s,
-                            limits.names[static_cast<size_t>(j)], value, limit};
+    auto met = [&](Kind k, Eigen::Index j, double value, double limit, double by) {
+      const int kind = static_cast<int>(k);
+      const PlanViolation v{k, s.step, s.t_s, limits.names[static_cast<size_t>(j)], value, limit};
       if (!first[kind]) {
         first[kind] = v;
         order.push_back(kind);
@@ -86,16 +88,17 @@ std::vector<PlanViolation> firstViolationOfEachKind(const std::vector<PlannedJoi
     };
     for (Eigen::Index j = 0; j < n; ++j) {
       if (s.q[j] < limits.lo[j])
-        met(0, j, s.q[j], limits.lo[j], limits.lo[j] - s.q[j]);
+        met(Kind::kRange, j, s.q[j], limits.lo[j], limits.lo[j] - s.q[j]);
       else if (s.q[j] > limits.hi[j])
-        met(0, j, s.q[j], limits.hi[j], s.q[j] - limits.hi[j]);
+        met(Kind::kRange, j, s.q[j], limits.hi[j], s.q[j] - limits.hi[j]);
     }
     for (Eigen::Index j = 0; j < n; ++j)
       if (std::abs(s.qd[j]) > limits.max_speed[j])
-        met(1, j, s.qd[j], limits.max_speed[j], std::abs(s.qd[j]) / limits.max_speed[j]);
+        met(Kind::kSpeed, j, s.qd[j], limits.max_speed[j],
+            std::abs(s.qd[j]) / limits.max_speed[j]);
     for (Eigen::Index j = 0; j < s.tau.size(); ++j)
       if (std::abs(s.tau[j]) > limits.nominal_torque[j])
-        met(2, j, s.tau[j], limits.nominal_torque[j],
+        met(Kind::kTorque, j, s.tau[j], limits.nominal_torque[j],
             std::abs(s.tau[j]) / limits.nominal_torque[j]);
   }
   std::vector<PlanViolation> out;

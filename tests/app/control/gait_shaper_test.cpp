@@ -55,6 +55,21 @@ Planned planScenario(const std::string& path) {
   return out;
 }
 
+// a file of the repository's scenarios/ folder
+std::string scenarioFile(const std::string& relative) {
+  return std::string(RH1_SOURCE_DIR) + "/scenarios/" + relative;
+}
+
+// The plan check's own plan of a shaped scenario (at the model's tick): every limit kept,
+// every foot in reach.
+::testing::AssertionResult plansWithinEveryLimit(const PlacedScenario& w, const Scenario& shaped) {
+  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, shaped, w.data.get(), w.lag_model);
+  if (!plan.violations.empty())
+    return ::testing::AssertionFailure() << plan.violations.front().message();
+  if (plan.unreachable) return ::testing::AssertionFailure() << "a foot out of reach";
+  return ::testing::AssertionSuccess();
+}
+
 std::string readFile(const std::string& path) {
   std::ifstream in(path);
   std::stringstream s;
@@ -108,8 +123,7 @@ TEST(GaitShaperTest, TuneTurnsARefusedWalkIntoOneWithinEveryLimitTheSameWayForAS
 }
 
 // 0.19 m steps at 0.76 s (0.9 km/h), a walk at the edge of what fits
-const std::string kNarrowFit =
-    std::string(RH1_SOURCE_DIR) + "/scenarios/newcomer/nc_straight_0.9kmh.xml";
+const std::string kNarrowFit = scenarioFile("newcomer/nc_straight_0.9kmh.xml");
 
 // the first 40 plans leave a limit broken, the rescue search fits it
 TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
@@ -137,17 +151,14 @@ TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
   EXPECT_LE(fitted.rescue.local_plans, defaults.rescue_local_budget);
   EXPECT_EQ(fitted.rescue.global_plans, 0);
   EXPECT_NE(shapingSummary(fitted).find("rescue:"), std::string::npos);
-  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, rescued, w.data.get(), w.lag_model);
-  EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
-  EXPECT_FALSE(plan.unreachable);
+  EXPECT_TRUE(plansWithinEveryLimit(w, rescued));
 }
 
 // 0.2 m steps of 1.2 s: the first try (first search and rescue) ends with a foot out of reach,
 // its plans scored by the first tick's shortfall; the retry, scoring the walk's worst
 // shortfall, fits it, and its plan keeps every limit. Without the retry it is refused.
 TEST(GaitShaperTest, TheRetryScoringTheWorstReachShortfallFitsWhatTheFirstTryLeavesOutOfReach) {
-  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) +
-                                 "/scenarios/newcomer/nc_straight_0.2m_steps_1.2s.xml");
+  Scenario s = parseScenarioFile(scenarioFile("newcomer/nc_straight_0.2m_steps_1.2s.xml"));
   const PlacedScenario w = placeScenario(s);
   ShapingOptions no_retry;
   no_retry.worst_reach_retry = false;
@@ -167,17 +178,14 @@ TEST(GaitShaperTest, TheRetryScoringTheWorstReachShortfallFitsWhatTheFirstTryLea
   // and fewer than the first try alone with its global search (the retry comes before it)
   EXPECT_LT(fitted.evaluations, refused.evaluations);
   EXPECT_NE(shapingSummary(fitted).find("retry:"), std::string::npos);
-  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, retried, w.data.get(), w.lag_model);
-  EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
-  EXPECT_FALSE(plan.unreachable);
+  EXPECT_TRUE(plansWithinEveryLimit(w, retried));
 }
 
 // The rescue's constrained local search starts again from its best while a run gains: up the
 // 8 deg ramp across a plateau the first run ends at -0.79 and the second fits, so no global
 // search is needed (CRS2 had found nothing better than -0.79 in 106 plans).
 TEST(GaitShaperTest, TheRescuesLocalSearchStartsAgainWhileItGains) {
-  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) +
-                                 "/scenarios/newcomer/nc_ramp_8deg_plateau.xml");
+  Scenario s = parseScenarioFile(scenarioFile("newcomer/nc_ramp_8deg_plateau.xml"));
   const PlacedScenario w = placeScenario(s);
   const ShapingOptions options;
   const ShapingReport r = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model, options);
@@ -187,17 +195,14 @@ TEST(GaitShaperTest, TheRescuesLocalSearchStartsAgainWhileItGains) {
   EXPECT_GT(r.rescue.local_plans, options.rescue_local_budget);  // a second run
   EXPECT_EQ(r.rescue.global_plans, 0);
   EXPECT_FALSE(r.retry.ran);
-  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, s, w.data.get(), w.lag_model);
-  EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
-  EXPECT_FALSE(plan.unreachable);
+  EXPECT_TRUE(plansWithinEveryLimit(w, s));
 }
 
 // A first try that ends inside every limit, only short of a target margin, is a fit for the
 // plan check: it is not retried. The step onto the 3 cm platform started out of reach and ends
 // at -0.03 (toe bearing) inside every limit; its retry had found nothing better in 76 plans.
 TEST(GaitShaperTest, AFirstTryInsideEveryLimitIsNotRetried) {
-  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) +
-                                 "/scenarios/newcomer/nc_platform_up_3cm.xml");
+  Scenario s = parseScenarioFile(scenarioFile("newcomer/nc_platform_up_3cm.xml"));
   const PlacedScenario w = placeScenario(s);
   const ShapingReport r = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
   ASSERT_EQ(r.binding_start, "reach");
@@ -211,8 +216,7 @@ TEST(GaitShaperTest, AFirstTryInsideEveryLimitIsNotRetried) {
 // Planned on past a foot out of reach, a plan gives the walk's worst shortfall, at least the
 // first tick's; by default it stops there and gives none.
 TEST(GaitShaperTest, APlanOnPastAFootOutOfReachGivesTheWalksWorstShortfall) {
-  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) +
-                                 "/scenarios/expected_fail/walk_step_too_long.xml");
+  Scenario s = parseScenarioFile(scenarioFile("expected_fail/walk_step_too_long.xml"));
   s.gait.shaping_auto = false;
   const PlacedScenario w = placeScenario(s);
   const WalkPlan stopped = planScenarioWalk(w.m(), w.robot, s, w.data.get(), w.lag_model, 0.004);
@@ -268,7 +272,7 @@ TEST(GaitShaperTest, TheRescueLowersTheComIntoReachFirst) {
 // values instead, the search with each limit a constraint fits it, and the global search is
 // not needed (from the first search's best it found no fit, and CRS2 took 129 plans more).
 TEST(GaitShaperTest, TheRescueLowersTheComFromTheRulesValuesAndFitsTheTenDegreeClimbLocally) {
-  Scenario s = parseScenarioFile(std::string(RH1_SOURCE_DIR) + "/scenarios/ramp_up_10deg.xml");
+  Scenario s = parseScenarioFile(scenarioFile("ramp_up_10deg.xml"));
   const PlacedScenario w = placeScenario(s);
   const ShapingReport r = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
   ASSERT_TRUE(r.rescue.ran);
@@ -308,9 +312,7 @@ TEST(GaitShaperTest, AWalkTheCoarseSearchFitsIsNotRefusedAtTheModelsTick) {
   EXPECT_TRUE(planScenarioWalk(w.m(), w.robot, coarse, w.data.get(), w.lag_model).unreachable);
   Scenario fine = s;
   EXPECT_GT(shapeScenario(fine, w.m(), w.robot, w.data.get(), w.lag_model).score, 0.0);
-  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, fine, w.data.get(), w.lag_model);
-  EXPECT_FALSE(plan.unreachable);
-  EXPECT_TRUE(plan.violations.empty()) << plan.violations.front().message();
+  EXPECT_TRUE(plansWithinEveryLimit(w, fine));
 }
 
 // The fine stage's best plan is handed to the plan check (ShapingReport::plan) instead of
