@@ -28,6 +28,7 @@
 #include "app/sim/simulation.hpp"
 #include "app/cli/many_run_subcommands.hpp"
 #include "app/cli/tune_command.hpp"
+#include "app/walk/plan_threads.hpp"
 #include "app/walk/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
 #include "app/walk/plan_csv.hpp"
@@ -80,6 +81,7 @@ struct RunArgs {
   bool no_shadows = false;
   bool force = false;
   bool quiet = false;
+  std::optional<int> plan_threads;  // app/walk/plan_threads.hpp; default: the machine's
 };
 
 // Runs one file; never throws (see guarded). `record` receives the paths used, the report
@@ -397,6 +399,10 @@ int main(int argc, char** argv) {
   run->add_flag("--force", run_args.force,
                 "simulate a walk even when its plan breaks a limit (to watch the failure)");
   run->add_flag("-q,--quiet", run_args.quiet, "no summary, no progress");
+  run->add_option("--plan-threads", run_args.plan_threads,
+                  "threads for the plan check and gait shaping: 2 (default with two cores or "
+                  "more) overlaps each tick's inverse dynamics with the plan; the same figures")
+      ->check(CLI::Range(1, 2));
 
   std::string plan_file, plan_csv;
   auto* plan =
@@ -444,7 +450,10 @@ int main(int argc, char** argv) {
     printError("", e.what());
     return kBadInput;
   }
-  if (*run) return runCommand(run_args);
+  if (*run) {
+    if (run_args.plan_threads) setPlanThreads(*run_args.plan_threads);
+    return runCommand(run_args);
+  }
   if (*validate) return validateCommand(validate_files, validate_plan);
   if (*plan) return planCommand(plan_file, plan_csv);
   if (*tune) return tuneCommand(tune_args);

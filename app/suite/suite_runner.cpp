@@ -59,8 +59,9 @@ std::string lastLine(const std::string& text) {
 
 }  // namespace
 
-std::vector<std::string> childArgv(const ScenarioJob& job) {
+std::vector<std::string> childArgv(const ScenarioJob& job, int plan_threads) {
   std::vector<std::string> argv = {"rh1bench", "run", "--quiet", "--report", job.report_path};
+  if (plan_threads > 0) argv.insert(argv.end(), {"--plan-threads", std::to_string(plan_threads)});
   if (!job.telemetry_path.empty()) argv.insert(argv.end(), {"--telemetry", job.telemetry_path});
   if (!job.video_path.empty()) argv.insert(argv.end(), {"--video", job.video_path});
   argv.push_back(job.file);
@@ -139,6 +140,9 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return jobs[a].duration_s > jobs[b].duration_s; });
   const size_t parallel = static_cast<size_t>(std::max(1, options.jobs));
+  // children that fill every core plan on one thread each: a second one would only take turns
+  // with the other children (app/walk/plan_threads.hpp)
+  const int plan_threads = parallel >= std::max(1u, std::thread::hardware_concurrency()) ? 1 : 0;
   size_t next = 0, done = 0;
   InterruptGuard guard;
   std::optional<ProgressBar> bar;
@@ -157,7 +161,8 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
           (fs::path(options.work_dir) / ("child-" + std::to_string(index) + ".stderr")).string()};
       try {
         r.child =
-            std::make_unique<ChildProcess>(options.executable, childArgv(job), "", r.stderr_path);
+            std::make_unique<ChildProcess>(options.executable, childArgv(job, plan_threads), "",
+                                          r.stderr_path);
       } catch (const std::exception& e) {
         results[index] = classifyResult(job, ExitStatus{}, 0, "", options.timeout_s);
         results[index].error = e.what();

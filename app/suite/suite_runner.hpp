@@ -69,7 +69,8 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
                                             const RunnerOptions& options);
 
 // The argv of one child (argv[0] = "rh1bench").
-std::vector<std::string> childArgv(const ScenarioJob& job);
+// plan_threads > 0: passed on as `run --plan-threads` (see app/walk/plan_threads.hpp)
+std::vector<std::string> childArgv(const ScenarioJob& job, int plan_threads = 0);
 
 // Reads a finished child's report and classifies its outcome.
 ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status, double wall_time_s,

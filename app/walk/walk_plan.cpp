@@ -2,14 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <utility>
 
 #include "app/core/errors.hpp"
+#include "app/walk/plan_threads.hpp"
 #include "app/walk/planned_support.hpp"
 #include "app/walk/reach_text.hpp"
 #include "app/walk/step_changes.hpp"
+#include "app/walk/streamed_torques.hpp"
 #include "lag/math/angles.hpp"
-#include "lag/model/motion_rates.hpp"
-#include "lag/whole_body/support_torques.hpp"
 
 namespace rh1 {
 namespace {
@@ -59,6 +61,24 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
     return fileLine(s.file, line);
   };
   const long ticks = std::lround(s.duration / setup.params.dt_s);
+  // Each tick's rates and torques follow on the second thread, a few ticks behind: until
+  // streamed.finish() only that thread touches plan.joints and plan.zmp_dynamics, and this one
+  // the rest of the plan.
+  plan.samples.reserve(static_cast<size_t>(std::max(ticks, 0L)));
+  plan.configs.reserve(static_cast<size_t>(std::max(ticks, 0L)));
+  plan.joints.reserve(plan.configs.capacity());
+  plan.zmp_dynamics.reserve(plan.configs.capacity());
+  const lag::SoleRectangle sole = soleRectangle(m, robot, s.robot_model);
+  PlannedSupport support(setup.terrain, setup.sole, sole);
+  const long n = static_cast<long>(robot.joints.size());
+  auto dynamicsOf = [&](size_t i, const Eigen::VectorXd& v, lag::SupportDynamics& dynamics) {
+    const lag::GaitSample& sample = plan.samples[i];
+    plan.zmp_dynamics.push_back(dynamics.cop_W);
+    plan.joints.push_back({sample.t_s, sample.phase.step, plan.configs[i].q, v.tail(n),
+                           std::move(dynamics.tau)});
+  };
+  StreamedTorques streamed(lag_model.tree, setup.params.dt_s, plan.samples, plan.configs,
+                           dynamicsOf, planThreads() > 1);
   for (long k = 0; k < ticks && !planner->finished(); ++k) {
     changes.applyDue(planner->time(), *planner);
     const lag::GaitSample sample = planner->step();
@@ -75,6 +95,7 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
     }
     plan.samples.push_back(sample);
     plan.configs.push_back(ref.config);
+    streamed.published(plan.samples.size());
     const double reach_margin = std::min(full_reach[0] - ref.left.hip_to_ankle_m,
                                          full_reach[1] - ref.right.hip_to_ankle_m);
     if (!(reach_margin >= plan.min_leg_reach_margin_m)) {
@@ -84,25 +105,12 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
   }
   if (plan.samples.size() < 3) return plan;
 
-  // speeds and predicted torques of the whole motion, then the checks
-  const lag::MotionRates rates = lag::motionRates(lag_model.tree, plan.configs, setup.params.dt_s);
-  std::vector<lag::SupportPhase> supports;
-  std::vector<double> shares;
-  for (const auto& sample : plan.samples) {
-    supports.push_back(sample.support);
-    shares.push_back(sample.right_share);
-  }
-  const std::vector<lag::SupportDynamics> torques =
-      lag::supportTorques(lag_model.tree, lag::FootSites::fromTree(lag_model.tree), plan.configs,
-                          rates, supports, shares);
-  const long n = static_cast<long>(robot.joints.size());
-  for (size_t i = 0; i < plan.samples.size(); ++i) {
-    plan.zmp_dynamics.push_back(torques[i].cop_W);
-    plan.joints.push_back({plan.samples[i].t_s, plan.samples[i].phase.step, plan.configs[i].q,
-                           rates.v[i].tail(n), torques[i].tau});
-  }
-  const lag::SoleRectangle sole = soleRectangle(m, robot, s.robot_model);
-  PlannedSupport support(setup.terrain, setup.sole, sole);
+  // the checks of the feet's paths need no torques: made while the worker finishes
+  plan.terrain_clearance = lag::swingTerrainClearance(plan.samples, sole, setup.terrain, 0.002,
+                                                         setup.terrain_ceiling);
+  std::optional<lag::PlanViolation> clash;
+  if (s.walk->collision_check) clash = lag::checkSwingFootClearance(plan.samples, sole);
+  streamed.finish();
   for (size_t i = 0; i < plan.samples.size(); ++i) {
     const double margin = support.margin(plan.samples[i], plan.zmp_dynamics[i]);
     const double toe = support.toeBearingMargin(plan.samples[i], plan.zmp_dynamics[i]);
@@ -116,11 +124,8 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
     }
   }
   plan.violations = lag::firstViolationOfEachKind(plan.joints, lagJointLimits(lag_model, robot));
-  plan.terrain_clearance = lag::swingTerrainClearance(plan.samples, sole, setup.terrain, 0.002,
-                                                         setup.terrain_ceiling);
   if (s.walk->collision_check) {
-    if (auto clash = lag::checkSwingFootClearance(plan.samples, sole))
-      plan.violations.push_back(*clash);
+    if (clash) plan.violations.push_back(*clash);
     if (plan.terrain_clearance.first_violation)
       plan.violations.push_back(*plan.terrain_clearance.first_violation);
   }

@@ -15,6 +15,7 @@ add_executable(app_tests
   sim/stand_test.cpp
   sim/walk_test.cpp
   walk/planned_support_test.cpp
+  walk/streamed_torques_test.cpp
   world/model_test.cpp
   world/terrain_probe_test.cpp
 )

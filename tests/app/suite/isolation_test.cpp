@@ -135,6 +135,11 @@ TEST(SuiteRunner, ChildArgvIsTheRunCommandWithoutAShell) {
   EXPECT_EQ(childArgv(job),
             (std::vector<std::string>{"rh1bench", "run", "--quiet", "--report", "out/k.json",
                                       "--telemetry", "out/k.csv", "dir/k.xml"}));
+  // children that fill the cores plan on one thread each
+  EXPECT_EQ(childArgv(job, 1),
+            (std::vector<std::string>{"rh1bench", "run", "--quiet", "--report", "out/k.json",
+                                      "--plan-threads", "1", "--telemetry", "out/k.csv",
+                                      "dir/k.xml"}));
 }
 
 TEST(SuiteRunner, MissingReportIsAnErrorWithTheChildsStderr) {
