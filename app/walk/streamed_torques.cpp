@@ -35,34 +35,37 @@ StreamedTorques::StreamedTorques(const lag::KinematicTree& tree, double dt_s,
 
 StreamedTorques::~StreamedTorques() {
   if (!worker_.joinable()) return;
+  tell(told_, true);
+  worker_.join();
+}
+
+void StreamedTorques::tell(std::size_t count, bool last) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    last_ = true;
+    published_ = count;
+    last_ = last;
   }
+  told_ = count;
   wake_.notify_one();
-  worker_.join();
 }
 
 void StreamedTorques::published(std::size_t count) {
   if (count > capacity_)
     throw std::logic_error("StreamedTorques: more samples than the reserved capacity");
   if (count < told_ + kBatch) return;
-  if (!worker_.joinable()) {
+  if (worker_.joinable()) {
+    tell(count, false);
+  } else {
     told_ = count;
     advance(count, false);
-    return;
   }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    published_ = count;
-  }
-  told_ = count;
-  wake_.notify_one();
 }
 
 void StreamedTorques::handOver(std::size_t k) {
   const lag::GaitSample& s = samples_[k];
-  dynamics_.cop_W.setZero();  // as a fresh one: left so where the legs bear no weight
+  // feedForwardTorques leaves cop_W as it was where the feet bear no weight: zero, as in the
+  // fresh SupportDynamics that lag::supportTorques fills
+  dynamics_.cop_W.setZero();
   lag::feedForwardTorques(tree_, feet_, configs_[k], rates_.v[k], rates_.vd[k], s.support, ws_,
                           dynamics_, s.right_share);
   each_(k, rates_.v[k], dynamics_);
@@ -114,12 +117,7 @@ void StreamedTorques::finish() {
     advance(n, true);
     return;
   }
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    published_ = n;
-    last_ = true;
-  }
-  wake_.notify_one();
+  tell(n, true);
   worker_.join();
   if (error_) std::rethrow_exception(error_);
 }

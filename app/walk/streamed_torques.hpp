@@ -57,6 +57,8 @@ class StreamedTorques {
   void finish();
 
  private:
+  // the worker's side: samples [0, count) are final; last: no more come
+  void tell(std::size_t count, bool last);
   void work();
   // hands over every sample before available - 1 (each needs its successor); last: all
   void advance(std::size_t available, bool last);
