@@ -82,7 +82,7 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
   for (long k = 0; k < ticks && !planner->finished(); ++k) {
     changes.applyDue(planner->time(), *planner);
     const lag::GaitSample sample = planner->step();
-    const lag::WholeBodyReference ref = solver.solve(sample);
+    lag::WholeBodyReference ref = solver.solve(sample);
     // a foot out of reach here or in the look-ahead: nothing from this tick on is real
     plan.unreachable = lag::unreachableFoot(ref, sample);
     if (!plan.unreachable) plan.unreachable = planner->unreachableAhead();
@@ -93,15 +93,15 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
                                                          full_reach, k, ticks);
       break;
     }
-    plan.samples.push_back(sample);
-    plan.configs.push_back(ref.config);
-    streamed.published(plan.samples.size());
     const double reach_margin = std::min(full_reach[0] - ref.left.hip_to_ankle_m,
                                          full_reach[1] - ref.right.hip_to_ankle_m);
     if (!(reach_margin >= plan.min_leg_reach_margin_m)) {
       plan.min_leg_reach_margin_m = reach_margin;
       plan.min_leg_reach_margin_t = sample.t_s;
     }
+    plan.samples.push_back(sample);
+    plan.configs.push_back(std::move(ref.config));  // this tick's; not copied
+    streamed.published(plan.samples.size());
   }
   if (plan.samples.size() < 3) return plan;
 
