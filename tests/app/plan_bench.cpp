@@ -2,13 +2,15 @@
 // shaping search and the plan check `run` makes before physics, each timed, best of N, as a
 // share of the walk's simulated duration. The aim is under 10 %: planning must keep up with
 // walking on the real robot.
-// Usage: plan_bench SCENARIO.xml [repeats]
+// Usage: plan_bench SCENARIO.xml [repeats] [threads]   (threads: run --plan-threads, 1 or 2;
+// default the machine's, app/walk/plan_threads.hpp)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 
 #include "app/shaping/plan_check.hpp"
+#include "app/walk/plan_threads.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
@@ -18,11 +20,12 @@ using namespace rh1;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: plan_bench SCENARIO.xml [repeats]\n");
+    std::fprintf(stderr, "usage: plan_bench SCENARIO.xml [repeats] [threads]\n");
     return 2;
   }
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 3;
   try {
+    if (argc > 3) setPlanThreads(std::atoi(argv[3]));
     const Scenario as_written = parseScenarioFile(argv[1]);
     const PlacedScenario world = placeScenario(as_written);
     const mjModel* m = world.m();
@@ -47,9 +50,10 @@ int main(int argc, char** argv) {
       rescue = check.shaping.rescue;
     }
     std::printf("%-22s walk %5.1f s: shaping %5.2f s (%2d plans) + plan check %5.3f s = %5.1f %% "
-                "of the walk (best of %d)\n",
+                "of the walk (best of %d, %d thread%s)\n",
                 as_written.name.c_str(), walk_s, best_shape, plans, best_plan,
-                100.0 * (best_shape + best_plan) / walk_s, repeats);
+                100.0 * (best_shape + best_plan) / walk_s, repeats, planThreads(),
+                planThreads() > 1 ? "s" : "");
     if (rescue.ran)
       std::printf("%-22s rescue from %.3f (%s): %d plans into reach + %d constrained local + %d "
                   "global: %s\n",
