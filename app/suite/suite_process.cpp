@@ -1,7 +1,6 @@
 #include "app/suite/suite_process.hpp"
 
 #include <fcntl.h>
-#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -158,13 +157,6 @@ std::string fileTail(const std::string& path, int max_lines, size_t max_bytes) {
     pos = text.rfind('\n', pos - 1);
   if (pos != std::string::npos && pos > 0) text = text.substr(pos + 1);
   return text;
-}
-
-int availableCpus() {
-  cpu_set_t set;
-  if (sched_getaffinity(0, sizeof(set), &set) == 0) return std::max(1, CPU_COUNT(&set));
-  const long n = ::sysconf(_SC_NPROCESSORS_ONLN);
-  return n > 0 ? static_cast<int>(n) : 1;
 }
 
 }  // namespace rh1

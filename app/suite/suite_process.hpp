@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "app/core/available_cpus.hpp"  // availableCpus(), which the runs' -j defaults to
+
 namespace rh1 {
 
 // How a child ended.
@@ -64,8 +66,5 @@ ExitStatus runChild(const std::string& executable, const std::vector<std::string
 
 // The last `max_lines` lines (at most `max_bytes`) of a text file; "" when unreadable.
 std::string fileTail(const std::string& path, int max_lines = 20, size_t max_bytes = 4000);
-
-// Usable CPUs of this process (its affinity mask), at least 1.
-int availableCpus();
 
 }  // namespace rh1

@@ -68,6 +68,12 @@ std::vector<std::string> childArgv(const ScenarioJob& job, int plan_threads) {
   return argv;
 }
 
+// A second thread per child only takes turns with the other children where they fill the
+// CPUs (two threads cost a quarter more CPU for a quarter less wait: app/walk/plan_threads.hpp).
+int childPlanThreads(size_t parallel, size_t jobs, int cpus) {
+  return 2 * std::min(parallel, jobs) > static_cast<size_t>(std::max(cpus, 1)) ? 1 : 0;
+}
+
 ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status, double wall_time_s,
                               const std::string& stderr_tail, double timeout_s) {
   ScenarioResult r;
@@ -140,9 +146,7 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return jobs[a].duration_s > jobs[b].duration_s; });
   const size_t parallel = static_cast<size_t>(std::max(1, options.jobs));
-  // children that fill every core plan on one thread each: a second one would only take turns
-  // with the other children (app/walk/plan_threads.hpp)
-  const int plan_threads = parallel >= std::max(1u, std::thread::hardware_concurrency()) ? 1 : 0;
+  const int plan_threads = childPlanThreads(parallel, jobs.size(), availableCpus());
   size_t next = 0, done = 0;
   InterruptGuard guard;
   std::optional<ProgressBar> bar;

@@ -72,6 +72,10 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
 // plan_threads > 0: passed on as `run --plan-threads` (see app/walk/plan_threads.hpp)
 std::vector<std::string> childArgv(const ScenarioJob& job, int plan_threads = 0);
 
+// The children's `--plan-threads`: 1 when `parallel` children at a time (of `jobs`), two
+// threads each, would outnumber `cpus`; else 0, each child's own default.
+int childPlanThreads(size_t parallel, size_t jobs, int cpus);
+
 // Reads a finished child's report and classifies its outcome.
 ScenarioResult classifyResult(const ScenarioJob& job, const ExitStatus& status, double wall_time_s,
                               const std::string& stderr_tail, double timeout_s);

@@ -3,13 +3,14 @@
 #include <atomic>
 #include <stdexcept>
 #include <string>
-#include <thread>
+
+#include "app/core/available_cpus.hpp"
 
 namespace rh1 {
 namespace {
 
 std::atomic<int>& setting() {
-  static std::atomic<int> threads{std::thread::hardware_concurrency() >= 2 ? 2 : 1};
+  static std::atomic<int> threads{availableCpus() >= 2 ? 2 : 1};
   return threads;
 }
 

@@ -4,9 +4,9 @@
 //
 // Two threads pay for the quarter with about a quarter more processor time (measured with
 // `perf stat` on the shaping of a 13 s walk: 2.04 s of CPU on one thread, 2.58 s on two), so
-// they help only where a core would otherwise stand idle: the default is 2 on a machine with
-// two cores or more, and the suite's children, which share the cores among themselves, plan
-// on one (`run --plan-threads 1`).
+// they help only where a core would otherwise stand idle: the default is 2 where this process
+// may run on two CPUs or more (availableCpus()), and the suite's children, when two threads
+// each would outnumber the CPUs, plan on one (`run --plan-threads 1`).
 #pragma once
 
 namespace rh1 {

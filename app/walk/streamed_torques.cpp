@@ -23,6 +23,8 @@ StreamedTorques::StreamedTorques(const lag::KinematicTree& tree, double dt_s,
       dt_s_(dt_s),
       samples_(samples),
       configs_(configs),
+      sample_at_(samples.data()),
+      config_at_(configs.data()),
       capacity_(std::min(samples.capacity(), configs.capacity())),
       each_(std::move(each)) {
   if (!tree.floating())
@@ -35,15 +37,16 @@ StreamedTorques::StreamedTorques(const lag::KinematicTree& tree, double dt_s,
 
 StreamedTorques::~StreamedTorques() {
   if (!worker_.joinable()) return;
-  tell(told_, true);
+  tell(told_, true, /*abandon=*/true);
   worker_.join();
 }
 
-void StreamedTorques::tell(std::size_t count, bool last) {
+void StreamedTorques::tell(std::size_t count, bool last, bool abandon) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     published_ = count;
     last_ = last;
+    abandon_ = abandon;
   }
   told_ = count;
   wake_.notify_one();
@@ -62,20 +65,18 @@ void StreamedTorques::published(std::size_t count) {
 }
 
 void StreamedTorques::handOver(std::size_t k) {
-  const lag::GaitSample& s = samples_[k];
-  // feedForwardTorques leaves cop_W as it was where the feet bear no weight: zero, as in the
-  // fresh SupportDynamics that lag::supportTorques fills
-  dynamics_.cop_W.setZero();
-  lag::feedForwardTorques(tree_, feet_, configs_[k], rates_.v[k], rates_.vd[k], s.support, ws_,
-                          dynamics_, s.right_share);
-  each_(k, rates_.v[k], dynamics_);
+  const lag::GaitSample& s = sample_at_[k];
+  lag::SupportDynamics dynamics;  // fresh, as lag::supportTorques fills each
+  lag::feedForwardTorques(tree_, feet_, config_at_[k], rates_.v[k], rates_.vd[k], s.support, ws_,
+                          dynamics, s.right_share);
+  each_(k, s, config_at_[k], rates_.v[k], dynamics);
 }
 
 // Sample k's central rates need sample k + 1; the first sample takes the second's rates and
 // the last the one before it (lag::motionRates), so the ends wait for their neighbours.
 void StreamedTorques::advance(std::size_t available, bool last) {
   for (; next_ + 1 < available; ++next_) {
-    lag::centralRates(configs_[next_ - 1], configs_[next_], configs_[next_ + 1], dt_s_,
+    lag::centralRates(config_at_[next_ - 1], config_at_[next_], config_at_[next_ + 1], dt_s_,
                       rates_.v[next_], rates_.vd[next_]);
     if (next_ == 1) {
       rates_.v[0] = rates_.v[1];
@@ -99,6 +100,7 @@ void StreamedTorques::work() {
       {
         std::unique_lock<std::mutex> lock(mutex_);
         wake_.wait(lock, [&] { return last_ || published_ > next_ + 1; });
+        if (abandon_) return;
         available = published_;
         last = last_;
       }
@@ -113,6 +115,8 @@ void StreamedTorques::work() {
 void StreamedTorques::finish() {
   const std::size_t n = std::min(samples_.size(), configs_.size());
   if (n < 3) throw std::invalid_argument("StreamedTorques: needs 3 samples or more");
+  if (n > capacity_)
+    throw std::logic_error("StreamedTorques: more samples than the reserved capacity");
   if (!worker_.joinable()) {
     advance(n, true);
     return;

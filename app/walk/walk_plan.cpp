@@ -61,9 +61,10 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
     return fileLine(s.file, line);
   };
   const long ticks = std::lround(s.duration / setup.params.dt_s);
-  // Each tick's rates and torques follow on the second thread, a few ticks behind: until
-  // streamed.finish() only that thread touches plan.joints and plan.zmp_dynamics, and this one
-  // the rest of the plan.
+  // Each tick's rates and torques follow on a second thread (planThreads()), up to a batch
+  // of ticks behind: until streamed.finish() only that thread touches plan.joints and
+  // plan.zmp_dynamics, and this one the rest of the plan. At most `ticks` samples are pushed
+  // (one a tick), so the reserved vectors never move while the worker reads them.
   plan.samples.reserve(static_cast<size_t>(std::max(ticks, 0L)));
   plan.configs.reserve(static_cast<size_t>(std::max(ticks, 0L)));
   plan.joints.reserve(plan.configs.capacity());
@@ -71,11 +72,11 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
   const lag::SoleRectangle sole = soleRectangle(m, robot, s.robot_model);
   PlannedSupport support(setup.terrain, setup.sole, sole);
   const long n = static_cast<long>(robot.joints.size());
-  auto dynamicsOf = [&](size_t i, const Eigen::VectorXd& v, lag::SupportDynamics& dynamics) {
-    const lag::GaitSample& sample = plan.samples[i];
+  auto dynamicsOf = [&](size_t, const lag::GaitSample& sample, const lag::Configuration& config,
+                        const Eigen::VectorXd& v, lag::SupportDynamics& dynamics) {
     plan.zmp_dynamics.push_back(dynamics.cop_W);
-    plan.joints.push_back({sample.t_s, sample.phase.step, plan.configs[i].q, v.tail(n),
-                           std::move(dynamics.tau)});
+    plan.joints.push_back(
+        {sample.t_s, sample.phase.step, config.q, v.tail(n), std::move(dynamics.tau)});
   };
   StreamedTorques streamed(lag_model.tree, setup.params.dt_s, plan.samples, plan.configs,
                            dynamicsOf, planThreads() > 1);

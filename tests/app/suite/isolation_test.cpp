@@ -142,6 +142,14 @@ TEST(SuiteRunner, ChildArgvIsTheRunCommandWithoutAShell) {
                                       "dir/k.xml"}));
 }
 
+TEST(SuiteRunner, ChildrenPlanOnOneThreadWhereTwoEachWouldOutnumberTheCpus) {
+  EXPECT_EQ(childPlanThreads(2, 74, 2), 1);  // the suite's -j 2 on two cores
+  EXPECT_EQ(childPlanThreads(1, 74, 2), 0);  // one child: its own default (two threads)
+  EXPECT_EQ(childPlanThreads(1, 74, 1), 1);  // a Slurm task of one CPU
+  EXPECT_EQ(childPlanThreads(3, 74, 4), 1);  // six threads on four CPUs
+  EXPECT_EQ(childPlanThreads(8, 2, 4), 0);   // only two jobs: four threads on four CPUs
+}
+
 TEST(SuiteRunner, MissingReportIsAnErrorWithTheChildsStderr) {
   ExitStatus status;
   status.exited = true;

@@ -80,7 +80,12 @@ TEST_P(Streamed, GivesTheOneThreadRatesAndTorquesToTheBitInTimeOrder) {
   std::vector<Eigen::VectorXd> v, tau;
   std::vector<Eigen::Vector2d> cop;
   StreamedTorques streamed(lag_->tree, dt_s_, samples, configs,
-                           [&](size_t k, const Eigen::VectorXd& vk, lag::SupportDynamics& d) {
+                           [&](size_t k, const lag::GaitSample& sample,
+                               const lag::Configuration& config, const Eigen::VectorXd& vk,
+                               lag::SupportDynamics& d) {
+                             // the tick's own sample and configuration
+                             EXPECT_EQ(sample.t_s, samples_[k].t_s);
+                             EXPECT_TRUE(config.q == configs_[k].q);
                              order.push_back(k);
                              v.push_back(vk);
                              tau.push_back(std::move(d.tau));
@@ -108,7 +113,8 @@ TEST_P(Streamed, AFailureOnTheWorkerReachesTheCaller) {
   std::vector<lag::GaitSample> samples = samples_;
   std::vector<lag::Configuration> configs = configs_;
   StreamedTorques streamed(lag_->tree, dt_s_, samples, configs,
-                           [](size_t k, const Eigen::VectorXd&, lag::SupportDynamics&) {
+                           [](size_t k, const lag::GaitSample&, const lag::Configuration&,
+                              const Eigen::VectorXd&, lag::SupportDynamics&) {
                              if (k == 300) throw std::runtime_error("tick 300");
                            },
                            GetParam());
@@ -132,15 +138,44 @@ TEST_P(Streamed, RefusesTooFewSamplesAndMoreThanItsCapacity) {
   int handed = 0;
   {
     StreamedTorques streamed(lag_->tree, dt_s_, samples, configs,
-                             [&](size_t, const Eigen::VectorXd&, lag::SupportDynamics&) {
-                               ++handed;
-                             },
+                             [&](size_t, const lag::GaitSample&, const lag::Configuration&,
+                                 const Eigen::VectorXd&, lag::SupportDynamics&) { ++handed; },
                              GetParam());
     streamed.published(2);
     EXPECT_THROW(streamed.published(samples.capacity() + 1), std::logic_error);
     EXPECT_THROW(streamed.finish(), std::invalid_argument);
   }  // and the worker stops without a finish
   EXPECT_EQ(handed, 0);
+}
+
+TEST_P(Streamed, StopsWithoutFinishingWhenTheCallerGivesUp) {
+  // the caller's loop threw after two batches: what was handed over stays, in order, and the
+  // worker stops without the rest (nor a last sample of its own)
+  std::vector<lag::GaitSample> samples;
+  std::vector<lag::Configuration> configs;
+  samples.reserve(samples_.size());
+  configs.reserve(configs_.size());
+  std::vector<size_t> order;
+  {
+    StreamedTorques streamed(lag_->tree, dt_s_, samples, configs,
+                             [&](size_t k, const lag::GaitSample&, const lag::Configuration&,
+                                 const Eigen::VectorXd&, lag::SupportDynamics&) {
+                               order.push_back(k);
+                             },
+                             GetParam());
+    for (size_t k = 0; k < 300; ++k) {
+      samples.push_back(samples_[k]);
+      configs.push_back(configs_[k]);
+      streamed.published(samples.size());
+    }
+  }
+  for (size_t k = 0; k < order.size(); ++k) ASSERT_EQ(order[k], k);
+  // the worker was last told of 256 samples (two batches of 128): tick 255, whose successor it
+  // never saw, is not handed over as though it were the walk's last
+  EXPECT_LE(order.size(), 255u);
+  if (!GetParam()) {
+    EXPECT_EQ(order.size(), 255u);  // on the caller's thread: all it was told
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(OnTwoThreadsAndOnOne, Streamed, ::testing::Bool(),
