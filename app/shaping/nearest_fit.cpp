@@ -155,6 +155,14 @@ Scenario withTerrainScaled(const Scenario& s, double k) {
   return c;
 }
 
+// The same walk on flat ground: no terrain pieces, and no heights or slopes of the walk's own
+// (its steps' and commands' lz, roll and pitch).
+Scenario onFlatGround(const Scenario& s) {
+  Scenario c = withTerrainScaled(s, 0.0);
+  c.terrain = TerrainSpec{};
+  return c;
+}
+
 // "stairs of 0.062 m rise fit (the highest asked: 0.080 m)", or for ramps, or for both
 std::string lowerTerrainText(double k, const TerrainHeights& h) {
   // rounded down: the figure printed is never above the one that fitted
@@ -229,7 +237,8 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
   std::optional<ProgressBar> bar;
   if (progress)
     bar.emplace("nearest fit", (try_steps ? 1 + kBisections : 0) +
-                                   (try_terrain ? 10 + kTerrainBisections : 0) + 1 + kBisections);
+                                   (try_terrain ? 10 + kTerrainBisections + 2 + kBisections : 0) +
+                                   1 + kBisections);
   const auto tried_one = [&](const char* what, double x, bool fit) {
     char item[64];
     std::snprintf(item, sizeof(item), "%s %.2f: %s", what, x, fit ? "fits" : "no");
@@ -238,6 +247,28 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
   };
   const auto fitsAsPlaced = [&](const Scenario& candidate) {
     return fits(candidate, m, robot, initial, lag_model);
+  };
+  // the largest share of the steps' lengths that fits on flat ground: 1 when all of them do,
+  // NaN when not even a fifth does (each candidate planned in the one flat world)
+  const auto flatSteps = [&]() {
+    const Scenario flat = onFlatGround(s);
+    try {
+      const PlacedScenario world = placeScenario(flat);
+      const auto fitsFlat = [&](double x) {
+        return tried_one("steps on flat ground", x,
+                         fits(withStepsScaled(flat, x), world.m(), world.robot,
+                              world.data.get(), world.lag_model));
+      };
+      if (fitsFlat(1.0)) return 1.0;
+      return bisect(1.0, 0.2, fitsFlat);
+    } catch (const std::exception&) {
+      return std::nan("");  // a flat world the bench cannot build tells nothing
+    }
+  };
+  const auto onFlatGroundText = [&](double k) -> std::string {
+    if (std::isnan(k)) return "nor on flat ground do steps down to a fifth of their length";
+    if (k >= 1.0) return "on flat ground the same steps fit";
+    return "on flat ground " + shorterStepsText(k, longest, widest, lengthwise, widthwise);
   };
   if (try_steps) {
     // the shortest steps that still walk: a fifth of what was asked
@@ -281,6 +312,11 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
       out.text = lowerTerrainText(k, heights);
     } else {
       tried += "no terrain down to a tenth of its height fits";
+      // Then the same steps on flat ground, which tells the terrain from the steps: 6 cm
+      // stairs a tread per foot on 0.30 m treads fit at no height, and on flat ground the
+      // same steps fit only at 0.21 m. Not a fit of this walk (shorter steps would land
+      // elsewhere on the terrain), so it is said as a finding.
+      if (lengthwise || widthwise) tried += "; " + onFlatGroundText(flatSteps());
     }
   }
   const double f = bisect(1.0, 2.0, [&](double x) {

@@ -2,8 +2,9 @@
 // 14 cm is refused (the knee past its 100 deg), and the nearest change the planner finds is a
 // lower rise, found by planning the same walk on lower copies of the terrain. The test plans
 // the rise it names and sees it fit, so the figure is the planner's, not a canned hint.
-// Followed terrain with nothing on it is flat ground, where shorter steps are tried; and where
-// no lower terrain fits with the short search, the lowest is shaped as `run` shapes it.
+// Followed terrain with nothing on it is flat ground, where shorter steps are tried; where
+// no lower terrain fits with the short search, the lowest is shaped as `run` shapes it; and
+// where no terrain fits at all, what fits on flat ground is said.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -146,6 +147,44 @@ TEST(NearestFit, NoLowerTerrainFittingTheShortSearchIsTriedAsRunShapesIt) {
   EXPECT_GT(rise, 0.0);
   EXPECT_LT(rise, 0.02);
   const testing::CliRun fits = testing::runCli({"plan", stairsDown(rise).string()}, scratch());
+  EXPECT_EQ(fits.code, 0) << fits.err;
+}
+
+// Up 6 cm stairs a tread per foot (0.30 m steps on 0.30 m treads): no lower copy of the
+// stairs fits, and the refusal says that on flat ground the same steps do not fit either,
+// naming the shorter ones that do; planned on flat ground, those fit
+TEST(NearestFit, StepsThatFitNowhereAreToldWhatFitsOnFlatGround) {
+  const auto walk = [&](const std::string& terrain, double first, double step) {
+    char xml[2048];
+    std::snprintf(xml, sizeof(xml), R"(<scenario name="tread_per_foot" duration="24" version="1">
+  %s
+  <gait step_time="1.0" double_support="0.2" swing_height="0.04"/>
+  <walk terrain="follow">
+    <step lx="%.4f" ly="0.18"/>
+    <step lx="%.4f" ly="0.18" repeat="6"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+</scenario>)",
+                  terrain.c_str(), first, step);
+    return written("tread_per_foot_" + std::to_string(step) + ".xml", xml);
+  };
+  const std::string stairs = R"(<terrain>
+    <stairs x="0.45" count="4" rise="0.06" tread="0.30" width="1.6"/>
+    <box pos="2.35 0 0.12" size="0.7 0.8 0.12"/>
+  </terrain>)";
+  const testing::CliRun refused =
+      testing::runCli({"plan", walk(stairs, 0.15, 0.30).string()}, scratch());
+  ASSERT_EQ(refused.code, 1) << refused.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(
+      refused.err, m,
+      std::regex("no terrain down to a tenth of its height fits; on flat ground steps of "
+                 "(0\\.[0-9]{3}) m fit \\(the longest asked: 0\\.300 m\\)")))
+      << refused.err;
+  const double k = std::stod(m[1]) / 0.30;
+  EXPECT_LT(k, 1.0);
+  const testing::CliRun fits =
+      testing::runCli({"plan", walk("", 0.15 * k, 0.30 * k).string()}, scratch());
   EXPECT_EQ(fits.code, 0) << fits.err;
 }
 
