@@ -237,7 +237,7 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
   std::optional<ProgressBar> bar;
   if (progress)
     bar.emplace("nearest fit", (try_steps ? 1 + kBisections : 0) +
-                                   (try_terrain ? 10 + kTerrainBisections + 2 + kBisections : 0) +
+                                   (try_terrain ? 10 + 2 * kTerrainBisections + 2 : 0) +
                                    1 + kBisections);
   const auto tried_one = [&](const char* what, double x, bool fit) {
     char item[64];
@@ -249,7 +249,10 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
     return fits(candidate, m, robot, initial, lag_model);
   };
   // the largest share of the steps' lengths that fits on flat ground: 1 when all of them do,
-  // NaN when not even a fifth does (each candidate planned in the one flat world)
+  // NaN when not even a fifth does (each candidate planned in the one flat world, with the
+  // terrain candidates' short search, which names shorter steps than a flat walk's search
+  // would: for the 6 cm stairs' 0.30 m steps 0.180 m in 3.9 s of refusal, where the flat
+  // walk's search names 0.210 m in 10.5 s; a refusal's finding is not worth the difference)
   const auto flatSteps = [&]() {
     const Scenario flat = onFlatGround(s);
     try {
@@ -257,10 +260,10 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
       const auto fitsFlat = [&](double x) {
         return tried_one("steps on flat ground", x,
                          fits(withStepsScaled(flat, x), world.m(), world.robot,
-                              world.data.get(), world.lag_model));
+                              world.data.get(), world.lag_model, Search::kShortNoRescue));
       };
       if (fitsFlat(1.0)) return 1.0;
-      return bisect(1.0, 0.2, fitsFlat);
+      return bisect(1.0, 0.2, fitsFlat, kTerrainBisections);
     } catch (const std::exception&) {
       return std::nan("");  // a flat world the bench cannot build tells nothing
     }
@@ -314,7 +317,7 @@ NearestFit findNearestFit(const Scenario& s, const mjModel* m, const RobotModel&
       tried += "no terrain down to a tenth of its height fits";
       // Then the same steps on flat ground, which tells the terrain from the steps: 6 cm
       // stairs a tread per foot on 0.30 m treads fit at no height, and on flat ground the
-      // same steps fit only at 0.21 m. Not a fit of this walk (shorter steps would land
+      // same steps do not fit either. Not a fit of this walk (shorter steps would land
       // elsewhere on the terrain), so it is said as a finding.
       if (lengthwise || widthwise) tried += "; " + onFlatGroundText(flatSteps());
     }
