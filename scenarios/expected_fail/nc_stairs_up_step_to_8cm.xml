@@ -2,7 +2,8 @@
   <description>Up four 8 cm stairs (0.30 m treads) with a step-to gait: the left foot steps
     onto each tread, the right one joins it. A finding about the planner: shaped, the
     0.30 m lead steps still ask the knee for 100 deg and 5.26 rad/s at the first step up, and
-    no step time up to twice the asked fits (the plan check's nearest-fit search); at 5, 6
+    no step time up to twice the asked fits (the plan check's nearest-fit search, which adds
+    that on flat ground only steps of 0.180 m fit: the steps bind, not the stairs); at 5, 6
     and 7 cm the same. The lead here is 0.30 m ahead of a foot 0.15 m behind the other. From
     feet closed before the first riser (newcomer/nc_stairs_up_step_to_5cm) a tread-long lead
     plans at 5-8 cm and passes at 5 cm on 0.27 m treads; at 6-8 cm the run meets 1.002-1.056 x
