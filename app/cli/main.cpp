@@ -20,7 +20,7 @@
 #include "app/world/mujoco_handles.hpp"
 #include "app/core/progress_bar.hpp"
 #include "app/shaping/plan_check.hpp"
-#include "app/walk/reach_text.hpp"
+#include "app/plan/reach_text.hpp"
 #include "app/output/report.hpp"
 #include "app/output/telemetry_writer.hpp"
 #include "app/output/video_recorder.hpp"
@@ -28,10 +28,10 @@
 #include "app/sim/simulation.hpp"
 #include "app/cli/many_run_subcommands.hpp"
 #include "app/cli/tune_command.hpp"
-#include "app/walk/plan_threads.hpp"
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/plan_threads.hpp"
+#include "app/plan/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
-#include "app/walk/plan_csv.hpp"
+#include "app/plan/plan_csv.hpp"
 #include "render/video_encoder.hpp"
 
 namespace {
@@ -81,7 +81,7 @@ struct RunArgs {
   bool no_shadows = false;
   bool force = false;
   bool quiet = false;
-  std::optional<int> plan_threads;  // app/walk/plan_threads.hpp; default: the machine's
+  std::optional<int> plan_threads;  // app/plan/plan_threads.hpp; default: the machine's
 };
 
 // Runs one file; never throws (see guarded). `record` receives the paths used, the report

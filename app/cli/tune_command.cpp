@@ -11,7 +11,7 @@
 #include "app/shaping/gait_shaper.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/core/progress_bar.hpp"
-#include "app/walk/reach_text.hpp"
+#include "app/plan/reach_text.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
 #include "app/world/world_builder.hpp"

@@ -15,7 +15,7 @@
 #include "app/world/lag_model_adapter.hpp"
 #include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/walk_plan.hpp"
 #include "app/walk/walk_request.hpp"
 #include "app/walk/step_changes.hpp"
 #include "lag/control/base_estimator.hpp"

@@ -17,7 +17,7 @@
 #include "app/world/lag_model_adapter.hpp"
 #include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/walk_plan.hpp"
 #include "lag/planning/gait_shaping.hpp"
 
 namespace rh1 {

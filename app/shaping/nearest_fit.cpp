@@ -7,7 +7,7 @@
 
 #include "app/core/progress_bar.hpp"
 #include "app/shaping/gait_shaper.hpp"
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/walk_plan.hpp"
 #include "app/world/placed_scenario.hpp"
 
 namespace rh1 {

@@ -10,12 +10,12 @@
 #include <vector>
 
 #include "app/shaping/gait_shaper.hpp"
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/walk_plan.hpp"
 #include "app/judge/metrics.hpp"
 #include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/world/lag_model_adapter.hpp"
-#include "app/walk/plan_failures.hpp"
+#include "app/plan/plan_failures.hpp"
 
 namespace rh1 {
 

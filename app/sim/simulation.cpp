@@ -16,7 +16,7 @@
 #include "app/control/stand_controller.hpp"
 #include "app/world/terrain_probe.hpp"
 #include "app/control/walk_controller.hpp"
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
 
 namespace rh1 {

@@ -69,7 +69,7 @@ std::vector<std::string> childArgv(const ScenarioJob& job, int plan_threads) {
 }
 
 // A second thread per child only takes turns with the other children where they fill the
-// CPUs (two threads cost a quarter more CPU for a quarter less wait: app/walk/plan_threads.hpp).
+// CPUs (two threads cost a quarter more CPU for a quarter less wait: app/plan/plan_threads.hpp).
 int childPlanThreads(size_t parallel, size_t jobs, int cpus) {
   return 2 * std::min(parallel, jobs) > static_cast<size_t>(std::max(cpus, 1)) ? 1 : 0;
 }

@@ -69,7 +69,7 @@ std::vector<ScenarioResult> runScenarioJobs(const std::vector<ScenarioJob>& jobs
                                             const RunnerOptions& options);
 
 // The argv of one child (argv[0] = "rh1bench").
-// plan_threads > 0: passed on as `run --plan-threads` (see app/walk/plan_threads.hpp)
+// plan_threads > 0: passed on as `run --plan-threads` (see app/plan/plan_threads.hpp)
 std::vector<std::string> childArgv(const ScenarioJob& job, int plan_threads = 0);
 
 // The children's `--plan-threads`: 1 when `parallel` children at a time (of `jobs`), two

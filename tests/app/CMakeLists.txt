@@ -14,8 +14,8 @@ add_executable(app_tests
   scenario/scenario_parser_test.cpp
   sim/stand_test.cpp
   sim/walk_test.cpp
-  walk/planned_support_test.cpp
-  walk/streamed_torques_test.cpp
+  plan/planned_support_test.cpp
+  plan/streamed_torques_test.cpp
   world/model_test.cpp
   world/terrain_probe_test.cpp
 )

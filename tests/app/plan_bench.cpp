@@ -3,14 +3,14 @@
 // share of the walk's simulated duration. The aim is under 10 %: planning must keep up with
 // walking on the real robot.
 // Usage: plan_bench SCENARIO.xml [repeats] [threads]   (threads: run --plan-threads, 1 or 2;
-// default the machine's, app/walk/plan_threads.hpp)
+// default the machine's, app/plan/plan_threads.hpp)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
 
 #include "app/shaping/plan_check.hpp"
-#include "app/walk/plan_threads.hpp"
+#include "app/plan/plan_threads.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"

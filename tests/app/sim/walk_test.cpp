@@ -15,9 +15,9 @@
 #include "app/sim/sensor_reader.hpp"
 #include "app/sim/simulation.hpp"
 #include "app/control/walk_controller.hpp"
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
-#include "app/walk/plan_csv.hpp"
+#include "app/plan/plan_csv.hpp"
 #include "app/walk/step_changes.hpp"
 
 namespace rh1 {

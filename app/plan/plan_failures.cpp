@@ -1,6 +1,6 @@
-#include "app/walk/plan_failures.hpp"
+#include "app/plan/plan_failures.hpp"
 
-#include "app/walk/reach_text.hpp"
+#include "app/plan/reach_text.hpp"
 
 namespace rh1 {
 

@@ -1,4 +1,4 @@
-#include "app/walk/plan_threads.hpp"
+#include "app/plan/plan_threads.hpp"
 
 #include <atomic>
 #include <stdexcept>

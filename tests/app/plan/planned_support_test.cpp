@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "app/walk/planned_support.hpp"
+#include "app/plan/planned_support.hpp"
 #include "lag/math/angles.hpp"
 
 namespace rh1 {

@@ -1,4 +1,4 @@
-#include "app/walk/reach_text.hpp"
+#include "app/plan/reach_text.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "app/walk/streamed_torques.hpp"
+#include "app/plan/streamed_torques.hpp"
 
 #include <algorithm>
 #include <stdexcept>

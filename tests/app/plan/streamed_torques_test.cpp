@@ -1,7 +1,7 @@
 // The plan check's rates and torques made on a second thread while the plan is made must be
 // the one-thread functions' to the bit, handed over in time order, and a failure on the worker
 // must reach the caller.
-#include "app/walk/streamed_torques.hpp"
+#include "app/plan/streamed_torques.hpp"
 
 #include <gtest/gtest.h>
 

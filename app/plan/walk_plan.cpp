@@ -1,4 +1,4 @@
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/walk_plan.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,11 @@
 #include <utility>
 
 #include "app/core/errors.hpp"
-#include "app/walk/plan_threads.hpp"
-#include "app/walk/planned_support.hpp"
-#include "app/walk/reach_text.hpp"
+#include "app/plan/plan_threads.hpp"
+#include "app/plan/planned_support.hpp"
+#include "app/plan/reach_text.hpp"
 #include "app/walk/step_changes.hpp"
-#include "app/walk/streamed_torques.hpp"
+#include "app/plan/streamed_torques.hpp"
 #include "lag/math/angles.hpp"
 
 namespace rh1 {

@@ -1,4 +1,4 @@
-#include "app/walk/plan_csv.hpp"
+#include "app/plan/plan_csv.hpp"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "app/walk/planned_support.hpp"
+#include "app/plan/planned_support.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/walk_plan.hpp"
 #include "app/world/robot_model.hpp"
 
 namespace rh1 {

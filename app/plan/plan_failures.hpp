@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "app/judge/metrics.hpp"
-#include "app/walk/walk_plan.hpp"
+#include "app/plan/walk_plan.hpp"
 
 namespace rh1 {
 
