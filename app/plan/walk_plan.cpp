@@ -9,8 +9,8 @@
 #include "app/plan/plan_threads.hpp"
 #include "app/plan/planned_support.hpp"
 #include "app/plan/reach_text.hpp"
-#include "app/walk/step_changes.hpp"
 #include "app/plan/streamed_torques.hpp"
+#include "app/walk/step_changes.hpp"
 #include "lag/math/angles.hpp"
 
 namespace rh1 {
