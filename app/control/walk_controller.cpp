@@ -226,11 +226,14 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
     const Eigen::Vector2d dcm_error =
         (est.p_W_com + est.v_W_com / omega_ - plan.p_W_com - plan.v_W_com / omega_).head<2>();
     const bool left_flies = plan.support == lag::SupportPhase::kRight;
-    // Only ahead: pushed backwards, the body tips back and lifts the flying foot, and the
-    // stepping's shorter step lands where the foot comes down (placed in the world instead,
-    // the 5 N·s backward push on the 5° ramp later landed a toe against the plateau's edge).
+    // Ahead and back alike. Pushed backwards, the body tips back and, from the plan's pelvis,
+    // brings the flying foot down toe up: 10 N·s from the front, it landed on its heel and the
+    // ZMP met that edge (0 mm at 4.64 s). Placed in the world it lands flat. (Before the
+    // landing moved back was kept, below, world placement backwards had the 5 N·s backward push
+    // on the 5° ramp land a toe against the plateau's edge; with it, that walk passes, 8.8 mm.)
     const Eigen::Vector2d forward(std::cos(heading), std::sin(heading));
-    if (dcm_error.dot(forward) > step_gains_.trigger_m) pushed_ahead_step_ = plan.phase.step;
+    if (std::abs(dcm_error.dot(forward)) > step_gains_.trigger_m)
+      pushed_along_step_ = plan.phase.step;
     // Outwards, towards the flying foot's own side, only in the step a push comes (the first
     // step off the plan after one on it): in the steps after, the other foot flies and a body
     // still off its plan rolls towards it, and that foot coming down early is what catches it
@@ -244,9 +247,10 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
         (left_flies ? 1.0 : -1.0) * Eigen::Vector2d(-forward.y(), forward.x());
     if (push_step_ == plan.phase.step && dcm_error.dot(outwards) > step_gains_.trigger_m)
       pushed_out_step_ = plan.phase.step;
+    // in the step a push comes, a landing moved back stays back (lag::landingAdjustment)
     const auto change =
         lag::landingAdjustment(step_gains_, omega_, dcm_error, planner_->timeToLanding(), heading,
-                               landing_shift_, left_flies);
+                               landing_shift_, left_flies, push_step_ == plan.phase.step);
     if (!change) return;
     if (!setup_.follow_terrain) {
       planner_->shiftSwingLanding(Eigen::Vector3d(change->x(), change->y(), 0.0));
@@ -341,7 +345,7 @@ void WalkController::solveLegs(const lag::StabilizerOutput& stab, const lag::Bas
   X_WB.linear() = stab.R_correction * X_WB.linear();
   const lag::WholeBodyLayout& layout = solver_->layout();
   const bool out = pushed_out_step_ == plan.phase.step;
-  const bool pushed = pushed_ahead_step_ == plan.phase.step || out;
+  const bool pushed = pushed_along_step_ == plan.phase.step || out;
   const bool flies[2] = {pushed && plan.support == lag::SupportPhase::kRight,
                          pushed && plan.support == lag::SupportPhase::kLeft};
   auto base = [&](int f) {

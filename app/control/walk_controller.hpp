@@ -91,8 +91,8 @@ class WalkController : public Controller {
   double omega_ = 0;                    // [1/s] natural frequency of the cart-table, sqrt(g / Zc)
   int ankle_pitch_[2], ankle_roll_[2];  // joint indices, left and right
   // the step whose flying foot is placed in the world (lag/control/swing_leg_base): its DCM
-  // error ran ahead of the plan by more than the stepping's trigger
-  int pushed_ahead_step_ = 0;
+  // error ran ahead of the plan or behind it by more than the stepping's trigger
+  int pushed_along_step_ = 0;
   // the step a push episode began in (the first off its plan after one on it), the latest step
   // off its plan, the step whose flying foot a push drove outwards, the step whose swing was
   // raised (adjustLanding)

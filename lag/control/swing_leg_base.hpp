@@ -1,4 +1,4 @@
-// The pelvis a flying leg's IK works from after a forward push.
+// The pelvis a flying leg's IK works from after a push along the heading (forwards or back).
 //
 // The leg IK places a foot relative to the pelvis it is given. From the plan's pelvis, the
 // flying foot goes where the plan puts it relative to the body, wherever the body really is.
@@ -7,6 +7,8 @@
 // time, short of the landing the stepping had moved, bounced and landed again 0.3 s later
 // with 1200 N. From the pelvis where the estimator puts it, the foot is placed in
 // the world: it keeps its height above the ground and reaches the moved landing on time.
+// Pushed backwards, the body tips back, and from the plan's pelvis the foot came down toe up
+// and landed on its heel (10 N·s: 0 mm of ZMP margin at the landing); placed so, it lands flat.
 //
 // Only the sagittal part of the estimate's departure from the plan is taken: its shift along
 // the heading and its pitch about the sideways axis, together (the body's rigid motion about

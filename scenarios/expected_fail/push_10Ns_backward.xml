@@ -1,12 +1,12 @@
 <scenario name="push_10Ns_backward" duration="14" version="1" expect="fail" expect_reason="zmp_margin">
   <description>push_lateral's walk with a 100 N shove on the torso for 0.1 s (10 N s) backwards, at mid single support. The stance ankle catches
-    the divergent component 2 cm inside its heel (at -9.1 cm from the sole's centre, 4.54 s) with
-    its centre of pressure 8-11 mm inside; the flying foot, its landing moved 6 cm back, still
-    lands 4 cm ahead, and the weight goes onto it while the DCM is still behind its heel. The
-    other foot lifts with the body 6 cm behind its plan, the new stance heel rises at 5.40 s (ZMP
-    margin 0; first under 5 mm at 5.22 s) and the walk falls at 7.2 s.
-    A finding (issue 13): it needs a plan started again from the pushed state, not a walk
-    whose references the body lags by 6 cm (docs/envelope.md).</description>
+    the divergent component inside its heel; the flying foot, placed in the world and its landing
+    moved 9 cm back and kept there, lands flat 1 cm ahead of the stance foot with the DCM 1.5 cm
+    inside its heel, and the walk goes on without a fall (0.98 x nominal, 0.010 m final error).
+    It fails on the ZMP margin alone: in the double support after the landing (0 mm at
+    4.774-4.805 s) both soles stand on their heels, pulled there by the leg IK from the plan's
+    pelvis, 5 cm ahead of the body. A finding (issue 13): it needs a plan started again from
+    the pushed state (docs/control-tick.md, "Pushed backwards").</description>
   <gait step_time="0.8" double_support="0.1" swing_height="0.025"/>
   <walk>
     <step lx="0.05" ly="0.18"/>

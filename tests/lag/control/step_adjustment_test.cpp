@@ -2,6 +2,7 @@
 // foot blending onto the moved landing with its motion continuous.
 #include "lag/control/step_adjustment.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -43,6 +44,27 @@ TEST(StepAdjustment, OnlyTheRestOfAnAppliedShiftAndNothingNearTouchdown) {
   ASSERT_TRUE(rest);
   EXPECT_NEAR(rest->y(), wanted.y() - 0.01, 1e-12);
   EXPECT_FALSE(landingAdjustment(g, kOmega, {0.0, 0.05}, 0.1, 0.0, {0, 0}, true));  // too late
+}
+
+TEST(StepAdjustment, ABackwardMoveIsKeptWhenAskedAsThePredictionShrinks) {
+  StepAdjustmentGains g;
+  // pushed backwards, heading 90 deg (walking along +y): 8 cm back already, and the same 5 cm
+  // error now 0.15 s before touchdown asks for only 0.6 * 0.05 * e^{0.54} = 5.1 cm back
+  const Eigen::Vector2d applied(0.0, -0.08);
+  const Eigen::Vector2d error(0.0, -0.05);
+  const auto back = landingAdjustment(g, kOmega, error, 0.15, M_PI / 2, applied, true);
+  ASSERT_TRUE(back);  // by default the landing comes forward again
+  EXPECT_NEAR(back->y(), -g.gain * 0.05 * std::exp(kOmega * 0.15) + 0.08, 1e-12);
+  EXPECT_FALSE(landingAdjustment(g, kOmega, error, 0.15, M_PI / 2, applied, true, true));
+  // kept, it still moves further back, to the 10 cm limit (0.6 * 0.05 * e^{1.44} = 12.7 cm)
+  const auto further = landingAdjustment(g, kOmega, error, 0.4, M_PI / 2, applied, true, true);
+  ASSERT_TRUE(further);
+  EXPECT_NEAR(further->y(), -g.max_forward_m + 0.08, 1e-12);
+  EXPECT_NEAR(further->x(), 0.0, 1e-12);
+  // a landing moved ahead is not held (only backward moves are)
+  const auto ahead = landingAdjustment(g, kOmega, {0.0, 0.02}, 0.15, M_PI / 2, {0.0, 0.08}, true, true);
+  ASSERT_TRUE(ahead);
+  EXPECT_LT(ahead->y(), 0.0);
 }
 
 TEST(StepAdjustment, PlannerBlendsTheFlyingFootOntoTheMovedLanding) {
