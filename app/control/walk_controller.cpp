@@ -43,7 +43,7 @@ constexpr double kLiftOffHold_s = 0.05;
 constexpr double kMaxLiftOffHold_s = 0.5;
 constexpr double kLiftOffHoldMargin_m = 0.010;
 
-// [s] a flying leg pushed ahead moves onto its world-placed IK base over this time, and a leg
+// [s] a flying leg pushed along the heading moves onto its world-placed IK base over this time, and a leg
 // back onto the plan's pelvis over kWorldBaseRelease_s once its foot is down. Sooner is
 // better on the 10 N·s forward push (r_hip_pitch 0.969 x nominal at 0.01 s, 0.984 at 0.03,
 // 1.012 at 0.05, 1.051 at 0.1: the swing leg lags the pushed body meanwhile); not at once,
@@ -331,7 +331,7 @@ double WalkController::splitWeight(const SensorState& state, const lag::Stabiliz
 }
 
 // the leg IK from the stabilizer's pelvis to the planned soles, raised and lowered by the
-// weight split's height offset; a flying leg pushed ahead from its world-placed pelvis
+// weight split's height offset; a flying leg pushed along the heading from its world-placed pelvis
 void WalkController::solveLegs(const lag::StabilizerOutput& stab, const lag::BaseEstimate& est,
                                double heading, double dz) {
   const lag::GaitSample& plan = sample_[1];

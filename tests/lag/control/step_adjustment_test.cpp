@@ -49,7 +49,7 @@ TEST(StepAdjustment, OnlyTheRestOfAnAppliedShiftAndNothingNearTouchdown) {
 TEST(StepAdjustment, ABackwardMoveIsKeptWhenAskedAsThePredictionShrinks) {
   StepAdjustmentGains g;
   // pushed backwards, heading 90 deg (walking along +y): 8 cm back already, and the same 5 cm
-  // error now 0.15 s before touchdown asks for only 0.6 * 0.05 * e^{0.54} = 5.1 cm back
+  // error now 0.15 s before touchdown asks for only 0.6 * 0.05 * e^{0.54} = 5.16 cm back
   const Eigen::Vector2d applied(0.0, -0.08);
   const Eigen::Vector2d error(0.0, -0.05);
   const auto back = landingAdjustment(g, kOmega, error, 0.15, M_PI / 2, applied, true);
