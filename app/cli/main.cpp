@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "app/core/atomic_file.hpp"
+#include "app/core/available_cpus.hpp"
 #include "lag/math/angles.hpp"
 #include "app/core/exit_codes.hpp"
 #include "app/core/errors.hpp"

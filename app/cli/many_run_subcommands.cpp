@@ -1,6 +1,6 @@
 #include "app/cli/many_run_subcommands.hpp"
 
-#include "app/suite/suite_process.hpp"
+#include "app/core/available_cpus.hpp"
 
 namespace rh1 {
 

@@ -9,8 +9,6 @@
 #include <string>
 #include <vector>
 
-#include "app/core/available_cpus.hpp"  // availableCpus(), which the runs' -j defaults to
-
 namespace rh1 {
 
 // How a child ended.

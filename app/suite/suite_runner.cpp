@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/core/available_cpus.hpp"
 #include "app/core/exit_codes.hpp"
 #include "app/core/progress_bar.hpp"
 

@@ -34,9 +34,9 @@ struct StepAdjustmentGains {
 // foot flies (its outward side is +y of the heading for the left foot).
 // `keep_backward_move`: a landing already moved back along the heading is not brought forward
 // again. The prediction e·e^{ωt} shrinks with the time left once the stance ankle holds the
-// error, though the error itself stays: pushed backwards 10 N·s, the landing moved back 8 cm
-// and came forward again to 6 cm by touchdown, 4 cm ahead of the stance foot with the DCM behind
-// both heels (a fall). Only for the step a push comes in: kept in the steps after it, a push
+// error, though the error itself stays: pushed backwards 10 N·s, the landing moved back 9 cm
+// by 4.40 s and came forward again to 7 cm by 4.50 s; the foot landed 4 cm ahead of the stance
+// foot with the DCM at the landed sole's heel (a fall). Only for the step a push comes in: kept in the steps after it, a push
 // from the left met 0 mm of ZMP margin two steps later.
 std::optional<Eigen::Vector2d> landingAdjustment(const StepAdjustmentGains& g, double omega,
                                                  const Eigen::Vector2d& dcm_error_W,

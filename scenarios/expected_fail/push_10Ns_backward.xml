@@ -5,7 +5,7 @@
     inside its heel, and the walk goes on without a fall (0.98 x nominal, 0.010 m final error).
     It fails on the ZMP margin alone: in the double support after the landing (0 mm at
     4.774-4.805 s) both soles stand on their heels, pulled there by the leg IK from the plan's
-    pelvis, 5 cm ahead of the body. A finding (issue 13): it needs a plan started again from
+    pelvis, 4.5 cm ahead of the body. A finding (issue 13): it needs a plan started again from
     the pushed state (docs/control-tick.md, "Pushed backwards").</description>
   <gait step_time="0.8" double_support="0.1" swing_height="0.025"/>
   <walk>
