@@ -10,6 +10,8 @@ namespace lag {
 namespace {
 
 constexpr double kContactTolerance = 0.002;  // [m] a grid point this near the plane touches it
+// [m] a heel's room to a riser behind it (riserBehind): the landing's error, not a lift's
+constexpr double kHeelRiserClearance_m = 0.010;
 
 // Terrain heights on a 5 (along the sole) x 3 (across) grid, u and v from the sole centre.
 struct SoleHeights {
@@ -197,19 +199,32 @@ double supportClearance(const Ground& ground, const Eigen::Vector2d& c, const Ei
   return std::min(sole.support_point_x_m - first, last - sole.support_point_x_m);
 }
 
-// Whether the ground within sole.riser_clearance_m ahead of the toe rises more than 1 cm above
-// the plane the sole rests on: a riser that close catches the toe when the foot lifts next
-// (on 6 cm stairs a toe 1.7-2.4 cm from the riser caught the nosing; 2.5 cm cleared it).
-bool riserAhead(const Ground& ground, const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
-                const GroundHeight& terrain, const FootholdOptions& sole) {
+// Whether the ground within sole.riser_clearance_m beyond the sole's end on one side (+1: ahead
+// of the toe, -1: behind the heel) rises more than 1 cm above the plane the sole rests on.
+// Ahead, a riser that close catches the toe when the foot lifts next (on 6 cm stairs a toe
+// 1.7-2.4 cm from the riser caught the nosing; 2.5 cm cleared it). Behind, the foot has just
+// come down past that riser's nosing, stepping down facing forward (or up walking backwards):
+// off a 2 cm board a heel planned 5 mm from the riser landed a few millimetres back, against
+// it, and the walk fell.
+bool riserBeyond(int side, double clearance, const Ground& ground, const Eigen::Vector2d& c,
+                 const Eigen::Vector2d& fwd, const GroundHeight& terrain,
+                 const FootholdOptions& sole) {
   constexpr double kRiser = 0.01, kStep = 0.005;  // [m]
-  for (double g = kStep; g <= sole.riser_clearance_m + 1e-9; g += kStep) {
-    const double u = sole.half_length_m + g;
+  for (double g = kStep; g <= clearance + 1e-9; g += kStep) {
+    const double u = side * (sole.half_length_m + g);
     const Eigen::Vector2d q = c + u * fwd;
     if (terrain(q.x(), q.y()) > ground.plane.height_m + ground.plane.rise_fwd * u + kRiser)
       return true;
   }
   return false;
+}
+bool riserAhead(const Ground& ground, const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+                const GroundHeight& terrain, const FootholdOptions& sole) {
+  return riserBeyond(+1, sole.riser_clearance_m, ground, c, fwd, terrain, sole);
+}
+bool riserBehind(const Ground& ground, const Eigen::Vector2d& c, const Eigen::Vector2d& fwd,
+                 const GroundHeight& terrain, const FootholdOptions& sole) {
+  return riserBeyond(-1, kHeelRiserClearance_m, ground, c, fwd, terrain, sole);
 }
 
 // The smallest forward shift of a landing (within ±6 cm) that puts its sole on ground that
@@ -235,7 +250,8 @@ double edgeClearShift(const FootPose& support, const StepParams& level, Side sid
     const Ground ground = groundUnder(flat.p_W.head<2>(), fwd, terrain, sole);
     const double spread = overhang ? ground.plane.bearing_unevenness_m : ground.plane.unevenness_m;
     if (spread > kMaxFootholdUnevenness_m) return std::nullopt;
-    if (sole.riser_clearance_m > 0 && riserAhead(ground, flat.p_W.head<2>(), fwd, terrain, sole))
+    if (sole.riser_clearance_m > 0 && (riserAhead(ground, flat.p_W.head<2>(), fwd, terrain, sole) ||
+                                       riserBehind(ground, flat.p_W.head<2>(), fwd, terrain, sole)))
       return std::nullopt;
     return supportClearance(ground, flat.p_W.head<2>(), fwd, terrain, sole);
   };
@@ -306,6 +322,7 @@ SoleGround groundUnderSole(const Eigen::Vector2d& centre, double heading_rad,
     }
   }
   out.riser_ahead = options.riser_clearance_m > 0 && riserAhead(g, centre, fwd, ground, options);
+  out.riser_behind = options.riser_clearance_m > 0 && riserBehind(g, centre, fwd, ground, options);
   return out;
 }
 

@@ -84,6 +84,7 @@ struct SoleGround {
   // (found every 1 cm along the sole's centre line); always from <= to
   double bearing_from_m = 0, bearing_to_m = 0;
   bool riser_ahead = false;  // a riser within options.riser_clearance_m of the toe (0: unchecked)
+  bool riser_behind = false;  // a riser 1 cm or less behind the heel (unchecked as riser_ahead)
 };
 SoleGround groundUnderSole(const Eigen::Vector2d& centre, double heading_rad,
                            const GroundHeight& ground, const FootholdOptions& options);

@@ -71,7 +71,8 @@ namespace lag {
 namespace {
 
 // The ground under a sole placed anywhere (a landing moved to catch a push): a plane's own
-// height and slopes, a ZMP point's distance to a change of slope, a riser ahead of the toe.
+// height and slopes, a ZMP point's distance to a change of slope, a riser ahead of the toe or
+// behind the heel.
 TEST(Foothold, GroundUnderASoleGivesThePlaneTheClearanceAndARiserAhead) {
   const double t = std::tan(degToRad(5));
   const GroundHeight ramp = [&](double x, double) { return 0.02 + x * t; };
@@ -93,6 +94,11 @@ TEST(Foothold, GroundUnderASoleGivesThePlaneTheClearanceAndARiserAhead) {
   const GroundHeight riser = [](double x, double) { return x > 0.13 ? 0.05 : 0.0; };
   EXPECT_TRUE(groundUnderSole({0.0, 0.0}, 0.0, riser, options).riser_ahead);
   EXPECT_FALSE(groundUnderSole({-0.05, 0.0}, 0.0, riser, options).riser_ahead);
+  // behind the heel: 5 mm from it is too near, 2.5 cm clear
+  const GroundHeight riser_behind = [](double x, double) { return x < -0.115 ? 0.05 : 0.0; };
+  EXPECT_TRUE(groundUnderSole({0.0, 0.0}, 0.0, riser_behind, options).riser_behind);
+  EXPECT_FALSE(groundUnderSole({0.0, 0.0}, 0.0, riser_behind, options).riser_ahead);
+  EXPECT_FALSE(groundUnderSole({0.02, 0.0}, 0.0, riser_behind, options).riser_behind);
 }
 
 TEST(Foothold, OnOneFaceOfAConvexEdgeOnlyThePartOnThatFaceBears) {
@@ -189,6 +195,36 @@ TEST(Foothold, AStepOntoAPlatformNoNearShiftClearsMovesAheadOntoIt) {
   const Foothold g =
       fitFoothold(standingAt(0.845, -0.09), forward(0.10), Side::kLeft, short_treads, options);
   EXPECT_LE(std::abs(g.lx_shift_m), 0.06 + 1e-12);
+}
+
+// Stepping down facing forward off a 2 cm board that ends at x = 1: the landing's heel
+// planned 5 mm past the riser behind it (off the board the walk fell, the heel come down a few
+// millimetres back, against the riser). Asked to keep risers clear, the landing moves ahead by
+// the least that leaves the heel 1 cm of room; not asked, or below a riser of 1 cm or less, it
+// stays.
+TEST(Foothold, ALandingBelowARiserKeepsItsHeelClearOfIt) {
+  const GroundHeight board = [](double x, double) { return x <= 1.0 ? 0.02 : 0.0; };
+  FootholdOptions options;
+  options.keep_zmp_from_edges = true;
+  options.support_point_x_m = -0.02;
+  // heel 1.005: the centre 0.90 + 0.215, less the sole's 0.11
+  const Foothold unasked =
+      fitFoothold(standingAt(0.90, -0.09), forward(0.215), Side::kLeft, board, options);
+  EXPECT_NEAR(unasked.lx_shift_m, 0.0, 1e-12);
+  EXPECT_NEAR(unasked.plane.height_m, 0.0, 1e-12);
+
+  options.riser_clearance_m = 0.025;
+  const Foothold f =
+      fitFoothold(standingAt(0.90, -0.09), forward(0.215), Side::kLeft, board, options);
+  EXPECT_NEAR(f.lx_shift_m, 0.01, 1e-12);
+  EXPECT_TRUE(f.even());
+  EXPECT_NEAR(f.plane.height_m, 0.0, 1e-12);
+
+  const GroundHeight low_board = [](double x, double) { return x <= 1.0 ? 0.008 : 0.0; };
+  EXPECT_NEAR(
+      fitFoothold(standingAt(0.90, -0.09), forward(0.215), Side::kLeft, low_board, options)
+          .lx_shift_m,
+      0.0, 1e-12);
 }
 
 // A 2 cm bar, 4 cm deep, across the path under a sole, between the points of the 5 x 3 grid
