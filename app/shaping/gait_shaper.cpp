@@ -49,7 +49,9 @@ double getAttribute(const Scenario& s, const std::string& name) {
   if (name == "torso_lean_stairs_deg") return g.torso_lean_stairs_deg;
   if (name == "torso_lean_up") return g.torso_lean_up;
   if (name == "torso_lean_down") return g.torso_lean_down;
-  if (name == "toe_off_reversed") return g.toe_off_reversed ? 1.0 : 0.0;
+  // 0 off, 1 on, 2 on the steps down only ("descents")
+  if (name == "toe_off_reversed")
+    return g.toe_off_reversed ? (g.toe_off_reversed_down_only ? 2.0 : 1.0) : 0.0;
   if (name == "stance_heel_rise") return g.stance_heel_rise ? 1.0 : 0.0;
   if (name == "riser_clearance") return s.walk ? s.walk->riser_clearance : 0.0;
   throw std::logic_error("unknown shaping attribute " + name);
@@ -71,7 +73,10 @@ void setAttribute(Scenario& s, const std::string& name, double v) {
   else if (name == "torso_lean_stairs_deg") g.torso_lean_stairs_deg = v;
   else if (name == "torso_lean_up") g.torso_lean_up = v;
   else if (name == "torso_lean_down") g.torso_lean_down = v;
-  else if (name == "toe_off_reversed") g.toe_off_reversed = v > 0.5;
+  else if (name == "toe_off_reversed") {
+    g.toe_off_reversed = v > 0.5;
+    g.toe_off_reversed_down_only = v > 1.5;
+  }
   else if (name == "stance_heel_rise") g.stance_heel_rise = v > 0.5;
   else if (name == "riser_clearance") {
     if (s.walk) s.walk->riser_clearance = v;
@@ -554,7 +559,10 @@ std::string writeShapedScenario(const Scenario& s, const ShapingReport& report) 
     if (v.given) continue;
     char buf[64];
     std::snprintf(buf, sizeof(buf), "%.5g", v.value);
-    if (v.attribute == "toe_off_reversed" || v.attribute == "stance_heel_rise")
+    if (v.attribute == "toe_off_reversed")
+      gait->SetAttribute(v.attribute.c_str(),
+                         v.value > 1.5 ? "descents" : v.value > 0.5 ? "on" : "off");
+    else if (v.attribute == "stance_heel_rise")
       gait->SetAttribute(v.attribute.c_str(), v.value > 0.5 ? "on" : "off");
     else if (isWalkAttribute(v.attribute) && walk)
       walk->SetAttribute(v.attribute.c_str(), buf);

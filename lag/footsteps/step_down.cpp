@@ -2,9 +2,13 @@
 
 namespace lag {
 
+bool stepsDown(const FootPose& stance, const FootPose& landing) {
+  return landing.p_W.z() - stance.p_W.z() < -kLevelChange_m;
+}
+
 bool stepsDownAhead(const FootPose& stance, const FootPose& landing) {
   const Eigen::Vector3d d = stance.R_W().transpose() * (landing.p_W - stance.p_W);
-  return landing.p_W.z() - stance.p_W.z() < -kLevelChange_m && d.x() > 0.0;
+  return stepsDown(stance, landing) && d.x() > 0.0;
 }
 
 }  // namespace lag

@@ -33,6 +33,12 @@ struct ToeOff {
   // only while both feet stand (the double support's last lead_s), never in single support,
   // where a heel off the ground would leave the ZMP only the toe's line.
   bool stance_heel_rise = false;
+  // With reversed: only the steps that land a level lower (lag::stepsDown) are reversed, the
+  // others lift and land as the forward profile has it. For a walk that climbs and descends
+  // (onto a board and off it): a toe-first landing up a step would meet the riser with its
+  // toe, a heel-first one down a step asks the lead leg to reach the ankle's height further
+  // down (off a 2 cm board, 2.7 deg past the stance ankle's range).
+  bool reversed_only_down = false;
 };
 
 // The swing foot's state at t_s of a swing of T_s, turned about its toe. t_s in [−lead_s, 0)

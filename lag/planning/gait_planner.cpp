@@ -169,7 +169,18 @@ FootState GaitPlanner::swingFoot(int step, double t_s) {
     flat.pose.p_W += s.pos * b.shift;
     flat.v_W += s.vel * b.shift;
   }
-  return applyToeOff(flat, t_s, T, params_.toe_off);
+  return applyToeOff(flat, t_s, T, toeOffOf(step));
+}
+
+ToeOff GaitPlanner::toeOffOf(int step) const {
+  ToeOff toe = params_.toe_off;
+  if (toe.reversed && toe.reversed_only_down) {
+    const std::vector<Footstep>& feet = queue_.footsteps();
+    toe.reversed = step >= 0 && static_cast<size_t>(step) + 1 < feet.size() &&
+                   stepsDown(feet[static_cast<size_t>(step)].pose,
+                             feet[static_cast<size_t>(step) + 1].pose);
+  }
+  return toe;
 }
 
 int GaitPlanner::flyingStep(const char* caller) {
@@ -279,17 +290,20 @@ GaitSample GaitPlanner::step() {
   FootState standing_foot = stance;
   const bool before_lift = phase.kind == PhaseKind::kStart || phase.kind == PhaseKind::kDouble;
   const double to_lift_s = phase.duration_s - phase.t_s;
-  const ToeOff& toe = params_.toe_off;
-  // (reversed, only with stance_heel_rise: a foot that lands on its toe lifts flat otherwise)
-  const bool heel_rises = !toe.reversed || toe.stance_heel_rise;
-  if (heel_rises && before_lift && older + 1 <= schedule_.numSteps() && toe.lead_s > 0 &&
-      to_lift_s < toe.lead_s) {
-    standing_foot = applyToeOff(stance, -to_lift_s, schedule_.singleSupportTime(), toe);
+  // (its step is older + 1; reversed, only with stance_heel_rise: a foot that lands on its toe
+  // lifts flat otherwise)
+  const ToeOff lifting = toeOffOf(older + 1);
+  const bool heel_rises = !lifting.reversed || lifting.stance_heel_rise;
+  if (heel_rises && before_lift && older + 1 <= schedule_.numSteps() && lifting.lead_s > 0 &&
+      to_lift_s < lifting.lead_s) {
+    standing_foot = applyToeOff(stance, -to_lift_s, schedule_.singleSupportTime(), lifting);
   }
-  // reversed: the foot that has just landed on its toe lowers its heel
-  if (toe.reversed && phase.kind == PhaseKind::kDouble && n >= 1 && phase.t_s < toe.lead_s) {
+  // reversed: the foot that has just landed on its toe (in step n) lowers its heel
+  const ToeOff landed = toeOffOf(n);
+  if (landed.reversed && phase.kind == PhaseKind::kDouble && n >= 1 &&
+      phase.t_s < landed.lead_s) {
     other = applyToeOff(other, schedule_.singleSupportTime() + phase.t_s,
-                        schedule_.singleSupportTime(), toe);
+                        schedule_.singleSupportTime(), landed);
   }
   sample.left = stance_is_left ? standing_foot : other;
   sample.right = stance_is_left ? other : standing_foot;

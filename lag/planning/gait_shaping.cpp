@@ -201,11 +201,17 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
   // Down a level only (no rise anywhere), forwards or backwards, the foot lands toe first and
   // lowers its heel (the climb's toe-off in reverse time): the lead leg reaches the tread
   // below with its toe instead of its heel.
+  // A walk that also climbs lands toe first only on its steps down (2: "descents"): onto a
+  // board and off it, heel first everywhere, the step down broke the stance ankle's range by
+  // 2.7 deg. (Walks that only descend keep every landing toe first, as they were measured.)
   const bool down_only = walk.max_descent_m > kLevelChange_m && walk.max_rise_m <= kLevelChange_m;
-  v.push_back(fixed("toe_off_reversed", down_only || walk.descends_backwards ? 1.0 : 0.0,
-                    down_only || walk.descends_backwards
-                        ? "down a level: toe-first landing, the heel lowered after"
-                        : "heel-first landing"));
+  const bool down_and_up = walk.max_descent_m > kLevelChange_m && !down_only;
+  const double reversed = down_only || walk.descends_backwards ? 1.0 : down_and_up ? 2.0 : 0.0;
+  v.push_back(fixed("toe_off_reversed", reversed,
+                    reversed == 1.0   ? "down a level: toe-first landing, the heel lowered after"
+                    : reversed == 2.0 ? "up and down levels: toe-first landings on the steps "
+                                        "down, the heel lowered after; heel first elsewhere"
+                                      : "heel-first landing"));
   // Facing down a stair, once the lead foot stands on the tread below, the body lowers over
   // it while the trailing foot is still on the tread above, behind: kept flat, that foot's
   // ankle bent to -56° on 5 cm stairs (COM at 0.70 m). Rolling onto its toe before it lifts,

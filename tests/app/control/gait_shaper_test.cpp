@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario_parser.hpp"
@@ -350,6 +351,23 @@ TEST(GaitShaperTest, TheFineStagesPlanIsThePlanOfTheShapedWalk) {
   const ShapingReport none = shapeScenario(easy, we.m(), we.robot, we.data.get(), we.lag_model);
   EXPECT_GE(none.score, 0.999);
   EXPECT_FALSE(none.plan.has_value());
+}
+
+// What the shaping chose is written out as attributes the parser reads back the same:
+// toe_off_reversed's three values among them (2: on the steps down only, "descents").
+TEST(GaitShaperTest, TheWrittenToeFirstLandingsReadBackTheSame) {
+  const Scenario s = parseScenarioFile(writeScenario("v1_written.xml", ""));
+  for (const auto& [value, down_only] : {std::pair{2.0, true}, std::pair{1.0, false}}) {
+    ShapingReport report;
+    ShapedValue v;
+    v.attribute = "toe_off_reversed";
+    v.value = value;
+    report.values.push_back(v);
+    const Scenario back = parseScenarioText(writeShapedScenario(s, report), "written.xml");
+    EXPECT_TRUE(back.gait.toe_off_reversed) << value;
+    EXPECT_EQ(back.gait.toe_off_reversed_down_only, down_only) << value;
+    EXPECT_FALSE(back.gait.shaping_auto);
+  }
 }
 
 TEST(GaitShaperTest, TuneRefusesBadInputWithExitTwo) {

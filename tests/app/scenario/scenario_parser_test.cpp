@@ -129,6 +129,16 @@ TEST(ScenarioParser, ForwardDescentShapingAttributes) {
   EXPECT_TRUE(s.gait.stance_heel_rise);
   EXPECT_DOUBLE_EQ(s.gait.zmp_shift_step_down, 0.08);
   EXPECT_TRUE(s.gait.given.count("stance_heel_rise"));  // kept exactly by the shaping
+  EXPECT_TRUE(s.gait.toe_off_reversed);
+  EXPECT_FALSE(s.gait.toe_off_reversed_down_only);
+  const Scenario descents = parseScenarioText(R"(<scenario name="a" duration="2" version="1">
+  <gait toe_off_reversed="descents"/>
+  <walk><step/></walk>
+</scenario>)",
+                                              "a.xml");
+  EXPECT_TRUE(descents.gait.toe_off_reversed);  // reversed on the steps down alone
+  EXPECT_TRUE(descents.gait.toe_off_reversed_down_only);
+  EXPECT_FALSE(plain.gait.toe_off_reversed_down_only);
 }
 
 struct BadCase {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <vector>
 
@@ -363,6 +364,46 @@ TEST(GaitPlannerTest, RightShareMovesContinuouslyAndIsWholeWhenAFootLifts) {
   // 0 -> 1 over a 0.2 s double support is 5e-3 a tick; a lift-off must not jump either
   EXPECT_LT(worst_jump, 0.02);
   EXPECT_NEAR(last.right_share, 0.5, 1e-3);  // at rest on both feet
+}
+
+// Reversed on the steps down only: up onto a 5 cm step and down again, only the landing a
+// level lower comes down toe first (the foot turned toe-down in the last tick of its swing);
+// the step up lands flat, as the forward profile has it, and lifts turned about its toe. With
+// every step reversed, the step up lands toe first too.
+TEST(GaitPlannerTest, ReversedOnlyDownLandsToeFirstOnTheStepDownAlone) {
+  GaitParams params;
+  params.toe_off.max_pitch_rad = 0.3;
+  params.toe_off.lead_s = 0.1;
+  params.toe_off.peak_fraction = 0.3;
+  params.toe_off.end_fraction = 0.95;
+  params.toe_off.reversed = true;
+  params.toe_off.stance_heel_rise = true;
+  // feet[2] up 5 cm, feet[3] beside it, feet[4] down again, feet[5] beside it
+  const std::vector<StepParams> steps = {
+      {0.20, 0.18, 0.05}, {0.0, 0.18}, {0.20, 0.18, -0.05}, {0.0, 0.18}};
+  for (const bool only_down : {true, false}) {
+    params.toe_off.reversed_only_down = only_down;
+    GaitPlanner planner(params, standingWalk(steps));
+    const std::vector<Footstep> feet = planner.footsteps();
+    std::map<int, double> landing_pitch;  // step -> the swing foot's pitch in its last tick
+    GaitSample last;
+    while (!planner.finished()) {
+      const GaitSample s = planner.step();
+      if (last.phase.kind == PhaseKind::kSingle && s.phase.kind == PhaseKind::kDouble) {
+        const bool left = feet[static_cast<size_t>(last.phase.step) + 1].side == Side::kLeft;
+        landing_pitch[last.phase.step] = (left ? last.left : last.right).pose.rpy.y();
+      }
+      last = s;
+    }
+    ASSERT_EQ(landing_pitch.count(1), 1u);
+    ASSERT_EQ(landing_pitch.count(3), 1u);
+    // toe down is a positive pitch about the foot's y axis (turnAboutToe)
+    EXPECT_GT(landing_pitch[3], 0.01) << "the step down, only_down " << only_down;
+    if (only_down)
+      EXPECT_NEAR(landing_pitch[1], 0.0, 1e-6) << "the step up";
+    else
+      EXPECT_GT(landing_pitch[1], 0.01) << "the step up";
+  }
 }
 
 TEST(GaitPlannerTest, ZmpPointMovesToTheToeOnlyUnderAFootSteppingDownAhead) {

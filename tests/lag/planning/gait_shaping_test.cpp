@@ -64,6 +64,11 @@ TEST(ShapingRulesTest, FacingDownAStairTheTrailingHeelRisesAndTheStanceZmpMovesT
   const auto rules = shapingRules(forwards_down, leg, in);
   EXPECT_EQ(find(rules, "stance_heel_rise").value, 1.0);
   EXPECT_EQ(find(rules, "toe_off_reversed").value, 1.0);  // toe-first landings all the same
+  // up and down levels (onto a board and off it): toe first on the steps down alone
+  WalkGeometry up_and_down = forwards_down;
+  up_and_down.max_rise_m = 0.02;
+  EXPECT_EQ(find(shapingRules(up_and_down, leg, in), "toe_off_reversed").value, 2.0);
+  EXPECT_EQ(find(shapingRules(up, leg, in), "toe_off_reversed").value, 0.0);
   const ShapingVariable shift = find(rules, "zmp_shift_step_down");
   EXPECT_DOUBLE_EQ(shift.value, 0.10);
   // searched no further than 3.5 cm inside the toe edge from where the point starts
