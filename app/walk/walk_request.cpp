@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "lag/math/angles.hpp"
@@ -10,6 +13,68 @@
 namespace rh1 {
 namespace {
 constexpr double kDeg = lag::kRadPerDeg;
+
+// [m] how far either way the refusal of a landing across an edge looks for one that rests
+constexpr double kRestingSearch_m = 0.25;
+
+// The refusal of step `n` (1-based), whose landing `p` rests nowhere within the foothold fit's
+// shifts: how high the ground under the sole differs, and the nearest lengths of the step either
+// way that the fit would take as they are (the change that fits, not a canned hint).
+std::string acrossAnEdge(int n, const lag::FootPose& support, const lag::StepParams& p,
+                         lag::Side side, const lag::GroundHeight& terrain,
+                         const lag::FootholdOptions& sole) {
+  const lag::FootPose landing = lag::landingPose(support, p, side);
+  const Eigen::Vector2d fwd(std::cos(landing.yaw()), std::sin(landing.yaw()));
+  double lowest = 1e9, highest = -1e9;
+  for (double u = -sole.half_length_m; u <= sole.half_length_m + 1e-9; u += 0.01) {
+    const Eigen::Vector2d q = landing.p_W.head<2>() + u * fwd;
+    const double h = terrain(q.x(), q.y());
+    lowest = std::min(lowest, h);
+    highest = std::max(highest, h);
+  }
+  // a length the fit takes as it is: its sole rests there and, where landings keep their ZMP
+  // point off edges, the fit moves it no further
+  auto takenAsItIs = [&](const lag::StepParams& moved) {
+    const lag::Foothold f = lag::fitFoothold(support, moved, side, terrain, sole);
+    return f.rests() && (!sole.keep_zmp_from_edges || f.lx_shift_m == 0.0);
+  };
+  std::optional<double> longer, shorter;
+  const int steps = static_cast<int>(std::lround(kRestingSearch_m * 100));
+  for (int cm = 1; cm <= steps && !(longer && shorter); ++cm) {
+    for (const int sign : {+1, -1}) {
+      std::optional<double>& found = sign > 0 ? longer : shorter;
+      if (found) continue;
+      lag::StepParams moved = p;
+      moved.lx += sign * 0.01 * cm;
+      if (takenAsItIs(moved)) found = moved.lx;
+    }
+  }
+  char buf[320];
+  std::snprintf(buf, sizeof(buf),
+                "step %d lands across a terrain edge (the ground under its sole %.0f mm apart "
+                "in height at lx %.2f m",
+                n, 1000 * (highest - lowest), p.lx);
+  std::string out = buf;
+  if (longer || shorter) {
+    out += "): it would rest at ";
+    if (longer) {
+      std::snprintf(buf, sizeof(buf), "lx %.2f m (%.2f m longer)", *longer, *longer - p.lx);
+      out += buf;
+    }
+    if (longer && shorter) out += " or ";
+    if (shorter) {
+      std::snprintf(buf, sizeof(buf), "lx %.2f m (%.2f m shorter)", *shorter, p.lx - *shorter);
+      out += buf;
+    }
+    out += "; or give its lz";
+  } else {
+    std::snprintf(buf, sizeof(buf), "; no length within %.2f m either way rests): give its lz",
+                  kRestingSearch_m);
+    out += buf;
+  }
+  return out;
+}
+
 }  // namespace
 
 lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double dt,
@@ -83,14 +148,9 @@ void followTerrain(std::vector<PlannedStep>& steps, size_t first, const lag::Foo
       const lag::Foothold foothold = lag::fitFoothold(support, p, side, terrain, sole);
       p.lx += foothold.lx_shift_m;
       const lag::RestingPlane& plane = foothold.plane;
-      if (!foothold.rests()) {
-        throw InputError(
-            fileLine(file, steps[n].line),
-            "step " + std::to_string(n + 1) + " lands across a terrain edge (" +
-                std::to_string(static_cast<int>(std::lround(plane.bearing_unevenness_m * 1000))) +
-                " mm of unevenness under the sole): lengthen or shorten the steps "
-                "before it, or give its lz");
-      }
+      if (!foothold.rests())
+        throw InputError(fileLine(file, steps[n].line),
+                         acrossAnEdge(static_cast<int>(n) + 1, support, p, side, terrain, sole));
       if (!steps[n].lz_given) p.lz = plane.height_m - support.p_W.z();
       if (!steps[n].pitch_given) p.pitch = -std::atan(plane.rise_fwd);
       if (!steps[n].roll_given) p.roll = std::atan(plane.rise_left);

@@ -71,6 +71,12 @@ TEST(FollowTerrain, SoleAcrossAStairEdgeIsRefusedNamingTheLine) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("stairs.xml:7: step 1 lands across a terrain edge"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("60 mm apart in height at lx 0.25 m"));
+    // the nearest lengths that rest: 1 cm longer its toe half stands on the stair with the
+    // heel over the floor (a sole may rest on one face), 0.11 m shorter the whole sole (0.11 m
+    // either side of its centre) on the floor
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("it would rest at lx 0.26 m (0.01 m longer) or "
+                                               "lx 0.14 m (0.11 m shorter)"));
   }
 }
 
