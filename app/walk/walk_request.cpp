@@ -32,11 +32,16 @@ std::string acrossAnEdge(int n, const lag::FootPose& support, const lag::StepPar
     lowest = std::min(lowest, h);
     highest = std::max(highest, h);
   }
-  // a length the fit takes as it is: its sole rests there and, where landings keep their ZMP
-  // point off edges, the fit moves it no further
+  // a length whose landing the fit would accept on the spot: its sole rests there and, where
+  // landings keep their ZMP point off edges, that point is clear of them and no riser is near
+  // (the spot alone: the whole fit tries some fifty around it, and this refusal is also what
+  // plans of a shaping search meet)
   auto takenAsItIs = [&](const lag::StepParams& moved) {
-    const lag::Foothold f = lag::fitFoothold(support, moved, side, terrain, sole);
-    return f.rests() && (!sole.keep_zmp_from_edges || f.lx_shift_m == 0.0);
+    const lag::FootPose at = lag::landingPose(support, moved, side);
+    const lag::SoleGround g = lag::groundUnderSole(at.p_W.head<2>(), at.yaw(), terrain, sole);
+    if (g.plane.bearing_unevenness_m > lag::kMaxFootholdUnevenness_m) return false;
+    return !sole.keep_zmp_from_edges || (g.support_clearance_m >= sole.edge_clearance_m &&
+                                         !g.riser_ahead && !g.riser_behind);
   };
   std::optional<double> longer, shorter;
   const int steps = static_cast<int>(std::lround(kRestingSearch_m * 100));
