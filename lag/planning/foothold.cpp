@@ -257,14 +257,17 @@ double edgeClearShift(const FootPose& support, const StepParams& level, Side sid
   };
   // Within 6 cm no landing keeps its ZMP point inside the support: the sole would stand on an
   // edge it cannot balance on (a 0.10 m step onto a 4 cm platform landed with its ZMP point 5.7
-  // cm off the platform, and the walk fell). Further ahead, up to kMaxForwardShift_m, the sole
-  // may rest wholly on the next face. Only ahead: shortened instead, every step onto the
-  // platform came back beside the other foot, and the walk marked time before it.
+  // cm off the platform, and the walk fell). Further on, up to kMaxForwardShift_m, the sole
+  // may rest wholly on the next face. Only on, the way the step goes (back for a step
+  // backwards): shortened instead, every step onto the platform came back beside the other
+  // foot, and the walk marked time before it; and so did 0.10 m steps backwards down 8 cm
+  // stairs of 0.30 m treads while "on" meant +x only (17 steps in place at the top).
+  const double onwards = level.lx < 0.0 ? -1.0 : 1.0;
   auto shiftAhead = [&]() -> std::optional<double> {
     for (int cm = 7; cm <= static_cast<int>(std::lround(100 * kMaxForwardShift_m)); ++cm)
       for (const bool overhang : {false, true}) {
-        const std::optional<double> clearance = clearanceAt(0.01 * cm, overhang);
-        if (clearance && *clearance >= sole.edge_clearance_m) return 0.01 * cm;
+        const std::optional<double> clearance = clearanceAt(onwards * 0.01 * cm, overhang);
+        if (clearance && *clearance >= sole.edge_clearance_m) return onwards * 0.01 * cm;
       }
     return std::nullopt;
   };

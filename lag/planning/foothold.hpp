@@ -21,8 +21,9 @@ using GroundCeiling =
 
 // [m] ground under a sole farther than this from one plane: the sole would straddle an edge
 inline constexpr double kMaxFootholdUnevenness_m = 0.01;
-// [m] a landing is moved ahead by up to this (instead of 6 cm either way) when no nearer one
-// keeps its ZMP point inside the ground's support: the step reaches onto the next face
+// [m] a landing is moved on, the way its step goes, by up to this (instead of 6 cm either way)
+// when no nearer one keeps its ZMP point inside the ground's support: the step reaches onto the
+// next face
 inline constexpr double kMaxForwardShift_m = 0.20;
 
 struct FootholdOptions {

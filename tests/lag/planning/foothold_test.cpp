@@ -227,6 +227,26 @@ TEST(Foothold, ALandingBelowARiserKeepsItsHeelClearOfIt) {
       0.0, 1e-12);
 }
 
+// Backwards down 8 cm stairs of 0.30 m treads in 0.10 m steps, facing away from them: from the
+// top tread's end (the edge at x = -0.3) a landing 0.10 m back straddles the edge, and nothing
+// within 6 cm either way keeps its ZMP point inside a support. It moves on the way the step
+// goes, back onto the tread below; moved +x instead, it came back onto the top tread beside
+// the other foot, and the walk marked time there.
+TEST(Foothold, AStepBackwardsThatNoNearShiftClearsMovesOnBackwards) {
+  const GroundHeight stairs = [](double x, double) { return x >= -0.3 ? 0.32 : 0.24; };
+  FootholdOptions options;
+  options.keep_zmp_from_edges = true;
+  options.edge_clearance_m = 0.03;
+  options.support_point_x_m = -0.07;  // between levels the rules' point, behind the ankle
+  options.riser_clearance_m = 0.025;
+  const Foothold f =
+      fitFoothold(standingAt(-0.195, -0.09), forward(-0.10), Side::kLeft, stairs, options);
+  EXPECT_LT(f.lx_shift_m, -0.06);
+  EXPECT_GE(f.lx_shift_m, -kMaxForwardShift_m - 1e-12);
+  EXPECT_NEAR(f.plane.height_m, 0.24, 1e-12);
+  EXPECT_TRUE(f.rests());
+}
+
 // A 2 cm bar, 4 cm deep, across the path under a sole, between the points of the 5 x 3 grid
 // the resting plane is fitted on (a sole centred at 0.875: grid rows at 0.765, 0.82, 0.875,
 // 0.93 and 0.985): the sole would stand on the bar, so it does not rest flat on the floor.
