@@ -2,9 +2,10 @@
   <description>Off the end of a 2 cm board facing forward, in short steps of 6 cm at 1.0 s.
     Written from the format v1 reference alone, as a newcomer would: only v1's gait
     attributes; the planner shapes the rest. Terrain following keeps each landing whole on
-    the board or clear of its end (`rh1bench plan --csv` shows the feet): the 6 cm steps
-    mark time at x = 0.505, one foot then stands over the end with its toe out, and the
-    closing step goes down 0.14 m ahead. That foot was once planned with its heel 5 mm past
+    the board or clear of its end (`rh1bench plan --csv` shows the feet): the fifth 0.10 m
+    step is cut to 0.06 m and the four 6 cm steps mark time at x = 0.505 (`plan`: "4 steps
+    ... left in place"), one foot then stands over the end with its toe out, and the last
+    0.10 m step goes down 0.14 m ahead. That foot was once planned with its heel 5 mm past
     the riser behind it, came down a few millimetres back, against the riser, and the walk
     fell: a landing's heel keeps 1 cm from a riser behind it now (lag/planning/foothold.cpp).</description>
   <terrain>

@@ -162,6 +162,25 @@ TEST_F(WalkTest, PlanReportsHowFarInsideItsSupportTheDynamicZmpStays) {
   EXPECT_GT(back, 0.0);
 }
 
+// What terrain following did to the steps as written is in the plan: off the end of a 2 cm
+// board in 6 cm steps, four steps are left in place (the landings that would straddle its
+// end), the largest move 6 cm; backwards down 8 cm stairs in even steps none is; on flat
+// ground nothing is followed.
+TEST_F(WalkTest, PlanSaysWhatTerrainFollowingDidToTheSteps) {
+  const WalkPlan board = planOf(parseScenarioFile(kScenarios + "newcomer/nc_board_off_2cm.xml"));
+  EXPECT_TRUE(board.terrain_moves.followed);
+  EXPECT_EQ(board.terrain_moves.steps, 12);
+  EXPECT_EQ(board.terrain_moves.marking_time, 4);
+  EXPECT_EQ(board.terrain_moves.moved, 6);
+  EXPECT_NEAR(board.terrain_moves.largest_m, 0.06, 1e-9);
+  const WalkPlan stairs =
+      planOf(parseScenarioFile(kScenarios + "newcomer/nc_stairs_down_backwards_8cm.xml"));
+  EXPECT_EQ(stairs.terrain_moves.marking_time, 0);
+  EXPECT_GT(stairs.terrain_moves.largest_m, 0.10);  // reaching on down a tread
+  const WalkPlan flat = planOf(parseScenarioFile(kScenarios + "walk_slow.xml"));
+  EXPECT_FALSE(flat.terrain_moves.followed);
+}
+
 // A 10 N·s shove sideways towards the stance foot passes every criterion. The ankles answer it
 // by loading that foot, and the force-split control lets them (held to the plan's split, it
 // fell). The ankles are held to their rating (2.56 x with the wait alone); with that alone the
