@@ -63,10 +63,7 @@ std::optional<Eigen::Vector2d> StepChanges::moveLanding(int step, const Eigen::V
     if (std::abs(plane.rise_fwd - rise_fwd) > kSameSlope ||
         std::abs(plane.rise_left - rise_left) > kSameSlope)
       continue;
-    if (setup_.sole.keep_zmp_from_edges &&
-        (ground.support_clearance_m < setup_.sole.edge_clearance_m || ground.riser_ahead ||
-         ground.riser_behind))
-      continue;
+    if (!lag::clearOfEdges(ground, setup_.sole)) continue;
     const double dz = plane.height_m - planned.p_W.z();
     planner.shiftSwingLanding(Eigen::Vector3d(move.x(), move.y(), dz));
 

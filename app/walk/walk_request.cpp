@@ -25,7 +25,7 @@ std::string acrossAnEdge(int n, const lag::FootPose& support, const lag::StepPar
                          const lag::FootholdOptions& sole) {
   const lag::FootPose landing = lag::landingPose(support, p, side);
   const Eigen::Vector2d fwd(std::cos(landing.yaw()), std::sin(landing.yaw()));
-  double lowest = 1e9, highest = -1e9;
+  double lowest = 1e9, highest = -1e9;  // along the sole's centre line, every 1 cm
   for (double u = -sole.half_length_m; u <= sole.half_length_m + 1e-9; u += 0.01) {
     const Eigen::Vector2d q = landing.p_W.head<2>() + u * fwd;
     const double h = terrain(q.x(), q.y());
@@ -39,9 +39,8 @@ std::string acrossAnEdge(int n, const lag::FootPose& support, const lag::StepPar
   auto takenAsItIs = [&](const lag::StepParams& moved) {
     const lag::FootPose at = lag::landingPose(support, moved, side);
     const lag::SoleGround g = lag::groundUnderSole(at.p_W.head<2>(), at.yaw(), terrain, sole);
-    if (g.plane.bearing_unevenness_m > lag::kMaxFootholdUnevenness_m) return false;
-    return !sole.keep_zmp_from_edges || (g.support_clearance_m >= sole.edge_clearance_m &&
-                                         !g.riser_ahead && !g.riser_behind);
+    return g.plane.bearing_unevenness_m <= lag::kMaxFootholdUnevenness_m &&
+           lag::clearOfEdges(g, sole);
   };
   std::optional<double> longer, shorter;
   const int steps = static_cast<int>(std::lround(kRestingSearch_m * 100));

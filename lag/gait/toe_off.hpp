@@ -37,7 +37,8 @@ struct ToeOff {
   // others lift and land as the forward profile has it. For a walk that climbs and descends
   // (onto a board and off it): a toe-first landing up a step would meet the riser with its
   // toe, a heel-first one down a step asks the lead leg to reach the ankle's height further
-  // down (off a 2 cm board, 2.7 deg past the stance ankle's range).
+  // down (onto a 2 cm board and off it, the trailing ankle in the double support after the step
+  // down went 2.7 deg past its range).
   bool reversed_only_down = false;
 };
 

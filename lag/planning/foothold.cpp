@@ -199,19 +199,19 @@ double supportClearance(const Ground& ground, const Eigen::Vector2d& c, const Ei
   return std::min(sole.support_point_x_m - first, last - sole.support_point_x_m);
 }
 
-// Whether the ground within sole.riser_clearance_m beyond the sole's end on one side (+1: ahead
-// of the toe, -1: behind the heel) rises more than 1 cm above the plane the sole rests on.
+// Whether the ground within `clearance` beyond the sole's end in `direction` (+1: ahead of the
+// toe, -1: behind the heel) rises more than 1 cm above the plane the sole rests on.
 // Ahead, a riser that close catches the toe when the foot lifts next (on 6 cm stairs a toe
 // 1.7-2.4 cm from the riser caught the nosing; 2.5 cm cleared it). Behind, the foot has just
 // come down past that riser's nosing, stepping down facing forward (or up walking backwards):
 // off a 2 cm board a heel planned 5 mm from the riser landed a few millimetres back, against
 // it, and the walk fell.
-bool riserBeyond(int side, double clearance, const Ground& ground, const Eigen::Vector2d& c,
+bool riserBeyond(int direction, double clearance, const Ground& ground, const Eigen::Vector2d& c,
                  const Eigen::Vector2d& fwd, const GroundHeight& terrain,
                  const FootholdOptions& sole) {
   constexpr double kRiser = 0.01, kStep = 0.005;  // [m]
   for (double g = kStep; g <= clearance + 1e-9; g += kStep) {
-    const double u = side * (sole.half_length_m + g);
+    const double u = direction * (sole.half_length_m + g);
     const Eigen::Vector2d q = c + u * fwd;
     if (terrain(q.x(), q.y()) > ground.plane.height_m + ground.plane.rise_fwd * u + kRiser)
       return true;
@@ -327,6 +327,12 @@ SoleGround groundUnderSole(const Eigen::Vector2d& centre, double heading_rad,
   out.riser_ahead = options.riser_clearance_m > 0 && riserAhead(g, centre, fwd, ground, options);
   out.riser_behind = options.riser_clearance_m > 0 && riserBehind(g, centre, fwd, ground, options);
   return out;
+}
+
+bool clearOfEdges(const SoleGround& ground, const FootholdOptions& options) {
+  return !options.keep_zmp_from_edges ||
+         (ground.support_clearance_m >= options.edge_clearance_m && !ground.riser_ahead &&
+          !ground.riser_behind);
 }
 
 }  // namespace lag

@@ -89,5 +89,10 @@ struct SoleGround {
 };
 SoleGround groundUnderSole(const Eigen::Vector2d& centre, double heading_rad,
                            const GroundHeight& ground, const FootholdOptions& options);
+// Whether a sole on `ground` keeps what a landing on followed terrain keeps from edges
+// (options.keep_zmp_from_edges): its ZMP point options.edge_clearance_m inside the support, and
+// no riser near its toe or heel. True when edges are not kept. For landings placed after the
+// fit (moved by the stepping, or offered in a refusal).
+bool clearOfEdges(const SoleGround& ground, const FootholdOptions& options);
 
 }  // namespace lag
