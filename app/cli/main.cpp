@@ -274,13 +274,8 @@ void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagMode
     std::printf("  leg reach:       %.2f mm short of a straight knee at worst, t = %.3f s\n",
                 plan.min_leg_reach_margin_m * 1000, plan.min_leg_reach_margin_t);
   if (plan.terrain_moves.followed) {
-    const WalkPlan::TerrainMoves& t = plan.terrain_moves;
-    std::printf("  terrain follow:  %d of %d landings moved along their step (the largest %.3f m)",
-                t.moved, t.steps, t.largest_m);
-    if (t.marking_time > 0)
-      std::printf("; %d step%s asked to go 2 cm or more left in place beside the other foot",
-                  t.marking_time, t.marking_time == 1 ? "" : "s");
-    std::printf(" (plan --csv gives the feet)\n");
+    std::printf("  terrain follow:  %s (plan --csv gives the feet)\n",
+                terrainMovesText(plan.terrain_moves).c_str());
   }
   std::cout << std::flush;
 }

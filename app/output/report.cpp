@@ -24,6 +24,16 @@ nlohmann::json reportJson(const Scenario& s, const RunResult& r) {
                         {"time", number(f.time)},
                         {"detail", f.detail}});
   }
+  nlohmann::json terrain_follow;  // null: the walk does not follow the terrain
+  if (r.terrain_moves.followed) {
+    const TerrainMoves& t = r.terrain_moves;
+    terrain_follow = {{"steps", t.steps},
+                      {"moved", t.moved},
+                      {"largest_move", number(t.largest_m)},
+                      {"marking_time", t.marking_time}};
+  }
+  nlohmann::json warnings = nlohmann::json::array();
+  if (const std::string w = terrainMovesWarning(r.terrain_moves); !w.empty()) warnings.push_back(w);
   nlohmann::json torque_ratio = nlohmann::json::object(), torque_rms = nlohmann::json::object();
   for (const auto& [joint, v] : m.torque_ratio) torque_ratio[joint] = number(v);
   for (const auto& [joint, v] : m.torque_rms_ratio) torque_rms[joint] = number(v);
@@ -36,6 +46,8 @@ nlohmann::json reportJson(const Scenario& s, const RunResult& r) {
        s.expect_reason ? nlohmann::json(criterionName(*s.expect_reason)) : nlohmann::json()},
       {"verdict_ok", r.verdict_ok},
       {"failures", failures},
+      {"warnings", warnings},
+      {"terrain_follow", terrain_follow},
       {"controller", r.controller},
       {"estimator", r.estimator},
       {"metrics",
@@ -80,6 +92,9 @@ std::string summaryText(const Scenario& s, const RunResult& r) {
                 m.worst_torque_joint.c_str(), m.max_speed_ratio, m.max_joint_limit_excess_deg,
                 m.distance, m.mean_speed_kmh, m.final_error, m.sim_time, m.realtime_factor);
   out << line;
+  if (r.terrain_moves.followed) out << "  terrain follow: " << terrainMovesText(r.terrain_moves) << '\n';
+  if (const std::string w = terrainMovesWarning(r.terrain_moves); !w.empty())
+    out << "  warning: " << w << '\n';
   for (const auto& f : r.failures) {
     std::snprintf(line, sizeof(line),
                   "  failed %s: value %.4g, limit %.4g, t=%.3f s: ", criterionName(f.criterion), f.value,

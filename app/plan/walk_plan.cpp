@@ -53,17 +53,11 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
                                 layout.right.thigh_m + layout.right.shank_m};
   WalkPlan plan;
   if (setup.follow_terrain) {
-    WalkPlan::TerrainMoves& t = plan.terrain_moves;
-    t.followed = true;
+    plan.terrain_moves.followed = true;
     const size_t n = std::min(setup.steps.size(), setup.requested_steps.size());
-    t.steps = static_cast<int>(n);
-    for (size_t i = 0; i < n; ++i) {
-      const double asked = setup.requested_steps[i].params.lx, fitted = setup.steps[i].params.lx;
-      const double move = std::abs(fitted - asked);
-      if (move >= 0.005) ++t.moved;
-      t.largest_m = std::max(t.largest_m, move);
-      if (std::abs(asked) >= 0.02 && std::abs(fitted) < 0.01) ++t.marking_time;
-    }
+    for (size_t i = 0; i < n; ++i)
+      countTerrainMove(setup.requested_steps[i].params.lx, setup.steps[i].params.lx,
+                       plan.terrain_moves);
   }
   // the FILE:LINE of a walk's step (1-based; the start, step 0, is the <walk>'s)
   auto where = [&](int step) {

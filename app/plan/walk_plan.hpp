@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "app/plan/terrain_moves.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/walk/walk_setup.hpp"
 #include "app/world/lag_model_adapter.hpp"
@@ -21,15 +22,8 @@
 namespace rh1 {
 
 struct WalkPlan {
-  // What terrain following did to the steps as the file writes them (follow only): how many
-  // landings it moved along their step by 5 mm or more, the largest such move [m], and how
-  // many steps asked to go 2 cm or more it left within 1 cm of the other foot (marking time):
-  // a walk shortened so is judged on the walk it became, which `plan` says.
-  struct TerrainMoves {
-    bool followed = false;
-    int steps = 0, moved = 0, marking_time = 0;
-    double largest_m = 0.0;
-  } terrain_moves;
+  // what terrain following did to the steps as the file writes them (follow only)
+  TerrainMoves terrain_moves;
   // The first planned foot out of its leg's reach (met by the plan's own whole-body solve or
   // by the second preview stage's look-ahead), with the FILE:LINE of its step. The plan stops
   // before the tick it is met on: every figure below covers only the ticks before it.

@@ -134,6 +134,7 @@ void buildRunWorld(const Scenario& as_written, RunWorld& w) {
 // support foot, fails here. The setup it planned from is the one the controller walks.
 struct CheckedWalk {
   std::vector<Failure> failures;
+  TerrainMoves terrain_moves;
   std::optional<LagModel> lag_model;
   std::optional<WalkSetup> setup;
 };
@@ -144,6 +145,7 @@ CheckedWalk checkWalk(RunWorld& w, const Scenario& as_written, bool force, bool 
   PlanCheck check =
       checkPlan(w.scenario, as_written, w.m, w.robot, w.d, *walk.lag_model, !force, progress);
   walk.failures = check.failures;
+  walk.terrain_moves = check.plan.terrain_moves;
   if (check.refused() && !force)
     walk.failures.front().detail += "; nearest change that fits: " + check.nearest_fit;
   walk.setup = std::move(check.setup);
@@ -264,6 +266,7 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
   CheckedWalk walk = checkWalk(w, as_written, options.force, options.progress);
   if (!walk.failures.empty() && !options.force) {
     RunResult result = refusedRun(w, walk.failures);
+    result.terrain_moves = walk.terrain_moves;
     for (RunObserver* o : options.observers) o->close(result);
     return result;
   }
@@ -271,7 +274,9 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
       options.controller_factory ? options.controller_factory(w.m, w.robot, w.scenario, w.d)
                                  : makeController(w.scenario, w.m, w.robot, walk.setup,
                                                   walk.lag_model);
-  return simulate(w, *controller, options, walk.failures);
+  RunResult result = simulate(w, *controller, options, walk.failures);
+  result.terrain_moves = walk.terrain_moves;
+  return result;
 }
 
 }  // namespace rh1

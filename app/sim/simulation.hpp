@@ -12,6 +12,7 @@
 #include "app/core/controller.hpp"
 #include "app/judge/judges.hpp"
 #include "app/judge/metrics.hpp"
+#include "app/plan/terrain_moves.hpp"
 #include "app/world/robot_model.hpp"
 #include "app/world/lag_model_adapter.hpp"
 #include "app/world/mujoco_handles.hpp"
@@ -32,6 +33,7 @@ struct RunResult {
   std::string video_error;  // non-empty when a requested video could not be made
   long video_frames = 0;    // both set by the video's observer
   bool simulated = true;  // false when the plan's check failed the run before any physics
+  TerrainMoves terrain_moves;  // what terrain following did to the steps (the plan's)
 };
 
 // What one tick left behind, for observers such as the video recorder (read-only).

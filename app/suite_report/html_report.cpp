@@ -135,6 +135,12 @@ void section(std::ostringstream& out, const HtmlScenario& s, const std::string& 
   if (!s.error.empty()) out << "<p class=\"error\">" << escape(s.error) << "</p>\n";
   if (!s.stderr_tail.empty()) out << "<pre>" << escape(s.stderr_tail) << "</pre>\n";
 
+  // what the run warns of (a walk terrain following shortened) before the judges' findings
+  const json warnings = s.report.is_object() ? s.report.value("warnings", json::array()) : json();
+  if (warnings.is_array())
+    for (const auto& w : warnings)
+      if (w.is_string()) out << "<p class=\"warning\">" << escape(w.get<std::string>()) << "</p>\n";
+
   // every failed criterion, expected or not: what the judges saw, and when
   const json failures = s.report.is_object() ? s.report.value("failures", json::array()) : json();
   if (failures.is_array() && !failures.empty()) {

@@ -18,6 +18,7 @@
 #include "app/plan/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
 #include "app/plan/plan_csv.hpp"
+#include "app/output/report.hpp"
 #include "app/walk/step_changes.hpp"
 
 namespace rh1 {
@@ -179,6 +180,35 @@ TEST_F(WalkTest, PlanSaysWhatTerrainFollowingDidToTheSteps) {
   EXPECT_GT(stairs.terrain_moves.largest_m, 0.10);  // reaching on down a tread
   const WalkPlan flat = planOf(parseScenarioFile(kScenarios + "walk_slow.xml"));
   EXPECT_FALSE(flat.terrain_moves.followed);
+}
+
+// `run` carries the same count into its summary and report, and warns of the steps left in
+// place: the walk judged is not the one written (a walk that marked time on 8 cm stairs
+// passed unnoticed before d446e39). Two seconds of each walk are enough: the count is the plan's.
+TEST_F(WalkTest, ARunSaysWhatTerrainFollowingDidToTheSteps) {
+  Scenario board = parseScenarioFile(kScenarios + "newcomer/nc_board_off_2cm.xml");
+  board.duration = 2.0;
+  const RunResult r = runScenario(board, {});
+  EXPECT_EQ(r.terrain_moves.marking_time, 4);
+  const nlohmann::json report = reportJson(board, r);
+  EXPECT_EQ(report["terrain_follow"]["steps"], 12);
+  EXPECT_EQ(report["terrain_follow"]["moved"], 6);
+  EXPECT_EQ(report["terrain_follow"]["marking_time"], 4);
+  EXPECT_NEAR(report["terrain_follow"]["largest_move"].get<double>(), 0.06, 1e-9);
+  ASSERT_EQ(report["warnings"].size(), 1u);
+  EXPECT_THAT(report["warnings"][0].get<std::string>(),
+              ::testing::HasSubstr("left 4 of the 12 steps in place beside the other foot"));
+  const std::string summary = summaryText(board, r);
+  EXPECT_THAT(summary, ::testing::HasSubstr("terrain follow: 6 of 12 landings moved"));
+  EXPECT_THAT(summary, ::testing::HasSubstr("warning: terrain following left 4"));
+
+  Scenario flat = parseScenarioFile(kScenarios + "walk_slow.xml");
+  flat.duration = 1.0;
+  const RunResult f = runScenario(flat, {});
+  const nlohmann::json flat_report = reportJson(flat, f);
+  EXPECT_TRUE(flat_report["terrain_follow"].is_null());
+  EXPECT_TRUE(flat_report["warnings"].empty());
+  EXPECT_THAT(summaryText(flat, f), ::testing::Not(::testing::HasSubstr("terrain follow")));
 }
 
 // A 10 N·s shove sideways towards the stance foot passes every criterion. The ankles answer it

@@ -21,6 +21,27 @@ TEST(HtmlReport, RelativeLinksOnly) {
   EXPECT_EQ(defaultArtefactDir("out/report.html"), "out/report_files");
 }
 
+// A run's warnings (terrain following that left steps in place) show on its section, escaped,
+// whether it passed or not.
+TEST(HtmlReport, ShowsARunsWarnings) {
+  HtmlPage page;
+  HtmlScenario s;
+  s.name = "board";
+  s.key = "board.xml";
+  s.verdict = "pass";
+  s.report = {{"passed", true},
+              {"failures", nlohmann::json::array()},
+              {"warnings", {"terrain following left 4 of the 12 steps in place <here>"}},
+              {"metrics", nlohmann::json::object()}};
+  page.scenarios.push_back(s);
+  const std::string html = htmlReport(page);
+  EXPECT_THAT(html, HasSubstr("<p class=\"warning\">terrain following left 4 of the 12 steps in "
+                              "place &lt;here&gt;</p>"));
+  EXPECT_THAT(html, HasSubstr("Every criterion held."));
+  page.scenarios.front().report.erase("warnings");  // a report from before warnings
+  EXPECT_THAT(htmlReport(page), Not(HasSubstr("class=\"warning\">terrain")));
+}
+
 TEST(FailureArtefacts, SuiteRendersThemForTheFailedScenarioOnly) {
   const fs::path dir = scratchDir("artefacts"), suite = dir / "suite", out = dir / "out";
   writeSmallSuite(suite, true);
