@@ -61,6 +61,14 @@ constexpr double kRaiseAfterShift_m = 0.02;
 constexpr double kRaiseSwing_m = 0.015;
 // [s] not raised this close to its landing: the blend would be too quick to follow
 constexpr double kRaiseBeforeLanding_s = 0.1;
+// [m/s] and raised less when its landing is near, so that the raise's own descent (a quintic
+// over the second half of the time left, peaking at 15/8 of its mean speed) stays under this:
+// the full 1.5 cm from 0.375 s before the landing, 9.6 mm at 0.24 s. Raised 1.5 cm with 0.24 s
+// left (a curve of 1.2 m radius pushed 5 N·s from behind at 8.3 s), the foot came down from
+// 3.2 cm in 0.14 s, the knee at 1.05 x its speed limit and the hip pitch at 1.28 x nominal;
+// now 0.90 x. At 0.1 m/s the 10 N·s push from the front, which needs its full raise early,
+// fell; at 0.15 it keeps what it had (expected_fail/push_10Ns_backward).
+constexpr double kRaiseDescentSpeed_mps = 0.15;
 
 // [m] sideways ZMP shifts of the stabilizer up to this leave the planned load split alone
 constexpr double kSplitDeadband_m = 0.02;
@@ -259,7 +267,8 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
       if (raised_step_ != plan.phase.step && landing_shift_.norm() > kRaiseAfterShift_m &&
           planner_->timeToLanding() > kRaiseBeforeLanding_s) {
         raised_step_ = plan.phase.step;
-        planner_->raiseSwing(kRaiseSwing_m);
+        const double descent_s = 0.5 * planner_->timeToLanding();
+        planner_->raiseSwing(std::min(kRaiseSwing_m, kRaiseDescentSpeed_mps * descent_s / 1.875));
       }
     } else if (const auto moved = changes_->moveLanding(plan.phase.step, *change, *planner_)) {
       landing_shift_ += *moved;
