@@ -64,10 +64,10 @@ constexpr double kRaiseBeforeLanding_s = 0.1;
 // [m/s] and raised less when its landing is near, so that the raise's own descent (a quintic
 // over the second half of the time left, peaking at 15/8 of its mean speed) stays under this:
 // the full 1.5 cm from 0.375 s before the landing, 9.6 mm at 0.24 s. Raised 1.5 cm with 0.24 s
-// left (a curve of 1.2 m radius pushed 5 N·s from behind at 8.3 s), the foot came down from
-// 3.2 cm in 0.14 s, the knee at 1.05 x its speed limit and the hip pitch at 1.28 x nominal;
-// now 0.90 x. At 0.1 m/s the 10 N·s push from the front, which needs its full raise early,
-// fell; at 0.15 it keeps what it had (expected_fail/push_10Ns_backward).
+// left (newcomer/nc_curve_pushed_from_behind), the foot came down from 3.2 cm in 0.14 s, the
+// knee at 1.06 x its speed limit and the hip pitch at 1.36 x nominal; now 0.90 x. At 0.1 m/s
+// the 10 N·s push from the front, which needs its full raise early, fell; at 0.15 it keeps
+// what it had (expected_fail/push_10Ns_backward).
 constexpr double kRaiseDescentSpeed_mps = 0.15;
 
 // [m] sideways ZMP shifts of the stabilizer up to this leave the planned load split alone

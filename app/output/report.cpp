@@ -92,7 +92,8 @@ std::string summaryText(const Scenario& s, const RunResult& r) {
                 m.worst_torque_joint.c_str(), m.max_speed_ratio, m.max_joint_limit_excess_deg,
                 m.distance, m.mean_speed_kmh, m.final_error, m.sim_time, m.realtime_factor);
   out << line;
-  if (r.terrain_moves.followed) out << "  terrain follow: " << terrainMovesText(r.terrain_moves) << '\n';
+  if (r.terrain_moves.followed)
+    out << "  terrain follow: " << terrainMovesText(r.terrain_moves) << '\n';
   if (const std::string w = terrainMovesWarning(r.terrain_moves); !w.empty())
     out << "  warning: " << w << '\n';
   for (const auto& f : r.failures) {
