@@ -69,6 +69,12 @@ constexpr double kRaiseBeforeLanding_s = 0.1;
 // the 10 N·s push from the front, which needs its full raise early, fell; at 0.15 it keeps
 // what it had (expected_fail/push_10Ns_backward).
 constexpr double kRaiseDescentSpeed_mps = 0.15;
+// [rad/s per m/s] the swing knee's rate for the foot's descent, late in a swing (0.8 s steps:
+// 5.23 rad/s at 0.46 m/s). A raise comes down no faster than the knee's headroom in the plan
+// of its step allows at this rate: pushed from behind at 8.3 s, a straight walk's next landing
+// moved early and was raised the full 1.5 cm over a swing whose knee the plan runs at 0.89 x
+// its limit, and met 1.01 x.
+constexpr double kKneeRatePerFootDescent = 11.4;
 
 // [m] sideways ZMP shifts of the stabilizer up to this leave the planned load split alone
 constexpr double kSplitDeadband_m = 0.02;
@@ -268,12 +274,25 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
           planner_->timeToLanding() > kRaiseBeforeLanding_s) {
         raised_step_ = plan.phase.step;
         const double descent_s = 0.5 * planner_->timeToLanding();
-        planner_->raiseSwing(std::min(kRaiseSwing_m, kRaiseDescentSpeed_mps * descent_s / 1.875));
+        planner_->raiseSwing(
+            std::min(kRaiseSwing_m, raiseDescentSpeed(plan.phase.step) * descent_s / 1.875));
       }
     } else if (const auto moved = changes_->moveLanding(plan.phase.step, *change, *planner_)) {
       landing_shift_ += *moved;
     }
   }
+}
+
+// [m/s] how fast a swing raised in `step` may come down: kRaiseDescentSpeed_mps, or less where
+// the plan leaves that swing's knee less headroom (kKneeRatePerFootDescent)
+double WalkController::raiseDescentSpeed(int step) const {
+  const std::vector<double>& ratio = setup_.swing_knee_speed_ratio;
+  if (step < 0 || static_cast<size_t>(step) >= ratio.size()) return kRaiseDescentSpeed_mps;
+  const auto knee = std::find_if(robot_.joints.begin(), robot_.joints.end(),
+                                 [](const JointInfo& j) { return j.name == "l_knee_pitch"; });
+  if (knee == robot_.joints.end()) return kRaiseDescentSpeed_mps;
+  const double headroom = std::max(0.0, 1.0 - ratio[static_cast<size_t>(step)]);
+  return std::min(kRaiseDescentSpeed_mps, headroom * knee->max_speed / kKneeRatePerFootDescent);
 }
 
 // Step timing: at the end of a double support, for a body pushed off its plan, the trailing foot

@@ -48,6 +48,7 @@ class WalkController : public Controller {
   // the steps of one tick, in compute()'s order
   void feedForward();
   void refitAtLanding(const SensorState& state);
+  double raiseDescentSpeed(int step) const;
   void adjustLanding(const lag::BaseEstimate& est, double heading);
   void holdLiftOff();
   double splitWeight(const SensorState& state, const lag::StabilizerOutput& stab, double heading);

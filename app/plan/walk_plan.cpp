@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include "app/core/errors.hpp"
@@ -142,6 +143,25 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
       [](const lag::PlanViolation& a, const lag::PlanViolation& b) { return a.t_s < b.t_s; });
   for (const lag::PlanViolation& v : plan.violations) plan.violations_where.push_back(where(v.step));
   return plan;
+}
+
+std::vector<double> swingKneeSpeedRatios(const WalkPlan& plan, const lag::JointLimits& limits) {
+  auto index = [&](const char* name) {
+    const auto it = std::find(limits.names.begin(), limits.names.end(), name);
+    if (it == limits.names.end()) throw std::logic_error(std::string("swingKneeSpeedRatios: no joint ") + name);
+    return static_cast<long>(it - limits.names.begin());
+  };
+  const long knee[2] = {index("l_knee_pitch"), index("r_knee_pitch")};
+  std::vector<double> ratio;
+  for (size_t k = 0; k < plan.samples.size() && k < plan.joints.size(); ++k) {
+    const lag::GaitSample& s = plan.samples[k];
+    if (s.support == lag::SupportPhase::kDouble) continue;
+    const long j = knee[s.support == lag::SupportPhase::kRight ? 0 : 1];  // the swing leg's
+    const size_t step = static_cast<size_t>(std::max(s.phase.step, 0));
+    if (ratio.size() <= step) ratio.resize(step + 1, 0.0);
+    ratio[step] = std::max(ratio[step], std::abs(plan.joints[k].qd[j]) / limits.max_speed[j]);
+  }
+  return ratio;
 }
 
 }  // namespace rh1

@@ -70,4 +70,8 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
                   const mjData* initial, const LagModel& lag_model, double plan_dt_s = 0.0,
                   const lag::GroundHeight& terrain = {}, bool plan_past_reach = false);
 
+// Per step, the swing leg's highest planned knee speed over its limit (WalkSetup::
+// swing_knee_speed_ratio); 0 for a step without a planned single support.
+std::vector<double> swingKneeSpeedRatios(const WalkPlan& plan, const lag::JointLimits& limits);
+
 }  // namespace rh1

@@ -14,6 +14,8 @@ PlanCheck checkPlan(Scenario& scenario, const Scenario& as_written, const mjMode
     return planScenarioWalk(m, robot, scenario, check.setup, lag_model);
   });
   check.failures = planFailures(check.plan);
+  check.setup.swing_knee_speed_ratio =
+      swingKneeSpeedRatios(check.plan, lagJointLimits(lag_model, robot));
   // refused before physics: say what would fit (the planner's own search, not a hint)
   if (check.refused() && suggest_fit)
     check.nearest_fit = findNearestFit(as_written, m, robot, initial, lag_model, fit_progress).text;

@@ -32,6 +32,10 @@ struct WalkSetup {
   lag::FootholdOptions sole;
   std::string file;  // the scenario, for errors
   lag::WholeBodyParams whole_body;
+  // [1] per step (Phase::step), the swing leg's highest planned knee speed over its limit in
+  // that step's single support (the plan check's; empty before it): what a swing raised by
+  // the stepping may add to
+  std::vector<double> swing_knee_speed_ratio;
 };
 
 // The terrain as the robot's "humanoid sensors" would see it: the height under (x, y) by ray

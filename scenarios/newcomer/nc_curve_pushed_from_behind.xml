@@ -4,9 +4,10 @@
     a newcomer would: only v1's gait attributes. The stepping moves the flying foot's landing
     3 cm on and raises its swing, with 0.24 s left; raised the full 1.5 cm, the foot came down
     from 3.2 cm in 0.14 s and the walk failed (1.36 x r_hip_pitch, the knee at 1.06 x its speed
-    limit). The raise is now as high as a descent of at most 0.15 m/s allows
-    (app/control/walk_controller.cpp). The same push on the straight walk still meets 1.01 x
-    knee speed a step later.</description>
+    limit). The raise is now as high as a descent of at most 0.15 m/s allows, and less
+    where the plan leaves the swing's knee less headroom (app/control/walk_controller.cpp;
+    the same push on the straight walk, a test in tests/app/sim/walk_test.cpp, met 1.01 x knee
+    speed a step later without that).</description>
   <gait step_time="0.8" double_support="0.2" swing_height="0.04"/>
   <walk>
     <step lx="0.06" ly="0.18"/>

@@ -211,6 +211,49 @@ TEST_F(WalkTest, ARunSaysWhatTerrainFollowingDidToTheSteps) {
   EXPECT_THAT(summaryText(flat, f), ::testing::Not(::testing::HasSubstr("terrain follow")));
 }
 
+// The plan check tells the controller how fast each step's swing knee is planned to turn
+// (WalkSetup::swing_knee_speed_ratio): one figure per step, 0 where no foot swings.
+TEST_F(WalkTest, PlanGivesEachStepsSwingKneeSpeed) {
+  Scenario s = parseScenarioFile(kScenarios + "walk_slow.xml");
+  const PlacedScenario w = placeScenario(s);
+  shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
+  const WalkPlan plan = planScenarioWalk(w.m(), w.robot, s, w.data.get(), w.lag_model);
+  const std::vector<double> ratio =
+      swingKneeSpeedRatios(plan, lagJointLimits(w.lag_model, w.robot));
+  ASSERT_FALSE(plan.samples.empty());
+  EXPECT_EQ(static_cast<int>(ratio.size()), plan.samples.back().phase.step + 1);
+  EXPECT_EQ(ratio.front(), 0.0);  // the start: both feet down
+  int swung = 0;
+  for (size_t step = 1; step < ratio.size(); ++step) {
+    if (ratio[step] == 0.0) continue;  // the end's closing
+    ++swung;
+    EXPECT_GT(ratio[step], 0.1) << step;
+    EXPECT_LT(ratio[step], 1.0) << step;
+  }
+  EXPECT_GE(swung, static_cast<int>(ratio.size()) - 3);
+}
+
+// Pushed 5 N·s from behind at 8.3 s, a straight walk of 0.8 s steps moves two landings. The
+// second is moved early in its swing and raised; raised the full 1.5 cm over a swing whose
+// knee the plan runs at 0.89 x its speed limit, the knee met 1.01 x. The raise comes down no
+// faster than that knee's headroom allows, and the walk passes.
+TEST_F(WalkTest, ARaisedSwingLeavesTheKneeWithinItsSpeed) {
+  const Scenario s = parseScenarioText(R"(<scenario name="straight_pushed_from_behind" duration="20" version="1" expect="pass">
+  <gait step_time="0.8" double_support="0.2" swing_height="0.04"/>
+  <walk>
+    <step lx="0.06" ly="0.18"/>
+    <step lx="0.12" ly="0.18" repeat="20"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+  <events><push at="8.3" body="torso" force="50 0 0" duration="0.1"/></events>
+  <criteria fall="forbid" min_zmp_margin="0.005" joint_limits="strict" max_torque_ratio="1.0" max_final_error="0.10"/>
+</scenario>)",
+                                       "straight_pushed_from_behind.xml");
+  const RunResult r = runScenario(s, {});
+  EXPECT_TRUE(r.passed) << (r.failures.empty() ? "" : r.failures.front().detail);
+  EXPECT_LT(r.metrics.max_speed_ratio, 1.0);
+}
+
 // A 10 N·s shove sideways towards the stance foot passes every criterion. The ankles answer it
 // by loading that foot, and the force-split control lets them (held to the plan's split, it
 // fell). The ankles are held to their rating (2.56 x with the wait alone); with that alone the
