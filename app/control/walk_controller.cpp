@@ -62,13 +62,15 @@ constexpr double kRaiseSwing_m = 0.015;
 // [s] not raised this close to its landing: the blend would be too quick to follow
 constexpr double kRaiseBeforeLanding_s = 0.1;
 // [m/s] and raised less when its landing is near, so that the raise's own descent (a quintic
-// over the second half of the time left, peaking at 15/8 of its mean speed) stays under this:
-// the full 1.5 cm from 0.375 s before the landing, 9.6 mm at 0.24 s. Raised 1.5 cm with 0.24 s
-// left (newcomer/nc_curve_pushed_from_behind), the foot came down from 3.2 cm in 0.14 s, the
-// knee at 1.06 x its speed limit and the hip pitch at 1.36 x nominal; now 0.90 x. At 0.1 m/s
-// the 10 N·s push from the front, which needs its full raise early, fell; at 0.15 it keeps
-// what it had (expected_fail/push_10Ns_backward).
+// over the second half of the time left, peaking at kQuinticPeakOverMean of its mean speed)
+// stays under this: the full 1.5 cm from 0.375 s before the landing, 8.4 mm at 0.21 s. Raised
+// 1.5 cm with 0.21 s left (newcomer/nc_curve_pushed_from_behind), the knee met 1.06 x its
+// speed limit and the hip pitch 1.36 x nominal; now 0.90 x. At 0.1 m/s the 10 N·s push from
+// the front, which needs its full raise early, fell; at 0.15 it keeps what it had
+// (expected_fail/push_10Ns_backward).
 constexpr double kRaiseDescentSpeed_mps = 0.15;
+// a quintic from rest to rest: its peak speed over its mean
+constexpr double kQuinticPeakOverMean = 15.0 / 8.0;
 // [rad/s per m/s] the swing knee's rate for the foot's descent, late in a swing (0.8 s steps:
 // 5.23 rad/s at 0.46 m/s). A raise comes down no faster than the knee's headroom in the plan
 // of its step allows at this rate: pushed from behind at 8.3 s, a straight walk's next landing
@@ -274,8 +276,8 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
           planner_->timeToLanding() > kRaiseBeforeLanding_s) {
         raised_step_ = plan.phase.step;
         const double descent_s = 0.5 * planner_->timeToLanding();
-        planner_->raiseSwing(
-            std::min(kRaiseSwing_m, raiseDescentSpeed(plan.phase.step) * descent_s / 1.875));
+        planner_->raiseSwing(std::min(
+            kRaiseSwing_m, raiseDescentSpeed(plan.phase.step) * descent_s / kQuinticPeakOverMean));
       }
     } else if (const auto moved = changes_->moveLanding(plan.phase.step, *change, *planner_)) {
       landing_shift_ += *moved;
@@ -288,11 +290,11 @@ void WalkController::adjustLanding(const lag::BaseEstimate& est, double heading)
 double WalkController::raiseDescentSpeed(int step) const {
   const std::vector<double>& ratio = setup_.swing_knee_speed_ratio;
   if (step < 0 || static_cast<size_t>(step) >= ratio.size()) return kRaiseDescentSpeed_mps;
-  const auto knee = std::find_if(robot_.joints.begin(), robot_.joints.end(),
-                                 [](const JointInfo& j) { return j.name == "l_knee_pitch"; });
-  if (knee == robot_.joints.end()) return kRaiseDescentSpeed_mps;
+  const int knee = robot_.jointIndex("l_knee_pitch");  // both knees have the same limit
+  if (knee < 0) return kRaiseDescentSpeed_mps;
+  const double limit = robot_.joints[static_cast<size_t>(knee)].max_speed;
   const double headroom = std::max(0.0, 1.0 - ratio[static_cast<size_t>(step)]);
-  return std::min(kRaiseDescentSpeed_mps, headroom * knee->max_speed / kKneeRatePerFootDescent);
+  return std::min(kRaiseDescentSpeed_mps, headroom * limit / kKneeRatePerFootDescent);
 }
 
 // Step timing: at the end of a double support, for a body pushed off its plan, the trailing foot

@@ -21,8 +21,8 @@ std::string terrainMovesText(const TerrainMoves& t) {
                         t.steps, t.largest_m);
   if (t.marking_time > 0 && n > 0 && n < static_cast<int>(sizeof(text)))
     std::snprintf(text + n, sizeof(text) - static_cast<size_t>(n),
-                  "; %d step%s asked to go 2 cm or more left in place beside the other foot",
-                  t.marking_time, t.marking_time == 1 ? "" : "s");
+                  "; %d step%s asked to go %.0f cm or more left in place beside the other foot",
+                  t.marking_time, t.marking_time == 1 ? "" : "s", 100 * kAskedStep_m);
   return text;
 }
 
@@ -31,9 +31,9 @@ std::string terrainMovesWarning(const TerrainMoves& t) {
   char text[256];
   std::snprintf(text, sizeof(text),
                 "terrain following left %d of the %d steps in place beside the other foot, each "
-                "asked to go 2 cm or more: the walk judged is shorter than the one written "
+                "asked to go %.0f cm or more: the walk judged is shorter than the one written "
                 "(rh1bench plan --csv gives the feet)",
-                t.marking_time, t.steps);
+                t.marking_time, t.steps, 100 * kAskedStep_m);
   return text;
 }
 

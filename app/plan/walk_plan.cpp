@@ -148,7 +148,8 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
 std::vector<double> swingKneeSpeedRatios(const WalkPlan& plan, const lag::JointLimits& limits) {
   auto index = [&](const char* name) {
     const auto it = std::find(limits.names.begin(), limits.names.end(), name);
-    if (it == limits.names.end()) throw std::logic_error(std::string("swingKneeSpeedRatios: no joint ") + name);
+    if (it == limits.names.end())
+      throw std::logic_error(std::string("swingKneeSpeedRatios: no joint ") + name);
     return static_cast<long>(it - limits.names.begin());
   };
   const long knee[2] = {index("l_knee_pitch"), index("r_knee_pitch")};

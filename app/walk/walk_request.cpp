@@ -39,8 +39,7 @@ std::string acrossAnEdge(int n, const lag::FootPose& support, const lag::StepPar
   auto takenAsItIs = [&](const lag::StepParams& moved) {
     const lag::FootPose at = lag::landingPose(support, moved, side);
     const lag::SoleGround g = lag::groundUnderSole(at.p_W.head<2>(), at.yaw(), terrain, sole);
-    return g.plane.bearing_unevenness_m <= lag::kMaxFootholdUnevenness_m &&
-           lag::clearOfEdges(g, sole);
+    return g.plane.rests() && lag::clearOfEdges(g, sole);
   };
   std::optional<double> longer, shorter;
   const int steps = static_cast<int>(std::lround(kRestingSearch_m * 100));

@@ -56,6 +56,8 @@ struct RestingPlane {
   // a heel or toe half's plane, which touches more ground than the whole sole's: the sole
   // rests on one face of an edge (or of a kink the whole-sole plane bridges)
   bool one_face = false;
+  // the sole rests on it: the ground it bears on is within kMaxFootholdUnevenness_m of it
+  bool rests() const { return bearing_unevenness_m <= kMaxFootholdUnevenness_m; }
 };
 
 // The ground under a step's landing from `support`, the step laid out on level ground
@@ -67,7 +69,7 @@ struct Foothold {
   bool even() const { return plane.unevenness_m <= kMaxFootholdUnevenness_m; }
   // the sole rests on one plane, the whole of it or one face of an edge with the rest over
   // lower ground: what bears is flat, and the plan's support is that part (groundUnderSole)
-  bool rests() const { return plane.bearing_unevenness_m <= kMaxFootholdUnevenness_m; }
+  bool rests() const { return plane.rests(); }
 };
 Foothold fitFoothold(const FootPose& support, const StepParams& level, Side side,
                      const GroundHeight& ground, const FootholdOptions& options);

@@ -203,7 +203,8 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
   // below with its toe instead of its heel.
   // A walk that also climbs lands toe first only on its steps down (2: "descents"): onto a
   // board and off it, heel first everywhere, the trailing ankle went 2.7 deg past its range in
-  // the double support after the step down. (Walks that only descend keep every landing toe first, as they were measured.)
+  // the double support after the step down. (Walks that only descend keep every landing toe
+  // first, as they were measured.)
   const bool down_only = walk.max_descent_m > kLevelChange_m && walk.max_rise_m <= kLevelChange_m;
   const bool down_and_up = walk.max_descent_m > kLevelChange_m && !down_only;
   const double reversed = down_only || walk.descends_backwards ? 1.0 : down_and_up ? 2.0 : 0.0;

@@ -2,9 +2,8 @@
   <description>A curve of 1.2 m radius to the left in 0.12 m steps of 0.8 s, pushed 5 N·s
     along +x at 8.3 s, late in a single support. Written from the format v1 reference alone, as
     a newcomer would: only v1's gait attributes. The stepping moves the flying foot's landing
-    3 cm on and raises its swing, with 0.24 s left; raised the full 1.5 cm, the foot came down
-    from 3.2 cm in 0.14 s and the walk failed (1.36 x r_hip_pitch, the knee at 1.06 x its speed
-    limit). The raise is now as high as a descent of at most 0.15 m/s allows, and less
+    on and raises its swing, with 0.21 s left; raised the full 1.5 cm, the walk failed (1.36 x
+    r_hip_pitch, the knee at 1.06 x its speed limit). The raise is now as high as a descent of at most 0.15 m/s allows, and less
     where the plan leaves the swing's knee less headroom (app/control/walk_controller.cpp;
     the same push on the straight walk, a test in tests/app/sim/walk_test.cpp, met 1.01 x knee
     speed a step later without that).</description>
