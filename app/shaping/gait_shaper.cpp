@@ -46,6 +46,7 @@ double getAttribute(const Scenario& s, const std::string& name) {
   if (name == "swing_height") return g.swing_height;
   if (name == "swing_vertical") return g.swing_vertical;
   if (name == "com_height_lag") return g.com_height_lag;
+  if (name == "zmp_transfer_early") return g.zmp_transfer_early;
   if (name == "torso_lean_stairs_deg") return g.torso_lean_stairs_deg;
   if (name == "torso_lean_up") return g.torso_lean_up;
   if (name == "torso_lean_down") return g.torso_lean_down;
@@ -70,6 +71,7 @@ void setAttribute(Scenario& s, const std::string& name, double v) {
   else if (name == "swing_height") g.swing_height = v;
   else if (name == "swing_vertical") g.swing_vertical = v;
   else if (name == "com_height_lag") g.com_height_lag = v;
+  else if (name == "zmp_transfer_early") g.zmp_transfer_early = v;
   else if (name == "torso_lean_stairs_deg") g.torso_lean_stairs_deg = v;
   else if (name == "torso_lean_up") g.torso_lean_up = v;
   else if (name == "torso_lean_down") g.torso_lean_down = v;
@@ -322,8 +324,9 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   // (-8.95), where the retry found nothing in 222 plans and the refusal, nearest fit included,
   // took 30 s (24 s without it).
   // A plan within every limit is a fit for the plan check, whatever target margin it misses:
-  // the retry is for walks refused. (nc_platform_up_3cm's fine stage ends at -0.03, toe
-  // bearing, inside every limit; its retry found nothing better in 76 plans, 2.4 s.)
+  // the retry is for walks refused. (nc_platform_up_3cm's fine stage ended at -0.03, toe
+  // bearing, inside every limit, before zmp_transfer_early; its retry found nothing better in
+  // 76 plans, 2.4 s.)
   auto retryApplies = [&](double score, bool within, bool out_of_reach_now) {
     if (options.score_worst_reach || !options.worst_reach_retry || report.retry.ran) return false;
     if (score > 0.0 || within || !report.rescue.ran) return false;

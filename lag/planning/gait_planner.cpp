@@ -11,6 +11,8 @@ namespace lag {
 namespace {
 
 const GaitParams& validated(const GaitParams& p) {
+  if (!(p.zmp_transfer_early >= 0.0 && p.zmp_transfer_early <= 1.0))
+    throw std::invalid_argument("gait: zmp_transfer_early must be in [0, 1]");
   if (!(p.dt_s > 0.0)) throw std::invalid_argument("gait: dt must be > 0");
   if (!(p.double_support_s > 0.0)) throw std::invalid_argument("gait: double_support must be > 0");
   if (!(p.step_time_s > p.double_support_s + p.dt_s)) {
@@ -87,7 +89,17 @@ void GaitPlanner::rebuild() {
                           : 0.0);
     f.pose.p_W += f.pose.R_W() * Eigen::Vector3d(x, 0, 0);
   }
-  zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>());
+  // a heel rising before lift-off bears nothing the ground can hold at its sole centre: the
+  // reference's move onto the other foot ends that share of the rise early
+  std::vector<double> early(static_cast<size_t>(schedule_.numSteps()) + 1, 0.0);
+  for (int n = 0; n < schedule_.numSteps() && params_.zmp_transfer_early > 0.0; ++n) {
+    const ToeOff lift = toeOffOf(n + 1);
+    if (!lift.reversed || lift.stance_heel_rise)
+      early[static_cast<size_t>(n)] =
+          std::min(params_.zmp_transfer_early * std::max(lift.lead_s, 0.0),
+                   kMaxTransferCut * params_.double_support_s);
+  }
+  zmp_ = ZmpReference(zmp_points, schedule_, p_W_com0_.head<2>(), std::move(early));
   const double now = scheduleTime(time());
   const QuinticState before = comHeightAt(now);
   com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m,

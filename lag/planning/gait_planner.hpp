@@ -49,6 +49,12 @@ struct GaitParams {
   // [s] a rise of the COM height starts this much later, a descent this much earlier, than
   // centred on the double support (ComHeightProfile)
   double com_height_lag_s = 0.0;
+  // [0, 1] how much of the heel's rise before each lift-off the ZMP reference's move onto the
+  // other foot ends early (ZmpReference): 0 the paper's move over the whole double support, 1
+  // the lifting foot unloaded from the moment its heel leaves the ground. A sole turning about
+  // its toe bears only there, and the run's trailing foot sheds its share within 25 ms of the
+  // heel's rise (on the flat and on stairs) unless the ankle pushes the toe down.
+  double zmp_transfer_early = 0.0;
   TorsoLean torso_lean;  // the pelvis's lean into slopes; the default keeps it upright
 };
 
@@ -96,6 +102,10 @@ inline constexpr double kRestAcceleration_mps2 = 1e-3;
 // (GaitPlanner::holdLiftOff): stopped in one tick, a foot's speed jumps, and the feed-forward's
 // acceleration with it (a 3 x hip pitch spike)
 inline constexpr double kHoldRamp_s = 0.04;
+
+// the reference's move keeps at least this share of its double support (GaitParams::
+// zmp_transfer_early): a move in a tick or two is a step in the reference
+inline constexpr double kMaxTransferCut = 0.75;
 
 // Plans the walk tick by tick. The COM's x and y come from the preview controller running at
 // the planner tick dt over a window of preview_s / dt ZMP reference samples, refilled whenever

@@ -175,10 +175,24 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
                  format("the COM changes level %.3f s off the double support's centre", lag)});
     v.push_back({"torso_lean_stairs_deg", 5.0, 0.0, 10.0,
                  "a forward lean keeps the hips back over a tread below"});
+    // A heel rising before lift-off unloads its foot in the run: the sole bears only at its
+    // toe, and the ankle's feed-forward asks no toe-down torque. Within 25 ms of the rise the
+    // trailing foot shed 80-100 % of its share (187 -> 36-47 N on the flat, 203 -> 30-50 N on
+    // 6 cm stairs, 183 -> 0 N at a step-to climb's first 8 cm step up), the lead leg lifting
+    // the body sooner than a plan that splits the weight up to the lift-off knows (1.002-1.056
+    // x l_hip_pitch in the run up 6-8 cm step-to stairs, planned within 0.9 x). Between levels,
+    // where that lead leg is the bent one on the tread above, the reference is on it by 0.8 of
+    // the heel's rise: what the run sheds, and off the range's bound so that the search can
+    // move it either way (from 1 it stayed there up the 10 cm stairs and found no fit; written
+    // as 0.5-0.8 they fit). On one level it is left off: the move ended at every heel's rise
+    // of every walk cost the ramps their ZMP margin (nc_ramp_3deg_down 0 mm, ramp_up_10deg 1.7).
+    v.push_back({"zmp_transfer_early", 0.8, 0.0, 1.0,
+                 "between levels: on the other foot by 0.8 of the lifting heel's rise"});
   } else {
     v.push_back(fixed("swing_vertical", 0.0, "no level changes"));
     v.push_back(fixed("com_height_lag", 0.0, "no level changes"));
     v.push_back(fixed("torso_lean_stairs_deg", 0.0, "no level changes"));
+    v.push_back(fixed("zmp_transfer_early", 0.0, "no level changes"));
   }
   // On a slope the pelvis leans with it: the stance shank stays nearer upright, which is
   // what the ankle's 25° bound needs on a toe-up foot. Uphill a little more than the ground

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 namespace lag {
 namespace {
@@ -13,11 +14,17 @@ Eigen::Vector2d lerp(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double 
 }  // namespace
 
 ZmpReference::ZmpReference(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
-                           const Eigen::Vector2d& p_start_W)
-    : schedule_(schedule), p_start_W_(p_start_W) {
+                           const Eigen::Vector2d& p_start_W, std::vector<double> early_end_s)
+    : schedule_(schedule), p_start_W_(p_start_W), early_end_s_(std::move(early_end_s)) {
   if (static_cast<int>(feet.size()) != schedule.numSteps() + 2) {
     throw std::invalid_argument("ZmpReference: need numSteps + 2 footsteps");
   }
+  if (!early_end_s_.empty() &&
+      static_cast<int>(early_end_s_.size()) != schedule.numSteps() + 1)
+    throw std::invalid_argument("ZmpReference: need numSteps + 1 early ends, or none");
+  for (const double e : early_end_s_)
+    if (!(e >= 0.0 && e < schedule.doubleSupportTime()))
+      throw std::invalid_argument("ZmpReference: an early end must be in [0, double support)");
   p_W_feet_.reserve(feet.size());
   for (const Footstep& foot : feet) p_W_feet_.push_back(foot.pose.p_W.head<2>());
 
@@ -35,13 +42,17 @@ std::optional<ZmpReference::Move> ZmpReference::moveAt(const Phase& phase) const
   switch (phase.kind) {
     case PhaseKind::kStart: {
       // hold, then shift onto the first support foot feet[1] during the last double support
-      const double ds = schedule_.doubleSupportTime();
-      const double hold_s = schedule_.startDuration() - ds;
+      const double early = early_end_s_.empty() ? 0.0 : early_end_s_[0];
+      const double ds = schedule_.doubleSupportTime() - early;
+      const double hold_s = schedule_.startDuration() - schedule_.doubleSupportTime();
       return Move{&p_start_W_, &p_W_feet_[1], (phase.t_s - hold_s) / ds, ds};
     }
     case PhaseKind::kDouble: {
       const Eigen::Vector2d* p_to = n == schedule_.numSteps() ? &p_final_W_ : &p_W_feet_[n + 1];
-      return Move{&p_W_feet_[n], p_to, phase.t_s / phase.duration_s, phase.duration_s};
+      const double early =
+          static_cast<size_t>(n) < early_end_s_.size() ? early_end_s_[static_cast<size_t>(n)] : 0.0;
+      const double d = phase.duration_s - early;
+      return Move{&p_W_feet_[n], p_to, phase.t_s / d, d};
     }
     default:
       return std::nullopt;

@@ -20,13 +20,18 @@ namespace lag {
 //            median point ZMP̄ (eq. 15) at mid double support; the last step's double support
 //            ends halfway between the final feet instead;
 //   kEnd:    stays halfway between the final feet.
+// A double support's move (and the start's shift) can end early_end_s[n] before its double
+// support does (GaitParams::zmp_transfer_early: while the lifting foot's heel rises), holding
+// at the new support foot after.
 // Linear moves keep the reference continuous with a bounded rate; the preview controller
 // smooths the corners.
 class ZmpReference {
  public:
-  // feet as planFootsteps() lays them out, for schedule.numSteps() steps
+  // feet as planFootsteps() lays them out, for schedule.numSteps() steps; early_end_s: per
+  // double support n (0 the start's shift), empty or numSteps + 1 of them, each shorter than
+  // its double support
   ZmpReference(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
-               const Eigen::Vector2d& p_start_W);
+               const Eigen::Vector2d& p_start_W, std::vector<double> early_end_s = {});
 
   Eigen::Vector2d at(double t_s) const { return at(schedule_.at(t_s)); }
   Eigen::Vector2d at(const Phase& phase) const;
@@ -62,6 +67,7 @@ class ZmpReference {
   std::vector<Eigen::Vector2d> p_W_feet_;  // feet[i] sole centres, projected
   Eigen::Vector2d p_start_W_;
   Eigen::Vector2d p_final_W_;
+  std::vector<double> early_end_s_;  // [s] per double support, or empty
 };
 
 }  // namespace lag

@@ -1,14 +1,12 @@
 <scenario name="nc_stairs_up_step_to_8cm" duration="30" version="1" expect="fail" expect_reason="joint_limits">
   <description>Up four 8 cm stairs (0.30 m treads) with a step-to gait: the left foot steps
     onto each tread, the right one joins it. A finding about the planner: shaped, the
-    0.30 m lead steps still ask the knee for 100 deg and 5.26 rad/s at the first step up, and
-    no step time up to twice the asked fits (the plan check's nearest-fit search, which adds
+    first 0.30 m lead step puts the left foot out of reach (0.580 m from the hip at 2.12 s),
+    and no step time up to twice the asked fits (the plan check's nearest-fit search, which adds
     that on flat ground only steps of 0.180 m fit: the steps bind, not the stairs); at 5, 6
     and 7 cm the same. The lead here is 0.30 m ahead of a foot 0.15 m behind the other. From
-    feet closed before the first riser (newcomer/nc_stairs_up_step_to_5cm) a tread-long lead
-    plans at 5-8 cm and passes at 5 cm on 0.27 m treads; at 6-8 cm the run meets 1.002-1.056 x
-    l_hip_pitch: the trailing foot unloads about 25 ms early after each lead landing, and the
-    lead hip lifts the body sooner than the plan predicts (0.889 x planned, 0.996 x run).
+    feet closed before the first riser (newcomer/nc_stairs_up_step_to_5cm and _10cm) a
+    tread-long lead passes at 5-10 cm on 0.27 m treads.
     The suite's stairs_up_5cm/6cm/10cm (lead 0.265 m, follow 0.035 m) pass. Written from the format v1 reference alone, as a
     newcomer would: only v1's gait attributes, the planner shapes the rest.</description>
   <terrain>

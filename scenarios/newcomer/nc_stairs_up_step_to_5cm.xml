@@ -2,8 +2,11 @@
   <description>Up four 5 cm stairs (0.27 m treads) with a step-to gait: the feet close before
     the first riser, then the left foot steps a tread onto each stair and the right one joins
     it, and two short steps on the landing. Written from the format v1 reference alone, as a
-    newcomer would: only v1's gait attributes, the planner shapes the rest. The same walk on
-    0.30 m treads, or 6-8 cm stairs, plans but meets 1.002-1.056 x l_hip_pitch in the run.</description>
+    newcomer would: only v1's gait attributes, the planner shapes the rest. The same walk passes
+    on 0.30 m treads (9.0 mm) and up to 10 cm stairs (nc_stairs_up_step_to_10cm); before the
+    plan had the lifting foot unloaded through its heel's rise between levels
+    (zmp_transfer_early), 6-8 cm stairs or 0.30 m treads planned but met 1.002-1.056 x
+    l_hip_pitch in the run.</description>
   <terrain>
     <stairs x="0.60" count="4" rise="0.05" tread="0.27" width="1.6"/>
     <box pos="2.28 0 0.10" size="0.6 0.8 0.10"/>

@@ -204,6 +204,11 @@ TEST(GaitShaperTest, TheRescuesLocalSearchStartsAgainWhileItGains) {
 // at -0.03 (toe bearing) inside every limit; its retry had found nothing better in 76 plans.
 TEST(GaitShaperTest, AFirstTryInsideEveryLimitIsNotRetried) {
   Scenario s = parseScenarioFile(scenarioFile("newcomer/nc_platform_up_3cm.xml"));
+  // written as 0, the lifting foot keeps its share to the lift-off: the walk as it was shaped
+  // before the rule between levels (0.8), whose rescue ends inside every limit, short of a
+  // target (with the rule it fits outright)
+  s.gait.zmp_transfer_early = 0.0;
+  s.gait.given.insert("zmp_transfer_early");
   const PlacedScenario w = placeScenario(s);
   const ShapingReport r = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
   ASSERT_EQ(r.binding_start, "reach");

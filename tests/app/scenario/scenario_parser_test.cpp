@@ -116,6 +116,25 @@ TEST(ScenarioParser, TorsoLeanAndEdgeClearance) {
   EXPECT_DOUBLE_EQ(s.walk->edge_clearance, 0.05);
 }
 
+TEST(ScenarioParser, ZmpTransferEarlyIsAShareOfTheHeelRise) {
+  const Scenario plain = parseScenarioText(
+      R"(<scenario name="a" duration="2" version="1"><walk><step/></walk></scenario>)", "a.xml");
+  EXPECT_EQ(plain.gait.zmp_transfer_early, 0.0);  // the paper's move unless shaped or written
+  const Scenario s = parseScenarioText(R"(<scenario name="a" duration="2" version="1">
+  <gait zmp_transfer_early="0.6"/>
+  <walk><step/></walk>
+</scenario>)",
+                                       "a.xml");
+  EXPECT_DOUBLE_EQ(s.gait.zmp_transfer_early, 0.6);
+  EXPECT_TRUE(s.gait.given.count("zmp_transfer_early"));  // kept exactly by the shaping
+  EXPECT_THROW(parseScenarioText(R"(<scenario name="a" duration="2" version="1">
+  <gait zmp_transfer_early="1.2"/>
+  <walk><step/></walk>
+</scenario>)",
+                                 "a.xml"),
+               InputError);
+}
+
 TEST(ScenarioParser, ForwardDescentShapingAttributes) {
   const Scenario plain = parseScenarioText(
       R"(<scenario name="a" duration="2" version="1"><walk><step/></walk></scenario>)", "a.xml");

@@ -335,6 +335,9 @@ TEST(GaitPlannerTest, RejectsBadParameters) {
   p = GaitParams{};
   p.dt_s = 0.0;
   EXPECT_THROW(GaitPlanner(p, standingWalk({})), std::invalid_argument);
+  p = GaitParams{};
+  p.zmp_transfer_early = 1.5;
+  EXPECT_THROW(GaitPlanner(p, standingWalk({})), std::invalid_argument);
 }
 
 }  // namespace
@@ -364,6 +367,34 @@ TEST(GaitPlannerTest, RightShareMovesContinuouslyAndIsWholeWhenAFootLifts) {
   // 0 -> 1 over a 0.2 s double support is 5e-3 a tick; a lift-off must not jump either
   EXPECT_LT(worst_jump, 0.02);
   EXPECT_NEAR(last.right_share, 0.5, 1e-3);  // at rest on both feet
+}
+
+// zmp_transfer_early = 1: from the tick a heel starts to rise before lift-off, its foot carries
+// none of the weight the plan splits (the other foot's share is whole); 0, the paper's move
+// over the whole double support, leaves it a third of it then (0.06 s of 0.2 s still to go,
+// and the move linear).
+TEST(GaitPlannerTest, ATransferEndedEarlyUnloadsTheFootWhoseHeelRises) {
+  auto heelRiseShares = [](double early) {
+    GaitParams params;
+    params.toe_off.max_pitch_rad = 20.0 * kDeg;
+    params.toe_off.lead_s = 0.06;
+    params.zmp_transfer_early = early;
+    GaitPlanner planner(params, standingWalk(straightSteps()));
+    std::vector<double> lifting_share;  // at each double-support tick with a heel up
+    while (!planner.finished()) {
+      const GaitSample s = planner.step();
+      if (s.support != SupportPhase::kDouble) continue;
+      const bool left_up = s.left.pose.rpy.y() > 1e-9, right_up = s.right.pose.rpy.y() > 1e-9;
+      if (left_up == right_up) continue;
+      lifting_share.push_back(left_up ? 1.0 - s.right_share : s.right_share);
+    }
+    return lifting_share;
+  };
+  const std::vector<double> early = heelRiseShares(1.0), paper = heelRiseShares(0.0);
+  ASSERT_GT(early.size(), 10u * 50u);  // ten lift-offs of about 59 ticks each with a heel up
+  ASSERT_EQ(early.size(), paper.size());
+  for (const double share : early) ASSERT_LT(share, 1e-9);
+  EXPECT_GT(*std::max_element(paper.begin(), paper.end()), 0.28);
 }
 
 // Reversed on the steps down only: up onto a 5 cm step and down again, only the landing a

@@ -143,7 +143,8 @@ TEST(ShapingRulesTest, StairQuantitiesAreFreeOnlyBetweenLevels) {
   ShapingInputs in;
   WalkGeometry flat, stairs;
   stairs.max_rise_m = 0.07;
-  for (const char* name : {"swing_vertical", "com_height_lag", "torso_lean_stairs_deg"}) {
+  for (const char* name :
+       {"swing_vertical", "com_height_lag", "torso_lean_stairs_deg", "zmp_transfer_early"}) {
     const ShapingVariable f = find(shapingRules(flat, leg, in), name);
     EXPECT_EQ(f.lo, f.hi) << name;
     EXPECT_EQ(f.value, 0.0) << name;
@@ -154,6 +155,10 @@ TEST(ShapingRulesTest, StairQuantitiesAreFreeOnlyBetweenLevels) {
   EXPECT_NEAR(find(shapingRules(stairs, leg, in), "swing_vertical").value, 0.1, 1e-12);
   EXPECT_DOUBLE_EQ(find(shapingRules(stairs, leg, in), "riser_clearance").value, 0.025);
   EXPECT_DOUBLE_EQ(find(shapingRules(flat, leg, in), "riser_clearance").value, 0.0);
+  const ShapingVariable transfer = find(shapingRules(stairs, leg, in), "zmp_transfer_early");
+  EXPECT_DOUBLE_EQ(transfer.value, 0.8);
+  EXPECT_EQ(transfer.lo, 0.0);
+  EXPECT_EQ(transfer.hi, 1.0);
 }
 
 TEST(ShapingRulesTest, LeansOnlyOnSlopesAndComRangeReachesTheHomeHeight) {

@@ -1,6 +1,7 @@
 #include "lag/planning/zmp_reference.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -110,6 +111,46 @@ TEST_F(ZmpReferenceTest, RampRateIsTheChangeBetweenTicksInsideAMove) {
   // 7 moves (the start's and 6 double supports) of 200 ticks, less their ends
   EXPECT_GT(inside, 7 * 190);
   EXPECT_GT(outside, 6 * 590);
+}
+
+// Ended early (GaitParams::zmp_transfer_early): each double support's move reaches the new
+// support foot `early` before the double support ends, at the same points along the way
+// scaled in time, and holds there; the start's shift the same with its own early end.
+TEST_F(ZmpReferenceTest, AMoveEndedEarlyReachesTheNewSupportThenAndHolds) {
+  std::vector<double> early(7, 0.05);
+  early[0] = 0.08;
+  const ZmpReference cut(feet, schedule, Eigen::Vector2d(0.0, 0.0), early);
+  for (int n = 1; n < 6; ++n) {
+    const double begin = schedule.doubleSupportBegin(n), d = kDouble_s - 0.05;
+    const Eigen::Vector2d from = feet[n].pose.p_W.head<2>(), to = feet[n + 1].pose.p_W.head<2>();
+    // a third of the shortened move: a third of the way, where the full move is at 0.15 / 0.2
+    EXPECT_LT((cut.at(begin + d / 3) - (from + (to - from) / 3)).norm(), 1e-12) << n;
+    for (double t = begin + d; t < begin + kDouble_s - 1e-9; t += kDt_s)
+      ASSERT_LT((cut.at(t) - to).norm(), 1e-12) << "step " << n << " t " << t;
+    EXPECT_FALSE(cut.rampRate(schedule.at(begin + d + 0.01)));
+    ASSERT_TRUE(cut.rampRate(schedule.at(begin + d / 2)));
+    EXPECT_LT((*cut.rampRate(schedule.at(begin + d / 2)) - (to - from) / d).norm(), 1e-9);
+  }
+  // the start: still under the COM until its double support, on feet[1] 0.08 s before it ends
+  EXPECT_LT(cut.at(kStep_s - kDouble_s - kDt_s).norm(), 1e-12);
+  EXPECT_LT((cut.at(kStep_s - 0.08) - feet[1].pose.p_W.head<2>()).norm(), 1e-12);
+  // the last double support, onto the final midpoint, as before
+  EXPECT_LT((cut.at(schedule.endBegin()) - zmp.at(schedule.endBegin())).norm(), 1e-12);
+  // none ended early: the paper's reference, bit for bit
+  const ZmpReference none(feet, schedule, Eigen::Vector2d(0.0, 0.0), std::vector<double>(7, 0.0));
+  for (double t = 0.0; t < schedule.endBegin() + 0.5; t += 0.0137)
+    ASSERT_EQ(none.at(t), zmp.at(t)) << t;
+}
+
+TEST_F(ZmpReferenceTest, EarlyEndsNeedOnePerDoubleSupportEachShorterThanIt) {
+  const Eigen::Vector2d o(0.0, 0.0);
+  EXPECT_THROW(ZmpReference(feet, schedule, o, std::vector<double>(6, 0.0)),
+               std::invalid_argument);
+  EXPECT_THROW(ZmpReference(feet, schedule, o, std::vector<double>(7, kDouble_s)),
+               std::invalid_argument);
+  EXPECT_THROW(ZmpReference(feet, schedule, o, std::vector<double>(7, -0.01)),
+               std::invalid_argument);
+  EXPECT_NO_THROW(ZmpReference(feet, schedule, o, std::vector<double>(7, 0.15)));
 }
 
 }  // namespace
