@@ -4,7 +4,7 @@
     first 0.30 m lead step puts the left foot out of reach (0.580 m from the hip at 2.12 s),
     and no step time up to twice the asked fits (the plan check's nearest-fit search, which adds
     that on flat ground only steps of 0.180 m fit: the steps bind, not the stairs); at 5, 6
-    and 7 cm the same. The lead here is 0.30 m ahead of a foot 0.15 m behind the other. From
+    and 7 cm a foot is out of reach too (at 5 cm the right one at 4.68 s). The lead here is 0.30 m ahead of a foot 0.15 m behind the other. From
     feet closed before the first riser (newcomer/nc_stairs_up_step_to_5cm and _10cm) a
     tread-long lead passes at 5-10 cm on 0.27 m treads.
     The suite's stairs_up_5cm/6cm/10cm (lead 0.265 m, follow 0.035 m) pass. Written from the format v1 reference alone, as a
