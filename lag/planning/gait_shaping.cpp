@@ -176,16 +176,18 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
     v.push_back({"torso_lean_stairs_deg", 5.0, 0.0, 10.0,
                  "a forward lean keeps the hips back over a tread below"});
     // A heel rising before lift-off unloads its foot in the run: the sole bears only at its
-    // toe, and the ankle's feed-forward asks no toe-down torque. Within 25 ms of the rise the
-    // trailing foot shed 80-100 % of its share (187 -> 36-47 N on the flat, 203 -> 30-50 N on
-    // 6 cm stairs, 183 -> 0 N at a step-to climb's first 8 cm step up), the lead leg lifting
-    // the body sooner than a plan that splits the weight up to the lift-off knows (1.002-1.056
-    // x l_hip_pitch in the run up 6-8 cm step-to stairs, planned within 0.9 x). Between levels,
-    // where that lead leg is the bent one on the tread above, the reference is on it by 0.8 of
-    // the heel's rise: what the run sheds, and off the range's bound so that the search can
-    // move it either way (from 1 it stayed there up the 10 cm stairs and found no fit; written
-    // as 0.5-0.8 they fit). On one level it is left off: the move ended at every heel's rise
-    // of every walk cost the ramps their ZMP margin (nc_ramp_3deg_down 0 mm, ramp_up_10deg 1.7).
+    // toe, and the ankle's feed-forward asks no toe-down torque. The trailing foot shed 80-100 %
+    // of its load in 25-30 ms: on the flat at the rise's start (187 -> 36 N, then 36-47 N), at
+    // a step-to climb's first 8 cm step up the same (183 -> 0 N), up 6 cm stairs late in a
+    // 0.087 s rise (205 -> 8 N by 5 ms before the lift-off, planned 216 -> 140 N). The lead leg
+    // then lifts the body sooner than a plan that splits the weight up to the lift-off knows
+    // (1.002-1.056 x l_hip_pitch in the run up 6-8 cm step-to stairs, planned 0.875-0.889 x).
+    // Between levels, where that lead leg is the bent one on the tread above, the reference is
+    // on it by 0.8 of the heel's rise: what the run sheds, and off the range's bound so that
+    // the search can move it either way (from 1 it stayed there up the 10 cm stairs and found
+    // no fit; written as 0.25, 0.5 or 0.75 it fits). On one level it is left off: the move
+    // ended at every heel's rise of every walk cost the ramps their ZMP margin
+    // (nc_ramp_3deg_down 0 mm, ramp_up_10deg 1.7 mm).
     v.push_back({"zmp_transfer_early", 0.8, 0.0, 1.0,
                  "between levels: on the other foot by 0.8 of the lifting heel's rise"});
   } else {

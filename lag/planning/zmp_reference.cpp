@@ -37,21 +37,22 @@ Eigen::Vector2d ZmpReference::medianPoint(int step) const {
   return 0.5 * (p_W_feet_[step] + p_W_feet_[step + 1]);
 }
 
+double ZmpReference::earlyEnd(int n) const {
+  return early_end_s_.empty() ? 0.0 : early_end_s_[static_cast<size_t>(n)];
+}
+
 std::optional<ZmpReference::Move> ZmpReference::moveAt(const Phase& phase) const {
   const int n = phase.step;
   switch (phase.kind) {
     case PhaseKind::kStart: {
       // hold, then shift onto the first support foot feet[1] during the last double support
-      const double early = early_end_s_.empty() ? 0.0 : early_end_s_[0];
-      const double ds = schedule_.doubleSupportTime() - early;
+      const double ds = schedule_.doubleSupportTime() - earlyEnd(0);
       const double hold_s = schedule_.startDuration() - schedule_.doubleSupportTime();
       return Move{&p_start_W_, &p_W_feet_[1], (phase.t_s - hold_s) / ds, ds};
     }
     case PhaseKind::kDouble: {
       const Eigen::Vector2d* p_to = n == schedule_.numSteps() ? &p_final_W_ : &p_W_feet_[n + 1];
-      const double early =
-          static_cast<size_t>(n) < early_end_s_.size() ? early_end_s_[static_cast<size_t>(n)] : 0.0;
-      const double d = phase.duration_s - early;
+      const double d = phase.duration_s - earlyEnd(n);
       return Move{&p_W_feet_[n], p_to, phase.t_s / d, d};
     }
     default:

@@ -62,6 +62,8 @@ class ZmpReference {
   // the start's shift (its hold included, at s ≤ 0) or a double support's move; none in
   // single support and at the end
   std::optional<Move> moveAt(const Phase& phase) const;
+  // [s] how early double support n's move (0: the start's shift) ends: 0 without early ends
+  double earlyEnd(int n) const;
 
   GaitSchedule schedule_;
   std::vector<Eigen::Vector2d> p_W_feet_;  // feet[i] sole centres, projected

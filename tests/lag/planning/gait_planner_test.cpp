@@ -371,8 +371,8 @@ TEST(GaitPlannerTest, RightShareMovesContinuouslyAndIsWholeWhenAFootLifts) {
 
 // zmp_transfer_early = 1: from the tick a heel starts to rise before lift-off, its foot carries
 // none of the weight the plan splits (the other foot's share is whole); 0, the paper's move
-// over the whole double support, leaves it a third of it then (0.06 s of 0.2 s still to go,
-// and the move linear).
+// over the whole double support, leaves it 0.3 of it then (0.06 s of 0.2 s still to go, and
+// the move linear).
 TEST(GaitPlannerTest, ATransferEndedEarlyUnloadsTheFootWhoseHeelRises) {
   auto heelRiseShares = [](double early) {
     GaitParams params;
@@ -391,7 +391,7 @@ TEST(GaitPlannerTest, ATransferEndedEarlyUnloadsTheFootWhoseHeelRises) {
     return lifting_share;
   };
   const std::vector<double> early = heelRiseShares(1.0), paper = heelRiseShares(0.0);
-  ASSERT_GT(early.size(), 10u * 50u);  // ten lift-offs of about 59 ticks each with a heel up
+  ASSERT_GT(early.size(), 10u * 50u);  // eleven lift-offs of 59 ticks each with a heel up
   ASSERT_EQ(early.size(), paper.size());
   for (const double share : early) ASSERT_LT(share, 1e-9);
   EXPECT_GT(*std::max_element(paper.begin(), paper.end()), 0.28);

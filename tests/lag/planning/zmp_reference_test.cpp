@@ -123,7 +123,8 @@ TEST_F(ZmpReferenceTest, AMoveEndedEarlyReachesTheNewSupportThenAndHolds) {
   for (int n = 1; n < 6; ++n) {
     const double begin = schedule.doubleSupportBegin(n), d = kDouble_s - 0.05;
     const Eigen::Vector2d from = feet[n].pose.p_W.head<2>(), to = feet[n + 1].pose.p_W.head<2>();
-    // a third of the shortened move: a third of the way, where the full move is at 0.15 / 0.2
+    // a third into the shortened move, a third of the way (the paper's move, 0.2 s long, is a
+    // quarter of the way there)
     EXPECT_LT((cut.at(begin + d / 3) - (from + (to - from) / 3)).norm(), 1e-12) << n;
     for (double t = begin + d; t < begin + kDouble_s - 1e-9; t += kDt_s)
       ASSERT_LT((cut.at(t) - to).norm(), 1e-12) << "step " << n << " t " << t;
