@@ -52,9 +52,8 @@ struct GaitParams {
   // [0, 1] how much of the heel's rise before each lift-off the ZMP reference's move onto the
   // other foot ends early (ZmpReference): 0 the paper's move over the whole double support, 1
   // the lifting foot unloaded from the moment its heel leaves the ground. A sole turning about
-  // its toe bears only there, and the run's trailing foot sheds most of its share during the
-  // heel's rise (within 25 ms of it on the flat and up 8 cm step-to stairs) unless the ankle
-  // pushes the toe down.
+  // its toe bears only there, and the run's trailing foot sheds most of its share in the heel
+  // rise's first 25-30 ms (on the flat and up stairs) unless the ankle pushes the toe down.
   double zmp_transfer_early = 0.0;
   TorsoLean torso_lean;  // the pelvis's lean into slopes; the default keeps it upright
 };

@@ -177,11 +177,11 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
                  "a forward lean keeps the hips back over a tread below"});
     // A heel rising before lift-off unloads its foot in the run: the sole bears only at its
     // toe, and the ankle's feed-forward asks no toe-down torque. The trailing foot shed 80-100 %
-    // of its load in 25-30 ms: on the flat at the rise's start (187 -> 36 N, then 36-47 N), at
-    // a step-to climb's first 8 cm step up the same (183 -> 0 N), up 6 cm stairs late in a
-    // 0.087 s rise (205 -> 8 N by 5 ms before the lift-off, planned 216 -> 140 N). The lead leg
-    // then lifts the body sooner than a plan that splits the weight up to the lift-off knows
-    // (1.002-1.056 x l_hip_pitch in the run up 6-8 cm step-to stairs, planned 0.875-0.889 x).
+    // of its load in the rise's first 25-30 ms: on the flat 187 -> 36 N (then 36-47 N), up 6 cm
+    // stairs 205 -> 8 N (planned 216 -> 140 N; then 33-53 N), at a step-to climb's first 8 cm
+    // step up 183 -> 0 N. The lead leg then lifts the body sooner than a plan that splits the
+    // weight up to the lift-off knows (1.002-1.056 x l_hip_pitch in the run up 6-8 cm step-to
+    // stairs, planned 0.875-0.889 x).
     // Between levels, where that lead leg is the bent one on the tread above, the reference is
     // on it by 0.8 of the heel's rise: what the run sheds, and off the range's bound so that
     // the search can move it either way (from 1 it stayed there up the 10 cm stairs and found
