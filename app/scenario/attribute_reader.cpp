@@ -125,6 +125,8 @@ double AttributeReader::parseNumber(const char* name, const std::string& s, doub
   if (v < lo || v > hi) {
     std::ostringstream msg;
     msg << "attribute '" << name << "' = " << s << " is out of range [" << lo << ", " << hi << "]";
+    const auto note = range_notes_.find(name);
+    if (note != range_notes_.end()) msg << ": " << note->second;
     fail(msg.str());
   }
   return v;

@@ -5,6 +5,7 @@
 
 #include <tinyxml2.h>
 
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -40,6 +41,10 @@ class AttributeReader {
   Vec3 vector3(const char* name, double lo, double hi, const Vec3& fallback);
   Vec3 requiredVector3(const char* name, double lo, double hi);
 
+  // Added to the message when `name` is out of range: what the number is, for a slip a
+  // reader is likely to make (a negative ly for a step to the right). Call before reading it.
+  void explainRange(const char* name, const std::string& why) { range_notes_[name] = why; }
+
   // the attributes the element writes out
   std::set<std::string> given() const;
 
@@ -54,6 +59,7 @@ class AttributeReader {
   const tinyxml2::XMLElement* element_;
   const std::string& file_;
   std::set<std::string> used_;
+  std::map<std::string, std::string> range_notes_;
 };
 
 }  // namespace rh1

@@ -2,6 +2,7 @@
 
 #include "app/scenario/attribute_reader.hpp"
 #include "app/scenario/child_elements.hpp"
+#include "app/scenario/walk_elements.hpp"
 
 namespace rh1 {
 namespace {
@@ -13,6 +14,7 @@ CommandEvent parseCommand(const XMLElement* e, const std::string& file, double d
   CommandEvent c;
   c.at = r.requiredNumber("at", 0.0, duration);
   c.lx = r.number("lx", -1.0, 1.0);
+  explainFootSpacing(r);
   c.ly = r.number("ly", 0.0, 1.0);
   c.lz = r.number("lz", -0.5, 0.5);
   c.yaw_deg = r.number("yaw_deg", -90, 90);

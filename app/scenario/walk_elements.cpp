@@ -48,12 +48,19 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
   return g;
 }
 
+void explainFootSpacing(AttributeReader& r) {
+  r.explainRange("ly",
+                 "ly is the side distance between the feet (0.18 stands them apart, more steps "
+                 "out); to walk to the right, start with the right foot: <walk first=\"right\">");
+}
+
 namespace {
 
 StepSpec parseStep(const XMLElement* e, const std::string& file) {
   AttributeReader r(e, file);
   StepSpec s;
   s.lx = r.number("lx", -1.0, 1.0, s.lx);
+  explainFootSpacing(r);
   s.ly = r.number("ly", 0.0, 1.0, s.ly);
   s.lz = r.number("lz", -0.5, 0.5);
   s.yaw_deg = r.number("yaw_deg", -90, 90, s.yaw_deg);

@@ -14,4 +14,9 @@ namespace rh1 {
 GaitSpec parseGait(const tinyxml2::XMLElement* e, const std::string& file);
 WalkSpec parseWalk(const tinyxml2::XMLElement* e, const std::string& file);
 
+class AttributeReader;
+// A step's ly (in <step> and <command>) is the side distance between the feet, so never
+// negative: a reader who writes ly < 0 to step right is told how a walk steps right.
+void explainFootSpacing(AttributeReader& r);
+
 }  // namespace rh1

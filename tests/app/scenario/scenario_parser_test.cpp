@@ -209,6 +209,17 @@ INSTANTIATE_TEST_SUITE_P(
                 "<scenario name=\"a\" duration=\"1\" version=\"1\">\n<terrain>\n"
                 "<ramp x=\"1\" length=\"2\" angle_deg=\"60\"/>\n</terrain></scenario>",
                 "bad.xml:3: <ramp> attribute 'angle_deg' = 60 is out of range"},
+        BadCase{"a negative ly, for a step to the right",
+                "<scenario name=\"a\" duration=\"1\" version=\"1\">\n<walk>\n<step "
+                "ly=\"-0.24\"/>\n</walk>\n</scenario>",
+                "bad.xml:3: <step> attribute 'ly' = -0.24 is out of range [0, 1]: ly is the side "
+                "distance between the feet (0.18 stands them apart, more steps out); to walk to "
+                "the right, start with the right foot: <walk first=\"right\">"},
+        BadCase{"a negative ly in a command",
+                "<scenario name=\"a\" duration=\"9\" version=\"1\"><walk><step/></walk>\n<events>\n"
+                "<command at=\"1\" ly=\"-0.2\"/></events></scenario>",
+                "bad.xml:3: <command> attribute 'ly' = -0.2 is out of range [0, 1]: ly is the side "
+                "distance between the feet"},
         BadCase{"missing required",
                 "<scenario name=\"a\" duration=\"1\" version=\"1\">\n<terrain>\n<stairs x=\"1\" "
                 "rise=\"0.1\" "
