@@ -325,7 +325,7 @@ int planCommand(const std::string& file, const std::string& csv) {
     if (!csv.empty()) {
       std::vector<GaitValue> gait;
       for (const ShapedValue& v : check.shaping.values) gait.push_back({v.attribute, v.value});
-      writePlanCsv(csv, plan, robot, gait);
+      writePlanCsv(csv, plan, robot, gait, s.gait.com_dips);
     }
     const double t_end = plan.samples.empty() ? 0 : plan.samples.back().t_s;
     std::cout << s.name << ": planned " << plan.samples.size() << " ticks (" << t_end << " s)"

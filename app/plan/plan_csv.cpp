@@ -3,11 +3,12 @@
 #include <cstdio>
 
 #include "app/core/atomic_file.hpp"
+#include "lag/planning/com_height.hpp"
 
 namespace rh1 {
 
 void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotModel& robot,
-                  const std::vector<GaitValue>& gait) {
+                  const std::vector<GaitValue>& gait, const std::vector<double>& com_dips) {
   AtomicFile file(path);
   std::ostream& out = file.stream();
   out << "t,support,zmp_ref_x,zmp_ref_y,com_x,com_y,com_z,com_ddx,com_ddy,lfoot_x,lfoot_y,"
@@ -17,6 +18,7 @@ void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotMode
     for (const auto& j : robot.joints) out << prefix << j.name;
   out << ",zmp_dyn_x,zmp_dyn_y,step";
   for (const GaitValue& g : gait) out << ",shape_" << g.attribute;
+  if (!com_dips.empty()) out << ",shape_com_dip";
   out << '\n';
   char buf[64];
   auto put = [&](double v) {
@@ -49,6 +51,11 @@ void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotMode
     for (int k = 0; k < 2; ++k) put(checked ? plan.zmp_dynamics[i][k] : std::nan(""));
     out << ',' << s.phase.step;
     for (const GaitValue& g : gait) put(g.value);
+    if (!com_dips.empty()) {
+      const int n = lag::comDipStep(s.phase);
+      put(n >= 1 && n <= static_cast<int>(com_dips.size()) ? com_dips[static_cast<size_t>(n - 1)]
+                                                          : 0.0);
+    }
     out << '\n';
   }
   file.commit();

@@ -17,9 +17,11 @@ struct GaitValue {
 };
 
 // Plan CSV (DESIGN.md), then the step number and one shape_<attribute> column per gait value:
-// the same on every row, since the shaping chooses one set of values per walk. Throws
-// InputError when the file cannot be written.
+// the same on every row, since the shaping chooses one set of values per walk; with COM dips
+// (<gait com_dips>, one per step), shape_com_dip: the dip of the step whose dip covers the row
+// (lag::comDipStep). Throws InputError when the file cannot be written.
 void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotModel& robot,
-                  const std::vector<GaitValue>& gait = {});
+                  const std::vector<GaitValue>& gait = {},
+                  const std::vector<double>& com_dips = {});
 
 }  // namespace rh1

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -13,20 +14,42 @@
 #include "app/plan/streamed_torques.hpp"
 #include "app/walk/step_changes.hpp"
 #include "lag/math/angles.hpp"
+#include "lag/planning/com_height.hpp"
 
 namespace rh1 {
 namespace {
+
+// How far each leg's hip-to-ankle distance is past thigh + shank (negative: short of it), the
+// worse of the two legs, noted per step of the COM dips (lag::comDipStep)
+class ReachExcess {
+ public:
+  ReachExcess(int num_steps, const double full_reach[2])
+      : full_{full_reach[0], full_reach[1]},
+        by_step_(static_cast<size_t>(num_steps) + 1, -std::numeric_limits<double>::infinity()) {}
+
+  double note(const lag::GaitSample& sample, const lag::WholeBodyReference& ref) {
+    const double excess =
+        std::max(ref.left.hip_to_ankle_m - full_[0], ref.right.hip_to_ankle_m - full_[1]);
+    const int n = std::clamp(lag::comDipStep(sample.phase), 0,
+                             static_cast<int>(by_step_.size()) - 1);
+    by_step_[static_cast<size_t>(n)] = std::max(by_step_[static_cast<size_t>(n)], excess);
+    return excess;
+  }
+  std::vector<double> byStep() && { return std::move(by_step_); }
+
+ private:
+  double full_[2];
+  std::vector<double> by_step_;
+};
 
 // [m] the worst of hip-to-ankle distance past thigh + shank from tick k (sample, ref) to the
 // walk's end, planning on past the first foot out of reach (WalkPlan::max_reach_shortfall_m)
 double worstReachShortfall(lag::TwoStagePlanner& planner, StepChanges& changes,
                            lag::WholeBodyReferenceSolver& solver, lag::GaitSample sample,
-                           lag::WholeBodyReference ref, const double full_reach[2], long k,
-                           long ticks) {
+                           lag::WholeBodyReference ref, ReachExcess& excess, long k, long ticks) {
   double worst = 0.0;
   for (;;) {
-    worst = std::max({worst, ref.left.hip_to_ankle_m - full_reach[0],
-                      ref.right.hip_to_ankle_m - full_reach[1]});
+    worst = std::max(worst, excess.note(sample, ref));
     if (++k >= ticks || planner.finished()) return worst;
     changes.applyDue(planner.time(), planner);
     sample = planner.step();
@@ -53,6 +76,7 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
   const double full_reach[2] = {layout.left.thigh_m + layout.left.shank_m,
                                 layout.right.thigh_m + layout.right.shank_m};
   WalkPlan plan;
+  ReachExcess reach_excess(static_cast<int>(setup.steps.size()), full_reach);
   if (setup.follow_terrain) {
     plan.terrain_moves.followed = true;
     const size_t n = std::min(setup.steps.size(), setup.requested_steps.size());
@@ -99,11 +123,10 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
       plan.unreachable_where = where(plan.unreachable->step);
       if (plan_past_reach && !plan.unreachable->tooNear())
         plan.max_reach_shortfall_m = worstReachShortfall(*planner, changes, solver, sample, ref,
-                                                         full_reach, k, ticks);
+                                                         reach_excess, k, ticks);
       break;
     }
-    const double reach_margin = std::min(full_reach[0] - ref.left.hip_to_ankle_m,
-                                         full_reach[1] - ref.right.hip_to_ankle_m);
+    const double reach_margin = -reach_excess.note(sample, ref);
     if (!(reach_margin >= plan.min_leg_reach_margin_m)) {
       plan.min_leg_reach_margin_m = reach_margin;
       plan.min_leg_reach_margin_t = sample.t_s;
@@ -112,6 +135,7 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
     plan.configs.push_back(std::move(ref.config));  // this tick's; not copied
     streamed.published(plan.samples.size());
   }
+  plan.reach_excess_by_step = std::move(reach_excess).byStep();
   if (plan.samples.size() < 3) return plan;
 
   // the checks of the feet's paths need no torques: made while the worker finishes

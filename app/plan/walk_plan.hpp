@@ -35,6 +35,11 @@ struct WalkPlan {
   // past it (a tick's travel), which tells a search little about how far a shaping is from
   // reaching; the walk's worst does.
   double max_reach_shortfall_m = std::nan("");
+  // [m] per step n (index n; 0: before the middle of step 1's single support), the worst
+  // hip-to-ankle distance past thigh + shank over the ticks its COM dip covers
+  // (lag::comDipStep; negative: short of a straight knee, -inf: no tick planned), both legs;
+  // past a foot out of reach only with `plan_past_reach`. What the shaping's COM dips read.
+  std::vector<double> reach_excess_by_step;
   std::vector<lag::GaitSample> samples;
   std::vector<lag::Configuration> configs;
   std::vector<lag::PlannedJointSample> joints;  // q, q̇, predicted τ per tick

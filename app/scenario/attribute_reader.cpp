@@ -85,6 +85,16 @@ std::optional<int> AttributeReader::integer(const char* name, int lo, int hi) {
   return static_cast<int>(v);
 }
 
+std::vector<double> AttributeReader::numbers(const char* name, double lo, double hi) {
+  std::vector<double> out;
+  auto value = text(name);
+  if (!value) return out;
+  std::istringstream in(*value);
+  std::string token;
+  while (in >> token) out.push_back(parseNumber(name, token, lo, hi));
+  return out;
+}
+
 Vec3 AttributeReader::vector3(const char* name, double lo, double hi, const Vec3& fallback) {
   auto value = text(name);
   if (!value) return fallback;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "app/scenario/scenario.hpp"
 
@@ -40,6 +41,8 @@ class AttributeReader {
   // three numbers separated by spaces, each in [lo, hi]
   Vec3 vector3(const char* name, double lo, double hi, const Vec3& fallback);
   Vec3 requiredVector3(const char* name, double lo, double hi);
+  // any count of numbers separated by spaces, each in [lo, hi]; empty when absent
+  std::vector<double> numbers(const char* name, double lo, double hi);
 
   // Added to the message when `name` is out of range: what the number is, for a slip a
   // reader is likely to make (a negative ly for a step to the right). Call before reading it.

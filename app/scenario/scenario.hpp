@@ -59,6 +59,9 @@ struct GaitSpec {
   double toe_off_end = 0.85;      // fraction of the swing where the foot is flat again
   double toe_off_lead = 0;        // [s] heel rise before lift-off, within the double support
   double com_height_lag = 0;      // [s] COM rises this much later, descends earlier (stairs)
+  // [m] per step of the walk (repeats counted): the COM lowered around its double support
+  // (lag::GaitParams::com_dip_m); written by tune, else chosen by shaping for walks out of reach
+  std::vector<double> com_dips;
   // of each heel rise before lift-off, the part the ZMP reference is already on the other foot
   double zmp_transfer_early = 0;
   bool toe_off_reversed = false;  // the toe-off in reverse time (backwards down stairs)

@@ -144,6 +144,17 @@ void checkAcrossSections(const Scenario& s, const std::string& file) {
     throw InputError(fileLine(file, s.commands.front().line),
                      "<command> changes steps, but the scenario has no <walk>");
   }
+  // one COM dip per step of the walk, its repeats counted
+  if (!s.gait.com_dips.empty()) {
+    size_t steps = 0;
+    if (s.walk)
+      for (const StepSpec& step : s.walk->steps) steps += static_cast<size_t>(step.repeat);
+    if (s.gait.com_dips.size() != steps)
+      throw InputError(fileLine(file, s.gait.line),
+                       "<gait> attribute 'com_dips' gives " + std::to_string(s.gait.com_dips.size()) +
+                           " dips for a walk of " + std::to_string(steps) +
+                           " steps: one per step, repeats counted");
+  }
 }
 
 }  // namespace

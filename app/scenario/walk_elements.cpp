@@ -16,6 +16,7 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
     r.fail("attribute 'double_support' must be shorter than 'step_time'");
   g.com_height = r.number("com_height", 0.3, 1.2);
   g.com_height_lag = r.number("com_height_lag", 0.0, g.step_time, g.com_height_lag);
+  g.com_dips = r.numbers("com_dips", 0.0, 0.1);
   g.zmp_transfer_early = r.number("zmp_transfer_early", 0.0, 1.0, g.zmp_transfer_early);
   g.swing_height = r.number("swing_height", 0.0, 0.3, g.swing_height);
   g.swing_vertical = r.number("swing_vertical", 0.0, 0.45, g.swing_vertical);

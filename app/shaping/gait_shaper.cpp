@@ -183,6 +183,7 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
     report.values.push_back(sv);
     if (sv.free) free.push_back(report.values.size() - 1);
   }
+  const Scenario at_rules = s;  // for COM dips (below)
   std::vector<double> lo, hi;
   for (size_t i : free) {
     lo.push_back(rules[i].lo);
@@ -484,6 +485,41 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   if (retryApplies(report.score, lag::withinPlanLimits(report.usage), report.usage.outOfReach()) &&
       retry())
     return std::move(*retried_report);
+
+  // Still refused, and its rules' values put a foot out of reach: COM dips at the steps that
+  // stretch its legs (com_dips.hpp), measured at the rules' values, then the whole shaping again
+  // with them, kept if its plan keeps every limit. Last, not first: with the dips chosen before
+  // the first search every time a start is out of reach, 15 walks of the suite shaped
+  // otherwise and 4 of them lost (0.2 m steps of 1.2 s and both descents refused, the 10 deg
+  // climb at 1.14 x knee torque), while the walks refused until then gained.
+  if (report.score <= 0.0 && !lag::withinPlanLimits(report.usage) &&
+      report.binding_start == "reach" && !s.gait.given.count("com_dips") && at_rules.walk) {
+    ComDipFit dips = fitComDips(at_rules, m, robot, initial, lag_model, options.plan_dt_s,
+                                terrain, options.com_dips);
+    // (dips that leave a foot out of reach all the same are not worth a shaping: the 0.6 m
+    // steps of walk_step_too_long stayed 0.11 m past at the deepest, 6 cm)
+    if (!dips.dips_m.empty() && dips.in_reach) {
+      Scenario dipped = unshaped;
+      dipped.gait.com_dips = dips.dips_m;
+      dipped.gait.given.insert("com_dips");  // the search below keeps them as they are
+      ShapingReport second = shapeScenario(dipped, m, robot, initial, lag_model, options);
+      dipped.gait.given.erase("com_dips");
+      if (lag::withinPlanLimits(second.usage) && !second.usage.outOfReach()) {
+        second.evaluations += report.evaluations;
+        second.repeats += report.repeats;
+        second.score_start = report.score_start;
+        second.binding_start = report.binding_start;
+        second.com_dips = std::move(dips);
+        second.com_dips.kept = true;
+        second.wall_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+        s = std::move(dipped);
+        return second;
+      }
+      report.evaluations += second.plans();  // what the dips cost, counted all the same
+    }
+    report.com_dips = std::move(dips);
+  }
   report.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return report;
@@ -529,6 +565,32 @@ std::string shapingSummary(const ShapingReport& r) {
                   r.retry.score, r.retry.binding.c_str());
     out += buf;
   }
+  if (!r.com_dips.dips_m.empty()) {
+    int dipped = 0;
+    double deepest = 0.0;
+    std::string which;  // the steps dipped, 1-based as plan's step numbers
+    for (size_t n = 0; n < r.com_dips.dips_m.size(); ++n) {
+      const double d = r.com_dips.dips_m[n];
+      if (d > 0.0) which += (which.empty() ? "" : ", ") + std::to_string(n + 1);
+      dipped += d > 0.0;
+      deepest = std::max(deepest, d);
+    }
+    char line[1024];  // the step list can be long
+    std::snprintf(line, sizeof(line),
+                  "  com dips:        %s %d of %zu steps (%s), the COM up to %.1f mm lower around "
+                  "their double support: at the rules' values a leg %.1f mm %s full stretch "
+                  "at worst -> %.1f mm %s (%d plans)%s\n",
+                  r.com_dips.kept ? "after a first try left a foot out of reach," : "tried at",
+                  dipped, r.com_dips.dips_m.size(), which.c_str(), 1000 * deepest,
+                  1000 * std::abs(r.com_dips.excess_before_m),
+                  r.com_dips.excess_before_m > 0 ? "past" : "short of",
+                  1000 * std::abs(r.com_dips.excess_after_m),
+                  r.com_dips.excess_after_m > 0 ? "past it" : "short of it", r.com_dips.plans,
+                  r.com_dips.kept            ? "; the walk below is shaped with them"
+                  : !r.com_dips.in_reach     ? "; still out of reach, not shaped with them"
+                                             : "; shaped with them the walk is refused all the same");
+    out += line;
+  }
   for (const ShapedValue& v : r.values) {
     if (!v.given && !v.free && v.value == 0.0) continue;  // not needed by this walk
     if (v.given)
@@ -571,6 +633,15 @@ std::string writeShapedScenario(const Scenario& s, const ShapingReport& report) 
       walk->SetAttribute(v.attribute.c_str(), buf);
     else if (!isWalkAttribute(v.attribute))
       gait->SetAttribute(v.attribute.c_str(), buf);
+  }
+  if (report.com_dips.kept) {
+    std::string dips;
+    for (double d : report.com_dips.dips_m) {
+      char buf[32];
+      std::snprintf(buf, sizeof(buf), "%s%.4g", dips.empty() ? "" : " ", d);
+      dips += buf;
+    }
+    gait->SetAttribute("com_dips", dips.c_str());
   }
   tinyxml2::XMLPrinter printer;
   doc.Print(&printer);

@@ -18,6 +18,7 @@
 #include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/plan/walk_plan.hpp"
+#include "app/shaping/com_dips.hpp"
 #include "lag/planning/gait_shaping.hpp"
 
 namespace rh1 {
@@ -51,8 +52,9 @@ struct ShapingReport {
   lag::PlanUsage usage;                   // of the chosen shaping (1 ms when the fine stage ran)
   int evaluations = 0;  // points the searches asked for, coarse and fine (what budgets count)
   int repeats = 0;      // of those, points planned before at the same tick: no plan made again
-  int plans() const { return evaluations - repeats; }
+  int plans() const { return evaluations - repeats + com_dips.plans; }
   RescueReport rescue;
+  ComDipFit com_dips;  // the dips chosen before the searches (none: every foot in reach)
   // the retry scoring the walk's worst reach shortfall (ShapingOptions::worst_reach_retry)
   struct Retry {
     bool ran = false;
@@ -107,6 +109,9 @@ struct ShapingOptions {
   // first tick's (score_worst_reach; WalkPlan::max_reach_shortfall_m), kept if it fits. It
   // runs before the first try's global search, and has none of its own.
   bool worst_reach_retry = true;
+  // A walk whose rules' values put a foot out of reach first gets COM dips at the steps that
+  // stretch its legs (com_dips.hpp), kept through every search; rounds 0: none.
+  ComDipOptions com_dips;
   bool score_worst_reach = false;
   bool global = false;           // a global search first (tune), then the local one
   unsigned seed = 1;             // of the global search

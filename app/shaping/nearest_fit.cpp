@@ -34,6 +34,7 @@ bool fits(Scenario candidate, const mjModel* m, const RobotModel& robot, const m
     if (search != Search::kAsRun) {
       options.budget = kShapingBudget;
       options.worst_reach_retry = false;  // a short search: no second try
+      options.com_dips.rounds = 0;        // nor COM dips and a shaping again with them
     }
     if (search == Search::kShortNoRescue) options.rescue_budget = 0;
     ShapingReport shaping = shapeScenario(candidate, m, robot, initial, lag_model, options);

@@ -101,6 +101,7 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.zmp_offset_x_m = gait.zmp_offset_x;
   p.zmp_shift_step_down_m = gait.zmp_shift_step_down;
   p.com_height_lag_s = gait.com_height_lag;
+  p.com_dip_m = gait.com_dips;
   p.zmp_transfer_early = gait.zmp_transfer_early;
   p.torso_lean.up = gait.torso_lean_up;
   p.torso_lean.down = gait.torso_lean_down;

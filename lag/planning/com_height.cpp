@@ -1,6 +1,7 @@
 #include "lag/planning/com_height.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 namespace lag {
 namespace {
@@ -23,8 +24,46 @@ std::vector<double> comLevels(const std::vector<Footstep>& feet, int n, double z
 }  // namespace
 
 ComHeightProfile::ComHeightProfile(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
-                                   double z_W_com0_m, double com_height_m, double lag_s)
+                                   double z_W_com0_m, double com_height_m, double lag_s,
+                                   std::vector<double> dips_m)
     : profile_(schedule, z_W_com0_m,
-               comLevels(feet, schedule.numSteps(), z_W_com0_m, com_height_m), lag_s) {}
+               comLevels(feet, schedule.numSteps(), z_W_com0_m, com_height_m), lag_s),
+      schedule_(schedule),
+      dips_m_(std::move(dips_m)) {
+  for (double d : dips_m_)
+    if (!(d >= 0.0 && d < com_height_m))
+      throw std::invalid_argument("ComHeightProfile: a COM dip must be in [0, com_height)");
+}
+
+QuinticState ComHeightProfile::at(double t_s) const {
+  QuinticState z = profile_.at(t_s);
+  if (dips_m_.empty()) return z;
+  const int n = comDipStep(schedule_.at(t_s));
+  if (n < 1 || n > static_cast<int>(dips_m_.size()) || dips_m_[n - 1] == 0.0) return z;
+  const double half = 0.5 * schedule_.stepTime();
+  const double bottom_s = schedule_.doubleSupportBegin(n) + 0.5 * schedule_.doubleSupportTime();
+  const double t_local = t_s - (bottom_s - half);  // in [0, step_time) of the dip
+  if (t_local < 0.0 || t_local >= 2.0 * half) return z;
+  const QuinticState level{0.0, 0.0, 0.0}, bottom{-dips_m_[n - 1], 0.0, 0.0};
+  const QuinticState dip = t_local < half ? Quintic(half, level, bottom).evaluate(t_local)
+                                          : Quintic(half, bottom, level).evaluate(t_local - half);
+  z.pos += dip.pos;
+  z.vel += dip.vel;
+  z.acc += dip.acc;
+  return z;
+}
+
+int comDipStep(const Phase& phase) {
+  switch (phase.kind) {
+    case PhaseKind::kStart:
+      return 0;
+    case PhaseKind::kSingle:
+      return phase.t_s < 0.5 * phase.duration_s ? phase.step - 1 : phase.step;
+    case PhaseKind::kDouble:
+    case PhaseKind::kEnd:
+      return phase.step;
+  }
+  return 0;
+}
 
 }  // namespace lag

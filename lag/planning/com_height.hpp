@@ -25,16 +25,31 @@ namespace lag {
 // foot, still on the lower tread, must reach down to the ground from a hip already 3 cm higher
 // (on 6 cm stairs it ran out of reach). Stepping down, the lead foot must reach the lower
 // tread, so the COM goes down before it lands.
+//
+// dips_m[n − 1] > 0 lowers the COM by that much at the middle of step n's double support, in a
+// dip from the middle of step n's single support to the middle of step n + 1's: a quintic down
+// and one back up, with zero rate and acceleration at both ends and at the bottom (missing
+// entries are 0). Why: a long step stretches the lead leg forward at its landing and the
+// trailing leg back at its lift-off, both in or near that double support, while the COM is
+// still over the other foot; a hip lowered there keeps both feet in reach without bending
+// every other step's knees as a lower com_height would (GaitParams::com_dip_m).
 class ComHeightProfile {
  public:
   ComHeightProfile(const std::vector<Footstep>& feet, const GaitSchedule& schedule,
-                   double z_W_com0_m, double com_height_m, double lag_s = 0.0);
+                   double z_W_com0_m, double com_height_m, double lag_s = 0.0,
+                   std::vector<double> dips_m = {});
 
   // z, ż, z̈ of the COM at t_s [m, m/s, m/s²]
-  QuinticState at(double t_s) const { return profile_.at(t_s); }
+  QuinticState at(double t_s) const;
 
  private:
   SupportProfile profile_;
+  GaitSchedule schedule_;
+  std::vector<double> dips_m_;
 };
+
+// The step n whose COM dip covers `phase` (ComHeightProfile): from the middle of step n's
+// single support to the middle of step n + 1's; 0 before the middle of step 1's single support.
+int comDipStep(const Phase& phase);
 
 }  // namespace lag

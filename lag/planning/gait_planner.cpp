@@ -19,6 +19,9 @@ const GaitParams& validated(const GaitParams& p) {
     throw std::invalid_argument("gait: step_time must exceed double_support by at least a tick");
   }
   if (!(p.com_height_m > 0.0)) throw std::invalid_argument("gait: com_height must be > 0");
+  for (double d : p.com_dip_m)
+    if (!(d >= 0.0 && d < p.com_height_m))
+      throw std::invalid_argument("gait: each COM dip must be in [0, com_height)");
   if (!(p.swing_height_m >= 0.0)) throw std::invalid_argument("gait: swing_height must be >= 0");
   if (!(p.swing_vertical_fraction >= 0.0 && p.swing_vertical_fraction < 0.5))
     throw std::invalid_argument("gait: swing_vertical must be in [0, 0.5)");
@@ -67,7 +70,7 @@ GaitPlanner::GaitPlanner(const GaitParams& params, const WalkRequest& walk)
       schedule_(params.step_time_s, params.double_support_s, queue_.numSteps()),
       zmp_(queue_.footsteps(), schedule_, p_W_com0_.head<2>()),
       com_z_(queue_.footsteps(), schedule_, p_W_com0_.z(), params.com_height_m,
-             params.com_height_lag_s),
+             params.com_height_lag_s, params.com_dip_m),
       pelvis_pitch_(torsoLeanProfile(queue_.footsteps(), schedule_, params.torso_lean)),
       gains_(gainsFor(params)),
       controller_(CartTable{params.dt_s, params.com_height_m, params.gravity_mps2}, gains_),
@@ -103,7 +106,7 @@ void GaitPlanner::rebuild() {
   const double now = scheduleTime(time());
   const QuinticState before = comHeightAt(now);
   com_z_ = ComHeightProfile(queue_.footsteps(), schedule_, p_W_com0_.z(), params_.com_height_m,
-                            params_.com_height_lag_s);
+                            params_.com_height_lag_s, params_.com_dip_m);
   const QuinticState after = com_z_.at(now);
   const QuinticState jump{before.pos - after.pos, before.vel - after.vel, before.acc - after.acc};
   if (jump.pos != 0.0 || jump.vel != 0.0 || jump.acc != 0.0)

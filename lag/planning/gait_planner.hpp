@@ -49,6 +49,11 @@ struct GaitParams {
   // [s] a rise of the COM height starts this much later, a descent this much earlier, than
   // centred on the double support (ComHeightProfile)
   double com_height_lag_s = 0.0;
+  // [m] per step, com_dip_m[n − 1] for step n (missing: 0): the COM lowered that much at the
+  // middle of step n's double support, in a smooth dip from the middle of its single support
+  // to the middle of the next (ComHeightProfile). For long steps, whose legs stretch at the
+  // landing and at the next lift-off: the hip lowered there alone keeps both feet in reach.
+  std::vector<double> com_dip_m;
   // [0, 1] how much of the heel's rise before each lift-off the ZMP reference's move onto the
   // other foot ends early (ZmpReference): 0 the paper's move over the whole double support, 1
   // the lifting foot unloaded from the moment its heel leaves the ground. A sole turning about

@@ -132,6 +132,7 @@ TEST(GaitShaperTest, TheRescueSearchFitsAWalkTheFirstPlansLeaveRefused) {
   const PlacedScenario w = placeScenario(s);
   ShapingOptions no_rescue;
   no_rescue.rescue_budget = 0;
+  no_rescue.com_dips.rounds = 0;  // nor the COM dips that come after every search
   Scenario first = s;
   const ShapingReport refused =
       shapeScenario(first, w.m(), w.robot, w.data.get(), w.lag_model, no_rescue);
@@ -247,6 +248,7 @@ TEST(GaitShaperTest, TheRescueLowersTheComIntoReachFirst) {
   const PlacedScenario w = placeScenario(s);
   ShapingOptions from_the_start;
   from_the_start.budget = 1;
+  from_the_start.com_dips.rounds = 0;  // the rescue's own bisection, without the dips after it
   Scenario start = s;
   ShapingOptions nothing = from_the_start;
   nothing.rescue_budget = 0;
@@ -373,6 +375,95 @@ TEST(GaitShaperTest, TheWrittenToeFirstLandingsReadBackTheSame) {
     EXPECT_EQ(back.gait.toe_off_reversed_down_only, down_only) << value;
     EXPECT_FALSE(back.gait.shaping_auto);
   }
+}
+
+// 7 cm stairs climbed step-to on 0.28 m treads at 1.3 s steps: each lead foot lands a tread
+// ahead of the other, and every search (first try, rescue, retry) leaves a foot out of reach.
+// Measured at the rules' values, COM dips at the three long steps (7, 9, 11) bring every leg
+// short of full stretch; shaped again with them the walk keeps every limit. The tuned file
+// writes them out, and they read back the same.
+const char* kStepToClimb = R"(<scenario name="step_to_7cm_028" duration="30" version="1">
+  <terrain>
+    <stairs x="0.60" count="3" rise="0.07" tread="0.28" width="1.6"/>
+    <box pos="2.04 0 0.105" size="0.6 0.8 0.105"/>
+  </terrain>
+  <gait step_time="1.3" double_support="0.25" swing_height="0.05"/>
+  <walk terrain="follow">
+    <step lx="0.1" ly="0.18" repeat="4"/>
+    <step lx="0.03" ly="0.18"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0.28" ly="0.18"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0.28" ly="0.18"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0.28" ly="0.18"/>
+    <step lx="0" ly="0.18"/>
+    <step lx="0.1" ly="0.18" repeat="2"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+</scenario>
+)";
+
+TEST(GaitShaperTest, ComDipsAtTheLongStepsFitAClimbEverySearchLeavesOutOfReach) {
+  const std::string path = ::testing::TempDir() + "step_to_7cm_028.xml";
+  std::ofstream(path) << kStepToClimb;
+  const Scenario written = parseScenarioFile(path);
+  const PlacedScenario w = placeScenario(written);
+  ShapingOptions no_dips;
+  no_dips.com_dips.rounds = 0;
+  Scenario refused = written;
+  const ShapingReport without =
+      shapeScenario(refused, w.m(), w.robot, w.data.get(), w.lag_model, no_dips);
+  EXPECT_FALSE(lag::withinPlanLimits(without.usage));
+  EXPECT_TRUE(refused.gait.com_dips.empty());
+
+  Scenario s = written;
+  const ShapingReport r = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
+  ASSERT_TRUE(r.com_dips.kept);
+  EXPECT_EQ(r.binding_start, "reach");
+  EXPECT_GT(r.com_dips.excess_before_m, 0.0);  // past full stretch at the rules' values
+  EXPECT_LT(r.com_dips.excess_after_m, 0.0);   // short of it with the dips
+  ASSERT_EQ(r.com_dips.dips_m.size(), 15u);    // one per step
+  for (size_t n = 0; n < r.com_dips.dips_m.size(); ++n) {
+    const bool long_step = n + 1 == 7 || n + 1 == 9 || n + 1 == 11;
+    if (long_step) {
+      EXPECT_GT(r.com_dips.dips_m[n], 0.005) << "step " << n + 1;
+      EXPECT_LE(r.com_dips.dips_m[n], ComDipOptions{}.max_dip_m) << "step " << n + 1;
+    } else {
+      EXPECT_EQ(r.com_dips.dips_m[n], 0.0) << "step " << n + 1;
+    }
+  }
+  EXPECT_EQ(s.gait.com_dips, r.com_dips.dips_m);  // the walk run plans is the shaped one
+  EXPECT_TRUE(plansWithinEveryLimit(w, s));
+  EXPECT_NE(shapingSummary(r).find("com dips:        after a first try left a foot out of "
+                                   "reach, 3 of 15 steps (7, 9, 11)"),
+            std::string::npos)
+      << shapingSummary(r);
+
+  Scenario shaped_file = written;
+  const Scenario back = parseScenarioText(writeShapedScenario(shaped_file, r), "tuned.xml");
+  ASSERT_EQ(back.gait.com_dips.size(), r.com_dips.dips_m.size());
+  for (size_t n = 0; n < back.gait.com_dips.size(); ++n)
+    EXPECT_NEAR(back.gait.com_dips[n], r.com_dips.dips_m[n], 1e-5) << "step " << n + 1;
+}
+
+// A walk in reach as it stands gets no dips, for one plan that says so.
+TEST(GaitShaperTest, AWalkInReachGetsNoComDips) {
+  const std::string path = ::testing::TempDir() + "short_steps_in_reach.xml";
+  std::ofstream(path) << R"(<scenario name="short_steps" duration="8" version="1">
+  <gait step_time="1.0" double_support="0.2" swing_height="0.03"/>
+  <walk>
+    <step lx="0.05" ly="0.18" repeat="4"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+</scenario>
+)";
+  const Scenario s = parseScenarioFile(path);
+  const PlacedScenario w = placeScenario(s);
+  const ComDipFit fit = fitComDips(s, w.m(), w.robot, w.data.get(), w.lag_model, 0.004, {});
+  EXPECT_EQ(fit.plans, 1);
+  EXPECT_TRUE(fit.dips_m.empty());
+  EXPECT_LT(fit.excess_before_m, 0.0);
 }
 
 TEST(GaitShaperTest, TuneRefusesBadInputWithExitTwo) {

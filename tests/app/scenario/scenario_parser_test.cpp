@@ -135,6 +135,30 @@ TEST(ScenarioParser, ZmpTransferEarlyIsAShareOfTheHeelRise) {
                InputError);
 }
 
+TEST(ScenarioParser, ComDipsAreOnePerStepRepeatsCounted) {
+  const Scenario plain = parseScenarioText(
+      R"(<scenario name="a" duration="2" version="1"><walk><step/></walk></scenario>)", "a.xml");
+  EXPECT_TRUE(plain.gait.com_dips.empty());  // none unless shaped or written
+  const Scenario s = parseScenarioText(R"(<scenario name="a" duration="6" version="1">
+  <gait com_dips="0 0.012 0"/>
+  <walk><step lx="0.25" repeat="2"/><step/></walk>
+</scenario>)",
+                                       "a.xml");
+  EXPECT_EQ(s.gait.com_dips, (std::vector<double>{0.0, 0.012, 0.0}));
+  EXPECT_TRUE(s.gait.given.count("com_dips"));  // kept exactly: the shaping adds none
+  EXPECT_THAT(errorOf(R"(<scenario name="a" duration="6" version="1">
+  <gait com_dips="0 0.012"/>
+  <walk><step lx="0.25" repeat="2"/><step/></walk>
+</scenario>)"),
+              HasSubstr("bad.xml:2: <gait> attribute 'com_dips' gives 2 dips for a walk of 3 "
+                        "steps: one per step, repeats counted"));
+  EXPECT_THAT(errorOf(R"(<scenario name="a" duration="6" version="1">
+  <gait com_dips="0 -0.01 0"/>
+  <walk><step lx="0.25" repeat="2"/><step/></walk>
+</scenario>)"),
+              HasSubstr("bad.xml:2: <gait> attribute 'com_dips' = -0.01 is out of range [0, 0.1]"));
+}
+
 TEST(ScenarioParser, ForwardDescentShapingAttributes) {
   const Scenario plain = parseScenarioText(
       R"(<scenario name="a" duration="2" version="1"><walk><step/></walk></scenario>)", "a.xml");

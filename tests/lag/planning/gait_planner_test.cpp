@@ -1,4 +1,5 @@
 #include "lag/planning/gait_planner.hpp"
+#include "lag/planning/com_height.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -305,6 +306,56 @@ TEST(GaitPlannerTest, ComTransitionsNeverOverlap) {
   EXPECT_NEAR(samples.back().p_W_com.z(), params.com_height_m, 1e-9);
 }
 
+TEST(GaitPlannerTest, AComDipLowersItsStepsDoubleSupportAloneAndSmoothly) {
+  // 2 cm at step 3 of a flat walk: the COM at Zc everywhere but from the middle of step 3's
+  // single support to the middle of step 4's, 2 cm lower at the middle of step 3's double
+  // support, half of it a quarter of the way (the quintic's midpoint), at rest at both ends
+  GaitParams params;
+  params.com_dip_m = {0.0, 0.0, 0.02};
+  GaitPlanner planner(params, standingWalk(straightSteps()));
+  GaitPlanner plain(GaitParams{}, standingWalk(straightSteps()));
+  const GaitSchedule schedule(params.step_time_s, params.double_support_s, 11);
+  std::vector<GaitSample> dipped, level;
+  while (!planner.finished()) dipped.push_back(planner.step());
+  while (!plain.finished()) level.push_back(plain.step());
+  ASSERT_EQ(dipped.size(), level.size());
+  auto tick = [&](double t) { return static_cast<std::size_t>(std::lround(t / params.dt_s)); };
+  const double bottom = schedule.doubleSupportBegin(3) + 0.5 * params.double_support_s;
+  const double half = 0.5 * params.step_time_s;
+  const double zc = params.com_height_m;
+  EXPECT_NEAR(dipped[tick(bottom)].p_W_com.z(), zc - 0.02, 1e-12);
+  EXPECT_NEAR(dipped[tick(bottom)].v_W_com.z(), 0.0, 1e-12);
+  EXPECT_NEAR(dipped[tick(bottom)].a_W_com.z(), 0.0, 1e-9);
+  EXPECT_NEAR(dipped[tick(bottom - 0.5 * half)].p_W_com.z(), zc - 0.01, 1e-9);
+  EXPECT_NEAR(dipped[tick(bottom + 0.5 * half)].p_W_com.z(), zc - 0.01, 1e-9);
+  for (std::size_t k = 0; k < dipped.size(); ++k) {
+    const double t = dipped[k].t_s;
+    if (std::abs(t - bottom) < half) {
+      EXPECT_LE(dipped[k].p_W_com.z(), zc + 1e-12) << t;
+      continue;
+    }
+    EXPECT_EQ(dipped[k].p_W_com.z(), level[k].p_W_com.z()) << t;  // untouched outside it
+    EXPECT_EQ(dipped[k].v_W_com.z(), level[k].v_W_com.z()) << t;
+  }
+  // nothing jumps, and the dip's acceleration stays small: 2 cm over 0.4 s each way
+  expectSmoothComHeight(dipped, params);
+  // the horizontal plan is the cart-table's at Zc either way
+  for (std::size_t k = 0; k < dipped.size(); k += 97)
+    EXPECT_EQ(dipped[k].p_W_com.head<2>(), level[k].p_W_com.head<2>()) << dipped[k].t_s;
+}
+
+TEST(GaitPlannerTest, EachComDipCoversTheMiddleOfOneSingleSupportToTheNext) {
+  const GaitSchedule schedule(1.0, 0.2, 4);
+  auto stepAt = [&](double t) { return comDipStep(schedule.at(t)); };
+  EXPECT_EQ(stepAt(0.5), 0);   // the start
+  EXPECT_EQ(stepAt(1.39), 0);  // step 1's single support (1.0-1.8 s), first half
+  EXPECT_EQ(stepAt(1.41), 1);
+  EXPECT_EQ(stepAt(1.9), 1);   // its double support
+  EXPECT_EQ(stepAt(2.39), 1);  // step 2's single support, first half
+  EXPECT_EQ(stepAt(2.41), 2);
+  EXPECT_EQ(stepAt(5.3), 4);   // the end, after step 4's double support
+}
+
 TEST(GaitPlannerTest, FirstSwingRightStandsOnTheLeftFoot) {
   WalkRequest walk = standingWalk(std::vector<StepParams>(2, {0.1, 0.18}));
   walk.first_swing = Side::kRight;
@@ -337,6 +388,9 @@ TEST(GaitPlannerTest, RejectsBadParameters) {
   EXPECT_THROW(GaitPlanner(p, standingWalk({})), std::invalid_argument);
   p = GaitParams{};
   p.zmp_transfer_early = 1.5;
+  EXPECT_THROW(GaitPlanner(p, standingWalk({})), std::invalid_argument);
+  p = GaitParams{};
+  p.com_dip_m = {0.01, -0.01};
   EXPECT_THROW(GaitPlanner(p, standingWalk({})), std::invalid_argument);
 }
 
