@@ -292,6 +292,20 @@ TEST(GaitShaperTest, TheRescueLowersTheComFromTheRulesValuesAndFitsTheTenDegreeC
   EXPECT_GT(r.score, 0.0);
 }
 
+// four 5 cm steps on the flat, an easy walk: every target kept at once, every foot in reach
+std::string writeShortSteps(const std::string& name, const std::string& step_time) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << R"(<scenario name="short_steps" duration="8" version="1">
+  <gait step_time=")" << step_time << R"(" double_support="0.2" swing_height="0.03"/>
+  <walk>
+    <step lx="0.05" ly="0.18" repeat="4"/>
+    <step lx="0" ly="0.18"/>
+  </walk>
+</scenario>
+)";
+  return path;
+}
+
 // 0.2 m steps at 1.0 s on the flat, a walk whose shaping takes the fine stage
 std::string writeLongSteps() {
   const std::string path = ::testing::TempDir() + "long_steps.xml";
@@ -344,16 +358,7 @@ TEST(GaitShaperTest, TheFineStagesPlanIsThePlanOfTheShapedWalk) {
   EXPECT_EQ(kept.violations.size(), again.violations.size());
 
   // a walk that keeps every target at once has no fine stage, and nothing to hand over
-  const std::string easy_path = ::testing::TempDir() + "short_steps.xml";
-  std::ofstream(easy_path) << R"(<scenario name="short_steps" duration="8" version="1">
-  <gait step_time="0.8" double_support="0.2" swing_height="0.03"/>
-  <walk>
-    <step lx="0.05" ly="0.18" repeat="4"/>
-    <step lx="0" ly="0.18"/>
-  </walk>
-</scenario>
-)";
-  Scenario easy = parseScenarioFile(easy_path);
+  Scenario easy = parseScenarioFile(writeShortSteps("short_steps.xml", "0.8"));
   const PlacedScenario we = placeScenario(easy);
   const ShapingReport none = shapeScenario(easy, we.m(), we.robot, we.data.get(), we.lag_model);
   EXPECT_GE(none.score, 0.999);
@@ -449,16 +454,7 @@ TEST(GaitShaperTest, ComDipsAtTheLongStepsFitAClimbEverySearchLeavesOutOfReach) 
 
 // A walk in reach as it stands gets no dips, for one plan that says so.
 TEST(GaitShaperTest, AWalkInReachGetsNoComDips) {
-  const std::string path = ::testing::TempDir() + "short_steps_in_reach.xml";
-  std::ofstream(path) << R"(<scenario name="short_steps" duration="8" version="1">
-  <gait step_time="1.0" double_support="0.2" swing_height="0.03"/>
-  <walk>
-    <step lx="0.05" ly="0.18" repeat="4"/>
-    <step lx="0" ly="0.18"/>
-  </walk>
-</scenario>
-)";
-  const Scenario s = parseScenarioFile(path);
+  const Scenario s = parseScenarioFile(writeShortSteps("short_steps_in_reach.xml", "1.0"));
   const PlacedScenario w = placeScenario(s);
   const ComDipFit fit = fitComDips(s, w.m(), w.robot, w.data.get(), w.lag_model, 0.004, {});
   EXPECT_EQ(fit.plans, 1);
