@@ -20,6 +20,14 @@ void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotMode
   for (const GaitValue& g : gait) out << ",shape_" << g.attribute;
   if (!com_dips.empty()) out << ",shape_com_dip";
   out << '\n';
+  // the single support's length, for which step's dip a row lies in (any single support's
+  // phase has it)
+  double single_support_s = 0.0;
+  for (const lag::GaitSample& s : plan.samples)
+    if (s.phase.kind == lag::PhaseKind::kSingle) {
+      single_support_s = s.phase.duration_s;
+      break;
+    }
   char buf[64];
   auto put = [&](double v) {
     std::snprintf(buf, sizeof(buf), ",%.7g", v);
@@ -52,7 +60,7 @@ void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotMode
     out << ',' << s.phase.step;
     for (const GaitValue& g : gait) put(g.value);
     if (!com_dips.empty()) {
-      const int n = lag::comDipStep(s.phase);
+      const int n = lag::comDipStep(s.phase, single_support_s);
       put(n >= 1 && n <= static_cast<int>(com_dips.size()) ? com_dips[static_cast<size_t>(n - 1)]
                                                           : 0.0);
     }

@@ -23,21 +23,23 @@ namespace {
 // worse of the two legs, noted per step of the COM dips (lag::comDipStep)
 class ReachExcess {
  public:
-  ReachExcess(int num_steps, const double full_reach[2])
-      : full_{full_reach[0], full_reach[1]},
+  ReachExcess(int num_steps, double single_support_s, const double full_reach[2])
+      : single_support_s_(single_support_s),
+        full_{full_reach[0], full_reach[1]},
         by_step_(static_cast<size_t>(num_steps) + 1, -std::numeric_limits<double>::infinity()) {}
 
   double note(const lag::GaitSample& sample, const lag::WholeBodyReference& ref) {
     const double excess =
         std::max(ref.left.hip_to_ankle_m - full_[0], ref.right.hip_to_ankle_m - full_[1]);
-    const int n = std::clamp(lag::comDipStep(sample.phase), 0,
-                             static_cast<int>(by_step_.size()) - 1);
-    by_step_[static_cast<size_t>(n)] = std::max(by_step_[static_cast<size_t>(n)], excess);
+    const size_t n = static_cast<size_t>(
+        std::max(lag::comDipStep(sample.phase, single_support_s_), 0));
+    if (n < by_step_.size()) by_step_[n] = std::max(by_step_[n], excess);  // else after the dips
     return excess;
   }
   std::vector<double> byStep() && { return std::move(by_step_); }
 
  private:
+  double single_support_s_;
   double full_[2];
   std::vector<double> by_step_;
 };
@@ -76,7 +78,8 @@ WalkPlan planScenarioWalk(const mjModel* m, const RobotModel& robot, const Scena
   const double full_reach[2] = {layout.left.thigh_m + layout.left.shank_m,
                                 layout.right.thigh_m + layout.right.shank_m};
   WalkPlan plan;
-  ReachExcess reach_excess(static_cast<int>(setup.steps.size()), full_reach);
+  ReachExcess reach_excess(static_cast<int>(setup.steps.size()),
+                           setup.params.step_time_s - setup.params.double_support_s, full_reach);
   if (setup.follow_terrain) {
     plan.terrain_moves.followed = true;
     const size_t n = std::min(setup.steps.size(), setup.requested_steps.size());

@@ -37,7 +37,8 @@ struct WalkPlan {
   double max_reach_shortfall_m = std::nan("");
   // [m] per step n (index n; 0: before the middle of step 1's single support), the worst
   // hip-to-ankle distance past thigh + shank over the ticks its COM dip covers
-  // (lag::comDipStep; negative: short of a straight knee, -inf: no tick planned), both legs;
+  // (lag::comDipStep; negative: short of a straight knee, -inf: no tick planned; the end's
+  // ticks past the last dip are in none), both legs;
   // past a foot out of reach only with `plan_past_reach`. What the shaping's COM dips read.
   std::vector<double> reach_excess_by_step;
   std::vector<lag::GaitSample> samples;

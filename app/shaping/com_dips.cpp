@@ -10,8 +10,11 @@ namespace rh1 {
 namespace {
 
 // Of a dip, the share a stretched leg's hip-to-ankle distance loses: the leg's vertical share,
-// cos 25-35 deg for a leg reaching 0.13-0.2 m ahead of or behind the hip. Taken low, so that a
-// round overshoots rather than creeps up on the target.
+// cos 25-35 deg (0.82-0.91) for a leg reaching 0.13-0.2 m ahead of or behind the hip. 0.9 is
+// the top of that range, so a round can fall short of the target for the most inclined legs;
+// the next round makes up the rest (the 7 cm climb on 0.28 m treads was 2.0-4.5 mm short of
+// full stretch after two plans). 0.8 with a 6 mm target dipped deeper than needed and the
+// trailing ankle went further past its range (-29.5 deg up 8 cm stairs).
 constexpr double kReachPerDip = 0.9;
 
 double worstExcess(const WalkPlan& plan) {
@@ -50,7 +53,7 @@ ComDipFit fitComDips(const Scenario& s, const mjModel* m, const RobotModel& robo
     fit.dips_m = dips;
     // (the plan may still stop at a foot out of reach in the second stage's look-ahead, whose
     // COM is the first stage's: the search that follows plans on from there)
-    fit.in_reach = worst < 0.0;
+    fit.in_reach = worst < 0.0 && !(plan.unreachable && plan.unreachable->tooNear());
     if (worst <= -options.target_m) break;
     // step n's excess is its dip's (index 0, before step 1's dip begins, has none)
     bool deeper = false;

@@ -1,6 +1,6 @@
 // COM dips for the steps whose legs a gait leaves out of reach (<gait com_dips>, lag's
-// GaitParams::com_dip_m): the shaping's first move for a walk that its rules' values plan with a
-// foot out of reach, before any search.
+// GaitParams::com_dip_m): the last move of a shaping that ends refused and whose rules' values
+// plan a foot out of reach (gait_shaper.cpp).
 //
 // Why not com_height: a long step stretches its legs only around its own double support (the
 // lead leg forward at the landing, the trailing one back at the next lift-off, while the COM is
@@ -8,7 +8,7 @@
 // ground a 0.27 m step from closed feet was 0.0 mm out of reach, and lowering the whole walk's
 // COM into reach then broke an ankle's range (the rescue's -2.76 on 8 cm step-to stairs at
 // 1.3 s steps). The dips are measured, not modelled: each plan says how far each step's legs
-// go past thigh + shank, and the next deepens that step's dip by the excess.
+// go past thigh + shank, and the next deepens that step's dip by (excess + target) / 0.9.
 #pragma once
 
 #include <mujoco/mujoco.h>

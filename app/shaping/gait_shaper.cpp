@@ -358,9 +358,11 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
       retried_report = std::move(second);
       return true;
     }
-    // the first try goes on or stands; what the retry cost is counted all the same
+    // the first try goes on or stands; what the retry cost is counted all the same, its COM
+    // dips included (tried at its end, they are not tried again at the first try's)
     report.evaluations += second.evaluations;
     report.repeats += second.repeats;
+    if (!second.com_dips.dips_m.empty()) report.com_dips = std::move(second.com_dips);
     return false;
   };
 
@@ -488,12 +490,16 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
 
   // Still refused, and its rules' values put a foot out of reach: COM dips at the steps that
   // stretch its legs (com_dips.hpp), measured at the rules' values, then the whole shaping again
-  // with them, kept if its plan keeps every limit. Last, not first: with the dips chosen before
-  // the first search every time a start is out of reach, 15 walks of the suite shaped
-  // otherwise and 4 of them lost (0.2 m steps of 1.2 s and both descents refused, the 10 deg
-  // climb at 1.14 x knee torque), while the walks refused until then gained.
+  // with them, kept if its plan keeps every limit. At the end of a shaping, not first: with the
+  // dips chosen before the first search every time a start is out of reach, 15 walks of the
+  // suite shaped otherwise and 4 of them lost (0.2 m steps of 1.2 s and both descents refused,
+  // the 10 deg climb at 1.14 x knee torque), while the walks refused until then gained. The
+  // retry is a shaping too: its end tries them before the first try's global search goes on
+  // (the 7 cm step-to climb on 0.28 m treads fits so in 300 plans; with the dips only after
+  // the first try's global search, in 541), and what it tried is not tried again here.
   if (report.score <= 0.0 && !lag::withinPlanLimits(report.usage) &&
-      report.binding_start == "reach" && !s.gait.given.count("com_dips") && at_rules.walk) {
+      report.binding_start == "reach" && !s.gait.given.count("com_dips") && at_rules.walk &&
+      report.com_dips.dips_m.empty()) {
     ComDipFit dips = fitComDips(at_rules, m, robot, initial, lag_model, options.plan_dt_s,
                                 terrain, options.com_dips);
     // (dips that leave a foot out of reach all the same are not worth a shaping: the 0.6 m
@@ -638,7 +644,7 @@ std::string writeShapedScenario(const Scenario& s, const ShapingReport& report) 
     std::string dips;
     for (double d : report.com_dips.dips_m) {
       char buf[32];
-      std::snprintf(buf, sizeof(buf), "%s%.4g", dips.empty() ? "" : " ", d);
+      std::snprintf(buf, sizeof(buf), "%s%.9g", dips.empty() ? "" : " ", d);
       dips += buf;
     }
     gait->SetAttribute("com_dips", dips.c_str());

@@ -54,7 +54,10 @@ struct ShapingReport {
   int repeats = 0;      // of those, points planned before at the same tick: no plan made again
   int plans() const { return evaluations - repeats + com_dips.plans; }
   RescueReport rescue;
-  ComDipFit com_dips;  // the dips chosen before the searches (none: every foot in reach)
+  // the COM dips tried at the end of a shaping left refused from a start out of reach, the
+  // retry's or the first try's (kept: the report is that of the shaping with them); none
+  // tried: empty
+  ComDipFit com_dips;
   // the retry scoring the walk's worst reach shortfall (ShapingOptions::worst_reach_retry)
   struct Retry {
     bool ran = false;
@@ -109,8 +112,10 @@ struct ShapingOptions {
   // first tick's (score_worst_reach; WalkPlan::max_reach_shortfall_m), kept if it fits. It
   // runs before the first try's global search, and has none of its own.
   bool worst_reach_retry = true;
-  // A walk whose rules' values put a foot out of reach first gets COM dips at the steps that
-  // stretch its legs (com_dips.hpp), kept through every search; rounds 0: none.
+  // A walk still refused at the end of a shaping (the first try's, or the retry's before the
+  // first try's global search), whose rules' values put a foot out of reach, gets COM dips at
+  // the steps that stretch its legs (com_dips.hpp) and the whole shaping again with them;
+  // rounds 0: none.
   ComDipOptions com_dips;
   bool score_worst_reach = false;
   bool global = false;           // a global search first (tune), then the local one

@@ -38,7 +38,7 @@ ComHeightProfile::ComHeightProfile(const std::vector<Footstep>& feet, const Gait
 QuinticState ComHeightProfile::at(double t_s) const {
   QuinticState z = profile_.at(t_s);
   if (dips_m_.empty()) return z;
-  const int n = comDipStep(schedule_.at(t_s));
+  const int n = comDipStep(schedule_.at(t_s), schedule_.singleSupportTime());
   if (n < 1 || n > static_cast<int>(dips_m_.size()) || dips_m_[n - 1] == 0.0) return z;
   const double half = 0.5 * schedule_.stepTime();
   const double bottom_s = schedule_.doubleSupportBegin(n) + 0.5 * schedule_.doubleSupportTime();
@@ -53,15 +53,16 @@ QuinticState ComHeightProfile::at(double t_s) const {
   return z;
 }
 
-int comDipStep(const Phase& phase) {
+int comDipStep(const Phase& phase, double single_support_s) {
   switch (phase.kind) {
     case PhaseKind::kStart:
       return 0;
     case PhaseKind::kSingle:
-      return phase.t_s < 0.5 * phase.duration_s ? phase.step - 1 : phase.step;
+      return phase.t_s < 0.5 * single_support_s ? phase.step - 1 : phase.step;
     case PhaseKind::kDouble:
-    case PhaseKind::kEnd:
       return phase.step;
+    case PhaseKind::kEnd:
+      return phase.t_s < 0.5 * single_support_s ? phase.step : phase.step + 1;
   }
   return 0;
 }

@@ -49,7 +49,8 @@ class ComHeightProfile {
 };
 
 // The step n whose COM dip covers `phase` (ComHeightProfile): from the middle of step n's
-// single support to the middle of step n + 1's; 0 before the middle of step 1's single support.
-int comDipStep(const Phase& phase);
+// single support to the middle of step n + 1's (for the last step N, half a single support
+// into the end); 0 before the middle of step 1's single support, N + 1 after the last dip.
+int comDipStep(const Phase& phase, double single_support_s);
 
 }  // namespace lag

@@ -53,6 +53,8 @@ struct GaitParams {
   // middle of step n's double support, in a smooth dip from the middle of its single support
   // to the middle of the next (ComHeightProfile). For long steps, whose legs stretch at the
   // landing and at the next lift-off: the hip lowered there alone keeps both feet in reach.
+  // They follow the step numbers: a replaceFutureSteps that changes how many steps there are
+  // leaves each dip on the step of its number.
   std::vector<double> com_dip_m;
   // [0, 1] how much of the heel's rise before each lift-off the ZMP reference's move onto the
   // other foot ends early (ZmpReference): 0 the paper's move over the whole double support, 1

@@ -383,7 +383,7 @@ TEST(GaitShaperTest, TheWrittenToeFirstLandingsReadBackTheSame) {
 }
 
 // 7 cm stairs climbed step-to on 0.28 m treads at 1.3 s steps: each lead foot lands a tread
-// ahead of the other, and every search (first try, rescue, retry) leaves a foot out of reach.
+// ahead of the other, and every search (first search, rescue, retry) leaves it refused.
 // Measured at the rules' values, COM dips at the three long steps (7, 9, 11) bring every leg
 // short of full stretch; shaped again with them the walk keeps every limit. The tuned file
 // writes them out, and they read back the same.
@@ -420,7 +420,7 @@ TEST(GaitShaperTest, ComDipsAtTheLongStepsFitAClimbEverySearchLeavesOutOfReach) 
   const ShapingReport without =
       shapeScenario(refused, w.m(), w.robot, w.data.get(), w.lag_model, no_dips);
   EXPECT_FALSE(lag::withinPlanLimits(without.usage));
-  EXPECT_TRUE(refused.gait.com_dips.empty());
+  EXPECT_TRUE(without.retry.ran);  // the retry too leaves it refused
 
   Scenario s = written;
   const ShapingReport r = shapeScenario(s, w.m(), w.robot, w.data.get(), w.lag_model);
@@ -445,11 +445,14 @@ TEST(GaitShaperTest, ComDipsAtTheLongStepsFitAClimbEverySearchLeavesOutOfReach) 
             std::string::npos)
       << shapingSummary(r);
 
+  // tune's file (shaping off, every value written out) plans the same walk
   Scenario shaped_file = written;
   const Scenario back = parseScenarioText(writeShapedScenario(shaped_file, r), "tuned.xml");
   ASSERT_EQ(back.gait.com_dips.size(), r.com_dips.dips_m.size());
   for (size_t n = 0; n < back.gait.com_dips.size(); ++n)
-    EXPECT_NEAR(back.gait.com_dips[n], r.com_dips.dips_m[n], 1e-5) << "step " << n + 1;
+    EXPECT_NEAR(back.gait.com_dips[n], r.com_dips.dips_m[n], 1e-8) << "step " << n + 1;
+  EXPECT_FALSE(back.gait.shaping_auto);
+  EXPECT_TRUE(plansWithinEveryLimit(w, back));
 }
 
 // A walk in reach as it stands gets no dips, for one plan that says so.

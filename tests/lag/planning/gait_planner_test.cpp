@@ -346,14 +346,15 @@ TEST(GaitPlannerTest, AComDipLowersItsStepsDoubleSupportAloneAndSmoothly) {
 
 TEST(GaitPlannerTest, EachComDipCoversTheMiddleOfOneSingleSupportToTheNext) {
   const GaitSchedule schedule(1.0, 0.2, 4);
-  auto stepAt = [&](double t) { return comDipStep(schedule.at(t)); };
+  auto stepAt = [&](double t) { return comDipStep(schedule.at(t), schedule.singleSupportTime()); };
   EXPECT_EQ(stepAt(0.5), 0);   // the start
   EXPECT_EQ(stepAt(1.39), 0);  // step 1's single support (1.0-1.8 s), first half
   EXPECT_EQ(stepAt(1.41), 1);
   EXPECT_EQ(stepAt(1.9), 1);   // its double support
   EXPECT_EQ(stepAt(2.39), 1);  // step 2's single support, first half
   EXPECT_EQ(stepAt(2.41), 2);
-  EXPECT_EQ(stepAt(5.3), 4);   // the end, after step 4's double support
+  EXPECT_EQ(stepAt(5.3), 4);   // the end (from 5.0 s), half a single support into it
+  EXPECT_EQ(stepAt(5.5), 5);   // past the last dip
 }
 
 TEST(GaitPlannerTest, FirstSwingRightStandsOnTheLeftFoot) {
