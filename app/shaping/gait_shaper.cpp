@@ -359,10 +359,9 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
       return true;
     }
     // the first try goes on or stands; what the retry cost is counted all the same, its COM
-    // dips included (tried at its end, they are not tried again at the first try's)
-    report.evaluations += second.evaluations;
+    // dips' plans included
+    report.evaluations += second.evaluations + second.com_dips.plans;
     report.repeats += second.repeats;
-    if (!second.com_dips.dips_m.empty()) report.com_dips = std::move(second.com_dips);
     return false;
   };
 
@@ -496,10 +495,11 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   // the 10 deg climb at 1.14 x knee torque), while the walks refused until then gained. The
   // retry is a shaping too: its end tries them before the first try's global search goes on
   // (the 7 cm step-to climb on 0.28 m treads fits so in 300 plans; with the dips only after
-  // the first try's global search, in 541), and what it tried is not tried again here.
+  // the first try's global search, in 541). The same dips failed there are shaped again here,
+  // scored as the first try scores and with its global search: a 2 cm board walked onto and
+  // off in 0.10 m steps fits only so (skipping it lost that walk and one other).
   if (report.score <= 0.0 && !lag::withinPlanLimits(report.usage) &&
-      report.binding_start == "reach" && !s.gait.given.count("com_dips") && at_rules.walk &&
-      report.com_dips.dips_m.empty()) {
+      report.binding_start == "reach" && !s.gait.given.count("com_dips") && at_rules.walk) {
     ComDipFit dips = fitComDips(at_rules, m, robot, initial, lag_model, options.plan_dt_s,
                                 terrain, options.com_dips);
     // (dips that leave a foot out of reach all the same are not worth a shaping: the 0.6 m
