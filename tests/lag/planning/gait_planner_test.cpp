@@ -344,6 +344,35 @@ TEST(GaitPlannerTest, AComDipLowersItsStepsDoubleSupportAloneAndSmoothly) {
     EXPECT_EQ(dipped[k].p_W_com.head<2>(), level[k].p_W_com.head<2>()) << dipped[k].t_s;
 }
 
+TEST(GaitPlannerTest, StepsChangedInTheMiddleOfADipKeepItAndEveryLaterOne) {
+  // a command in step 3's single support, halfway down its 2 cm dip: the COM height goes on
+  // as planned, the dip's bottom and step 6's 1 cm dip included, with nothing jumping
+  GaitParams params;
+  params.com_dip_m = {0.0, 0.0, 0.02, 0.0, 0.0, 0.01};
+  GaitPlanner planner(params, standingWalk(straightSteps()));
+  const GaitSchedule schedule(params.step_time_s, params.double_support_s, 11);
+  const double bottom3 = schedule.doubleSupportBegin(3) + 0.5 * params.double_support_s;
+  const double bottom6 = schedule.doubleSupportBegin(6) + 0.5 * params.double_support_s;
+  std::vector<GaitSample> samples;
+  bool commanded = false;
+  while (!planner.finished()) {
+    if (!commanded && planner.time() >= bottom3 - 0.2) {
+      StepCommand command;
+      command.lx = 0.14;
+      planner.replaceFutureSteps(command);
+      commanded = true;
+    }
+    samples.push_back(planner.step());
+  }
+  ASSERT_TRUE(commanded);
+  auto zAt = [&](double t) {
+    return samples.at(static_cast<std::size_t>(std::lround(t / params.dt_s))).p_W_com.z();
+  };
+  EXPECT_NEAR(zAt(bottom3), params.com_height_m - 0.02, 1e-9);
+  EXPECT_NEAR(zAt(bottom6), params.com_height_m - 0.01, 1e-9);
+  expectSmoothComHeight(samples, params);
+}
+
 TEST(GaitPlannerTest, EachComDipCoversTheMiddleOfOneSingleSupportToTheNext) {
   const GaitSchedule schedule(1.0, 0.2, 4);
   auto stepAt = [&](double t) { return comDipStep(schedule.at(t), schedule.singleSupportTime()); };
