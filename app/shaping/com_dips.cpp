@@ -10,11 +10,12 @@ namespace rh1 {
 namespace {
 
 // Of a dip, the share a stretched leg's hip-to-ankle distance loses: the leg's vertical share,
-// cos 25-35 deg (0.82-0.91) for a leg reaching 0.13-0.2 m ahead of or behind the hip. 0.9 is
-// the top of that range, so a round can fall short of the target for the most inclined legs;
-// the next round makes up the rest (the 7 cm climb on 0.28 m treads was 2.0-4.5 mm short of
-// full stretch after two plans). 0.8 with a 6 mm target dipped deeper than needed and the
-// trailing ankle went further past its range (-29.5 deg up 8 cm stairs).
+// 0.94-0.97 for a 0.58 m leg whose ankle is 0.13-0.2 m ahead of or behind the hip (a lean of
+// 13-20 deg, by its geometry). Taken a little lower, a round overshoots the target slightly
+// rather than creeping up on it: the 7 cm climb on 0.28 m treads ended 4.5 mm short of full
+// stretch after two plans (aiming at 2 mm), the 2 cm board in 0.10 m steps 2.0 mm after three.
+// 0.8 with a 6 mm target dipped deeper than needed and the trailing ankle went further past its
+// range (-29.5 deg up 8 cm stairs).
 constexpr double kReachPerDip = 0.9;
 
 double worstExcess(const WalkPlan& plan) {

@@ -19,9 +19,6 @@ const GaitParams& validated(const GaitParams& p) {
     throw std::invalid_argument("gait: step_time must exceed double_support by at least a tick");
   }
   if (!(p.com_height_m > 0.0)) throw std::invalid_argument("gait: com_height must be > 0");
-  for (double d : p.com_dip_m)
-    if (!(d >= 0.0 && d < p.com_height_m))
-      throw std::invalid_argument("gait: each COM dip must be in [0, com_height)");
   if (!(p.swing_height_m >= 0.0)) throw std::invalid_argument("gait: swing_height must be >= 0");
   if (!(p.swing_vertical_fraction >= 0.0 && p.swing_vertical_fraction < 0.5))
     throw std::invalid_argument("gait: swing_vertical must be in [0, 0.5)");
@@ -94,8 +91,10 @@ void GaitPlanner::rebuild() {
   }
   // a heel rising before lift-off bears nothing the ground can hold at its sole centre: the
   // reference's move onto the other foot ends that share of the rise early
-  std::vector<double> early(static_cast<size_t>(schedule_.numSteps()) + 1, 0.0);
-  for (int n = 0; n < schedule_.numSteps() && params_.zmp_transfer_early > 0.0; ++n) {
+  // (none on one level, where the quantity is 0: the paper's moves)
+  std::vector<double> early;
+  if (params_.zmp_transfer_early > 0.0) early.assign(static_cast<size_t>(schedule_.numSteps()) + 1, 0.0);
+  for (int n = 0; n < schedule_.numSteps() && !early.empty(); ++n) {
     const ToeOff lift = toeOffOf(n + 1);
     if (!lift.reversed || lift.stance_heel_rise)
       early[static_cast<size_t>(n)] =
