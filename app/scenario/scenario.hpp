@@ -67,6 +67,9 @@ struct GaitSpec {
   bool toe_off_reversed = false;  // the toe-off in reverse time (backwards down stairs)
   // toe_off_reversed="descents": reversed on the steps down only (lag::ToeOff::reversed_only_down)
   bool toe_off_reversed_down_only = false;
+  // toe_off_reversed="backwards": reversed on the steps backwards only
+  // (lag::ToeOff::reversed_only_backward)
+  bool toe_off_reversed_backward_only = false;
   bool stance_heel_rise = false;  // reversed: the heel still rises before lift-off (forwards down)
   bool zmp_correction = true;     // Kajita's second preview stage on the multibody ZMP
   double zmp_offset_x = 0;     // [m] ZMP reference point in each foot, forward of the sole centre

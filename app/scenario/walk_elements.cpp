@@ -33,9 +33,11 @@ GaitSpec parseGait(const XMLElement* e, const std::string& file) {
         "while both feet stand)");
   g.zmp_offset_x = r.number("zmp_offset_x", -0.2, 0.2, g.zmp_offset_x);
   g.zmp_shift_step_down = r.number("zmp_shift_step_down", -0.2, 0.2, g.zmp_shift_step_down);
-  const std::string reversed = r.choice("toe_off_reversed", {"on", "off", "descents"}, "off");
+  const std::string reversed =
+      r.choice("toe_off_reversed", {"on", "off", "descents", "backwards"}, "off");
   g.toe_off_reversed = reversed != "off";
   g.toe_off_reversed_down_only = reversed == "descents";
+  g.toe_off_reversed_backward_only = reversed == "backwards";
   g.stance_heel_rise = r.choice("stance_heel_rise", {"on", "off"}, "off") == "on";
   g.torso_lean_up = r.number("torso_lean_up", -2.0, 2.0, g.torso_lean_up);
   g.torso_lean_down = r.number("torso_lean_down", -2.0, 2.0, g.torso_lean_down);

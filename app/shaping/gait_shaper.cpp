@@ -50,9 +50,12 @@ double getAttribute(const Scenario& s, const std::string& name) {
   if (name == "torso_lean_stairs_deg") return g.torso_lean_stairs_deg;
   if (name == "torso_lean_up") return g.torso_lean_up;
   if (name == "torso_lean_down") return g.torso_lean_down;
-  // 0 off, 1 on, 2 on the steps down only ("descents")
+  // 0 off, 1 on, 2 on the steps down only ("descents"), 3 on the steps backwards only
   if (name == "toe_off_reversed")
-    return g.toe_off_reversed ? (g.toe_off_reversed_down_only ? 2.0 : 1.0) : 0.0;
+    return !g.toe_off_reversed                 ? 0.0
+           : g.toe_off_reversed_down_only     ? 2.0
+           : g.toe_off_reversed_backward_only ? 3.0
+                                              : 1.0;
   if (name == "stance_heel_rise") return g.stance_heel_rise ? 1.0 : 0.0;
   if (name == "riser_clearance") return s.walk ? s.walk->riser_clearance : 0.0;
   throw std::logic_error("unknown shaping attribute " + name);
@@ -77,7 +80,8 @@ void setAttribute(Scenario& s, const std::string& name, double v) {
   else if (name == "torso_lean_down") g.torso_lean_down = v;
   else if (name == "toe_off_reversed") {
     g.toe_off_reversed = v > 0.5;
-    g.toe_off_reversed_down_only = v > 1.5;
+    g.toe_off_reversed_down_only = v > 1.5 && v < 2.5;
+    g.toe_off_reversed_backward_only = v > 2.5;
   }
   else if (name == "stance_heel_rise") g.stance_heel_rise = v > 0.5;
   else if (name == "riser_clearance") {
@@ -156,7 +160,10 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
   const std::vector<lag::Footstep> feet =
       lag::planFootsteps(setup.request.left0, setup.request.right0, setup.request.first_swing,
                          setup.request.steps);
-  const lag::WalkGeometry geometry = lag::walkGeometry(feet, setup.request.steps);
+  lag::WalkGeometry geometry = lag::walkGeometry(feet, setup.request.steps);
+  // steps a command turns backwards during the walk are landed as the file's backward ones
+  for (const CommandEvent& c : s.commands)
+    geometry.steps_backward = geometry.steps_backward || (c.lx && *c.lx < 0.0);
   const lag::LegGeometry leg = legGeometry(m, robot, initial, setup);
   lag::ShapingInputs inputs;
   inputs.step_time_s = s.gait.step_time;
@@ -631,8 +638,10 @@ std::string writeShapedScenario(const Scenario& s, const ShapingReport& report) 
     char buf[64];
     std::snprintf(buf, sizeof(buf), "%.5g", v.value);
     if (v.attribute == "toe_off_reversed")
-      gait->SetAttribute(v.attribute.c_str(),
-                         v.value > 1.5 ? "descents" : v.value > 0.5 ? "on" : "off");
+      gait->SetAttribute(v.attribute.c_str(), v.value > 2.5   ? "backwards"
+                                              : v.value > 1.5 ? "descents"
+                                              : v.value > 0.5 ? "on"
+                                                              : "off");
     else if (v.attribute == "stance_heel_rise")
       gait->SetAttribute(v.attribute.c_str(), v.value > 0.5 ? "on" : "off");
     else if (isWalkAttribute(v.attribute) && walk)

@@ -97,6 +97,7 @@ lag::GaitParams gaitParams(const GaitSpec& gait, double home_com_height, double 
   p.toe_off.lead_s = gait.toe_off_lead;
   p.toe_off.reversed = gait.toe_off_reversed;
   p.toe_off.reversed_only_down = gait.toe_off_reversed_down_only;
+  p.toe_off.reversed_only_backward = gait.toe_off_reversed_backward_only;
   p.toe_off.stance_heel_rise = gait.stance_heel_rise;
   p.zmp_offset_x_m = gait.zmp_offset_x;
   p.zmp_shift_step_down_m = gait.zmp_shift_step_down;

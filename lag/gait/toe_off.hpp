@@ -40,6 +40,17 @@ struct ToeOff {
   // down (onto a 2 cm board and off it, the trailing ankle in the double support after the step
   // down went 2.7 deg past its range).
   bool reversed_only_down = false;
+  // With reversed: only the steps that land behind their stance foot (lag::stepsBehind) are
+  // reversed (with reversed_only_down too: those and the steps down), the others lift and
+  // land as the forward profile has it. Walking backwards, each foot lands behind the hip,
+  // where a flat landing bends its ankle by the shank's lean: the forward gait's toe-off, in
+  // reverse time, lands it on its toe instead. Backwards down a 5 deg ramp the landing
+  // ankle went 3.9 deg past its range with the forward profile; on the flat the closed loop's
+  // ZMP margin widened (0.7 km/h backwards: 18 -> 49 mm). Chosen per step, so that steps
+  // commanded backwards during a walk forwards are landed so as they arrive. A step back whose
+  // foot lifts from behind the stance foot (the first after steps forwards) lifts as with
+  // stance_heel_rise, its heel rising first.
+  bool reversed_only_backward = false;
 };
 
 // The swing foot's state at t_s of a swing of T_s, turned about its toe. t_s in [−lead_s, 0)

@@ -188,11 +188,17 @@ FootState GaitPlanner::swingFoot(int step, double t_s) {
 
 ToeOff GaitPlanner::toeOffOf(int step) const {
   ToeOff toe = params_.toe_off;
-  if (toe.reversed && toe.reversed_only_down) {
+  if (toe.reversed && (toe.reversed_only_down || toe.reversed_only_backward)) {
     const std::vector<Footstep>& feet = queue_.footsteps();
-    toe.reversed = step >= 0 && static_cast<size_t>(step) + 1 < feet.size() &&
-                   stepsDown(feet[static_cast<size_t>(step)].pose,
-                             feet[static_cast<size_t>(step) + 1].pose);
+    const bool known = step >= 0 && static_cast<size_t>(step) + 1 < feet.size();
+    const FootPose* stance = known ? &feet[static_cast<size_t>(step)].pose : nullptr;
+    const FootPose* landing = known ? &feet[static_cast<size_t>(step) + 1].pose : nullptr;
+    const bool back = known && toe.reversed_only_backward && stepsBehind(*stance, *landing);
+    toe.reversed = known && ((toe.reversed_only_down && stepsDown(*stance, *landing)) || back);
+    // a step back whose foot lifts from behind the stance foot (the first after steps
+    // forwards) lifts with its heel rising too, as a step forwards does
+    if (back && step >= 1 && stepsBehind(*stance, feet[static_cast<size_t>(step) - 1].pose))
+      toe.stance_heel_rise = true;
   }
   return toe;
 }

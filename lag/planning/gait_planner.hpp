@@ -188,7 +188,7 @@ class GaitPlanner {
   QuinticState comHeightAt(double t_s) const;  // com_z_ with com_z_blend_
   FootState swingFoot(int step, double t_s);
   // the toe-off of `step` (feet[step + 1] landed beside feet[step]): params_.toe_off, reversed
-  // or not for that step alone (ToeOff::reversed_only_down)
+  // or not for that step alone (ToeOff::reversed_only_down, reversed_only_backward)
   ToeOff toeOffOf(int step) const;
   // the flying step, its swing trajectory built, before a blend is added to it; throws
   // std::logic_error naming `caller` outside single support

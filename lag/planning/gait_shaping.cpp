@@ -30,6 +30,7 @@ WalkGeometry walkGeometry(const std::vector<Footstep>& feet, const std::vector<S
   for (const StepParams& s : steps) {
     g.max_forward_m = std::max(g.max_forward_m, s.lx);
     g.max_backward_m = std::max(g.max_backward_m, -s.lx);
+    g.steps_backward = g.steps_backward || s.lx < 0.0;
   }
   // level changes between each landing and its support foot (feet[n + 1] over feet[n]), both
   // standing level (a stair, as TorsoLean::stairs has it: on a ramp the feet are apart in
@@ -221,13 +222,23 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
   // board and off it, heel first everywhere, the trailing ankle went 2.7 deg past its range in
   // the double support after the step down. (Walks that only descend keep every landing toe
   // first, as they were measured.)
+  // On one level, the steps backwards land toe first (3: "backwards"), the others as before:
+  // walking backwards each foot lands behind the hip, the trailing foot of the forward gait in
+  // reverse time (lag::ToeOff::reversed_only_backward). Untuned backward walks, flat and on
+  // 5 deg ramps, kept wider ZMP margins so (18-27 -> 30-51 mm) and one backwards down the
+  // ramp that broke its landing ankle walks (docs/scenario-format.md).
   const bool down_only = walk.max_descent_m > kLevelChange_m && walk.max_rise_m <= kLevelChange_m;
   const bool down_and_up = walk.max_descent_m > kLevelChange_m && !down_only;
-  const double reversed = down_only || walk.descends_backwards ? 1.0 : down_and_up ? 2.0 : 0.0;
+  const double reversed = down_only || walk.descends_backwards ? 1.0
+                          : down_and_up                        ? 2.0
+                          : walk.steps_backward                ? 3.0
+                                                               : 0.0;
   v.push_back(fixed("toe_off_reversed", reversed,
                     reversed == 1.0   ? "down a level: toe-first landing, the heel lowered after"
                     : reversed == 2.0 ? "up and down levels: toe-first landings on the steps "
                                         "down, the heel lowered after; heel first elsewhere"
+                    : reversed == 3.0 ? "steps backwards: toe-first landing behind the hip, the "
+                                        "heel lowered after; heel first forwards"
                                       : "heel-first landing"));
   // Facing down a stair, once the lead foot stands on the tread below, the body lowers over
   // it while the trailing foot is still on the tread above, behind: kept flat, that foot's

@@ -33,6 +33,8 @@ struct WalkGeometry {
   double max_slope_down_rad = 0.0;  // [rad] steepest ground falling ahead
   bool descends_backwards = false;  // a step down taken with lx < 0
   bool descends_forwards = false;   // a step down taken with lx > 0 (facing down the stairs)
+  // a step with lx < 0 (walkGeometry; the caller adds those that commands during the walk ask)
+  bool steps_backward = false;
   bool levelChanges() const { return max_rise_m > kLevelChange_m || max_descent_m > kLevelChange_m; }
 };
 WalkGeometry walkGeometry(const std::vector<Footstep>& feet, const std::vector<StepParams>& steps);

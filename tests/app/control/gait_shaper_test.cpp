@@ -365,11 +365,39 @@ TEST(GaitShaperTest, TheFineStagesPlanIsThePlanOfTheShapedWalk) {
   EXPECT_FALSE(none.plan.has_value());
 }
 
+// A walk forwards that a command turns backwards: the steps it turns land toe first, as the
+// file's own steps backwards would (toe_off_reversed 3, "backwards"); without the command no
+// step goes back and the rule is 0.
+TEST(GaitShaperTest, StepsACommandTurnsBackwardsLandToeFirst) {
+  std::string text = kV1Walk;
+  text.replace(text.find("SHAPING"), 7, "");
+  const std::string plain_path = ::testing::TempDir() + "v1_forwards.xml";
+  std::ofstream(plain_path) << text;
+  text.replace(text.find("</scenario>"), 11,
+               "<events><command at=\"3.0\" lx=\"-0.08\"/></events></scenario>");
+  const std::string reversed_path = ::testing::TempDir() + "v1_reversed.xml";
+  std::ofstream(reversed_path) << text;
+  auto reversedRule = [](const ShapingReport& r) {
+    for (const ShapedValue& v : r.values)
+      if (v.attribute == "toe_off_reversed") return v.value;
+    return -1.0;
+  };
+  const Planned plain = planScenario(plain_path);
+  EXPECT_EQ(reversedRule(plain.report), 0.0);
+  const Planned reversed = planScenario(reversed_path);
+  EXPECT_EQ(reversedRule(reversed.report), 3.0);
+  EXPECT_TRUE(reversed.shaped.gait.toe_off_reversed_backward_only);
+  EXPECT_TRUE(reversed.plan.violations.empty());
+  EXPECT_FALSE(reversed.plan.unreachable.has_value());
+}
+
 // What the shaping chose is written out as attributes the parser reads back the same:
-// toe_off_reversed's three values among them (2: on the steps down only, "descents").
+// toe_off_reversed's values among them (2: on the steps down only, "descents"; 3: on the steps
+// backwards only, "backwards").
 TEST(GaitShaperTest, TheWrittenToeFirstLandingsReadBackTheSame) {
   const Scenario s = parseScenarioFile(writeScenario("v1_written.xml", ""));
-  for (const auto& [value, down_only] : {std::pair{2.0, true}, std::pair{1.0, false}}) {
+  for (const double value : {3.0, 2.0, 1.0}) {
+    const bool down_only = value == 2.0, backward_only = value == 3.0;
     ShapingReport report;
     ShapedValue v;
     v.attribute = "toe_off_reversed";
@@ -378,6 +406,7 @@ TEST(GaitShaperTest, TheWrittenToeFirstLandingsReadBackTheSame) {
     const Scenario back = parseScenarioText(writeShapedScenario(s, report), "written.xml");
     EXPECT_TRUE(back.gait.toe_off_reversed) << value;
     EXPECT_EQ(back.gait.toe_off_reversed_down_only, down_only) << value;
+    EXPECT_EQ(back.gait.toe_off_reversed_backward_only, backward_only) << value;
     EXPECT_FALSE(back.gait.shaping_auto);
   }
 }

@@ -181,7 +181,16 @@ TEST(ScenarioParser, ForwardDescentShapingAttributes) {
                                               "a.xml");
   EXPECT_TRUE(descents.gait.toe_off_reversed);  // reversed on the steps down alone
   EXPECT_TRUE(descents.gait.toe_off_reversed_down_only);
+  EXPECT_FALSE(descents.gait.toe_off_reversed_backward_only);
   EXPECT_FALSE(plain.gait.toe_off_reversed_down_only);
+  const Scenario backwards = parseScenarioText(R"(<scenario name="a" duration="2" version="1">
+  <gait toe_off_reversed="backwards"/>
+  <walk><step/></walk>
+</scenario>)",
+                                               "a.xml");
+  EXPECT_TRUE(backwards.gait.toe_off_reversed);  // reversed on the steps backwards alone
+  EXPECT_TRUE(backwards.gait.toe_off_reversed_backward_only);
+  EXPECT_FALSE(backwards.gait.toe_off_reversed_down_only);
 }
 
 struct BadCase {

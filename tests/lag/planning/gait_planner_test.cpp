@@ -521,6 +521,68 @@ TEST(GaitPlannerTest, ReversedOnlyDownLandsToeFirstOnTheStepDownAlone) {
   }
 }
 
+// Reversed on the steps backwards only: three steps back, a closing step, two forward and a
+// closing step. Each step back lands toe first and lifts flat (no heel rise in the double
+// support before it); the steps forward and the closing steps land flat and lift with the
+// heel rising first, as the forward profile has it. Walking forwards and then back (as a
+// command turns a walk), the first step back lifts its foot from behind the stance foot: its
+// heel rises first, and it lands toe first. The footsteps, not the file, say which step goes
+// back, so that steps changed online take the same test.
+TEST(GaitPlannerTest, ReversedOnlyBackwardLandsToeFirstBehindTheStanceFootAlone) {
+  GaitParams params;
+  params.toe_off.max_pitch_rad = 0.3;
+  params.toe_off.lead_s = 0.05;
+  params.toe_off.reversed = true;
+  params.toe_off.reversed_only_backward = true;
+  struct Profile {
+    std::map<int, double> landing_pitch;  // step -> the swing foot's pitch in its last tick
+    std::map<int, double> heel_before;    // step -> the lifting foot's most pitch before lift-off
+  };
+  auto profile = [&](const std::vector<StepParams>& steps) {
+    GaitPlanner planner(params, standingWalk(steps));
+    const std::vector<Footstep> feet = planner.footsteps();
+    auto pitchOf = [&](const GaitSample& s, size_t foot) {
+      return (feet[foot].side == Side::kLeft ? s.left : s.right).pose.rpy.y();
+    };
+    Profile out;
+    GaitSample last;
+    while (!planner.finished()) {
+      const GaitSample s = planner.step();
+      if (last.phase.kind == PhaseKind::kSingle && s.phase.kind == PhaseKind::kDouble)
+        out.landing_pitch[last.phase.step] =
+            pitchOf(last, static_cast<size_t>(last.phase.step) + 1);
+      // in the double support after step n's landing, feet[n] lifts next, in step n + 1
+      if (s.phase.kind == PhaseKind::kDouble && s.phase.step >= 1) {
+        double& most = out.heel_before[s.phase.step + 1];
+        most = std::max(most, pitchOf(s, static_cast<size_t>(s.phase.step)));
+      }
+      last = s;
+    }
+    return out;
+  };
+  // toe down is a positive pitch about the foot's y axis (turnAboutToe)
+  Profile back = profile({{-0.1, 0.18}, {-0.1, 0.18}, {-0.1, 0.18}, {0.0, 0.18},
+                          {0.1, 0.18}, {0.1, 0.18}, {0.0, 0.18}});
+  for (int step = 1; step <= 7; ++step) {
+    ASSERT_EQ(back.landing_pitch.count(step), 1u) << step;
+    if (step <= 3)
+      EXPECT_GT(back.landing_pitch[step], 0.01) << "step " << step << " lands toe first";
+    else
+      EXPECT_NEAR(back.landing_pitch[step], 0.0, 1e-6) << "step " << step << " lands flat";
+  }
+  EXPECT_NEAR(back.heel_before[2], 0.0, 1e-9) << "a step back lifts flat";
+  EXPECT_NEAR(back.heel_before[3], 0.0, 1e-9) << "a step back lifts flat";
+  EXPECT_GT(back.heel_before[5], 0.01) << "a step forward lifts its heel first";
+  EXPECT_GT(back.heel_before[6], 0.01) << "a step forward lifts its heel first";
+
+  Profile turned = profile({{0.1, 0.18}, {0.1, 0.18}, {-0.1, 0.18}, {-0.1, 0.18}, {0.0, 0.18}});
+  EXPECT_NEAR(turned.landing_pitch[2], 0.0, 1e-6) << "a step forward lands flat";
+  EXPECT_GT(turned.landing_pitch[3], 0.01) << "the first step back lands toe first";
+  EXPECT_GT(turned.heel_before[3], 0.01) << "its foot, behind the stance foot, lifts heel first";
+  EXPECT_GT(turned.landing_pitch[4], 0.01) << "the next step back lands toe first";
+  EXPECT_NEAR(turned.heel_before[4], 0.0, 1e-9) << "and lifts flat, from ahead";
+}
+
 TEST(GaitPlannerTest, ZmpPointMovesToTheToeOnlyUnderAFootSteppingDownAhead) {
   GaitParams params;
   params.zmp_offset_x_m = -0.045;

@@ -69,6 +69,16 @@ TEST(ShapingRulesTest, FacingDownAStairTheTrailingHeelRisesAndTheStanceZmpMovesT
   up_and_down.max_rise_m = 0.02;
   EXPECT_EQ(find(shapingRules(up_and_down, leg, in), "toe_off_reversed").value, 2.0);
   EXPECT_EQ(find(shapingRules(up, leg, in), "toe_off_reversed").value, 0.0);
+  // on one level, a walk with steps backwards lands those toe first (3, "backwards"); down
+  // stairs backwards every landing as before (1), a walk forwards none (0)
+  WalkGeometry backwards;
+  backwards.max_backward_m = 0.1;
+  backwards.steps_backward = true;
+  EXPECT_EQ(find(shapingRules(backwards, leg, in), "toe_off_reversed").value, 3.0);
+  WalkGeometry stairs_backwards = backwards_down;
+  stairs_backwards.steps_backward = true;
+  EXPECT_EQ(find(shapingRules(stairs_backwards, leg, in), "toe_off_reversed").value, 1.0);
+  EXPECT_EQ(find(shapingRules(WalkGeometry{}, leg, in), "toe_off_reversed").value, 0.0);
   const ShapingVariable shift = find(rules, "zmp_shift_step_down");
   EXPECT_DOUBLE_EQ(shift.value, 0.10);
   // searched no further than 3.5 cm inside the toe edge from where the point starts
