@@ -81,6 +81,7 @@ struct RunArgs {
   std::optional<std::string> camera;
   bool no_shadows = false;
   bool force = false;
+  bool no_nearest_fit = false;
   bool quiet = false;
   std::optional<int> plan_threads;  // app/plan/plan_threads.hpp; default: the machine's
 };
@@ -117,6 +118,7 @@ int simulateOne(const std::string& file, const RunArgs& args, ScenarioResult& re
     std::optional<VideoOutput> video_output;
     options.progress = !args.quiet && ProgressBar::wanted();
     options.force = args.force;
+    options.nearest_fit = !args.no_nearest_fit;
     if (!video.empty()) {
       try {
         render::VideoEncoder::checkOutputWritable(video);
@@ -403,6 +405,9 @@ int main(int argc, char** argv) {
   run->add_flag("--no-shadows", run_args.no_shadows, "faster video, no shadow mapping");
   run->add_flag("--force", run_args.force,
                 "simulate a walk even when its plan breaks a limit (to watch the failure)");
+  run->add_flag("--no-nearest-fit", run_args.no_nearest_fit,
+                "a refused plan without the search for the nearest change that fits (the "
+                "suite's walks expected to fail)");
   run->add_flag("-q,--quiet", run_args.quiet, "no summary, no progress");
   run->add_option("--plan-threads", run_args.plan_threads,
                   "threads for the plan check and gait shaping: 2 (default with two cores or "

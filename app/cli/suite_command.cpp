@@ -85,6 +85,7 @@ std::vector<ScenarioJob> scenarioJobs(const SuiteArgs& a, const std::vector<Suit
     if (!a.out_dir.empty() || !a.html.empty())
       job.telemetry_path = (dir / (e.name + ".csv")).string();
     if (a.video) job.video_path = (dir / (e.name + ".mp4")).string();
+    job.no_nearest_fit = e.expect_fail;
     jobs.push_back(job);
   }
   return jobs;

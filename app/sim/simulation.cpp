@@ -138,16 +138,20 @@ struct CheckedWalk {
   std::optional<LagModel> lag_model;
   std::optional<WalkSetup> setup;
 };
-CheckedWalk checkWalk(RunWorld& w, const Scenario& as_written, bool force, bool progress) {
+CheckedWalk checkWalk(RunWorld& w, const Scenario& as_written, bool force, bool nearest_fit,
+                      bool progress) {
   CheckedWalk walk;
   if (!w.scenario.walk) return walk;
   walk.lag_model = buildLagModel(w.m, w.scenario.robot_model);
-  PlanCheck check =
-      checkPlan(w.scenario, as_written, w.m, w.robot, w.d, *walk.lag_model, !force, progress);
+  PlanCheck check = checkPlan(w.scenario, as_written, w.m, w.robot, w.d, *walk.lag_model,
+                              !force && nearest_fit, progress);
   walk.failures = check.failures;
   walk.terrain_moves = check.plan.terrain_moves;
   if (check.refused() && !force)
-    walk.failures.front().detail += "; nearest change that fits: " + check.nearest_fit;
+    walk.failures.front().detail +=
+        nearest_fit ? "; nearest change that fits: " + check.nearest_fit
+                    : std::string("; the nearest change that fits was not searched (rh1bench "
+                                  "plan FILE searches it)");
   walk.setup = std::move(check.setup);
   return walk;
 }
@@ -263,7 +267,8 @@ RunResult runScenario(const Scenario& as_written, const RunOptions& options) {
   buildRunWorld(as_written, w);
   // the outputs open before the plan check: an unwritable path is bad input, not a late crash
   for (RunObserver* o : options.observers) o->open(w.m, w.robot, w.scenario);
-  CheckedWalk walk = checkWalk(w, as_written, options.force, options.progress);
+  CheckedWalk walk =
+      checkWalk(w, as_written, options.force, options.nearest_fit, options.progress);
   if (!walk.failures.empty() && !options.force) {
     RunResult result = refusedRun(w, walk.failures);
     result.terrain_moves = walk.terrain_moves;

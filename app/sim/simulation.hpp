@@ -80,6 +80,9 @@ struct RunOptions {
   std::vector<RunObserver*> observers;
   // Simulate a walk whose plan breaks a limit (the plan's failure is still reported).
   bool force = false;
+  // For a refused plan, search the nearest change that fits (findNearestFit) and add it to
+  // the failure's detail; off, the detail says where to find it.
+  bool nearest_fit = true;
   // When set, each tick's time is added to it part by part (closed_loop_bench --parts).
   TickParts* tick_parts = nullptr;
 };

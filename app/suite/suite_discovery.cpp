@@ -52,6 +52,8 @@ std::vector<SuiteEntry> discoverScenarios(const std::string& dir) {
       if (name && *name && std::string(name).find_first_of("/\\ \t\n") == std::string::npos)
         e.name = name;
       e.duration_s = root->DoubleAttribute("duration", 0);
+      const char* expect = root->Attribute("expect");
+      e.expect_fail = expect && std::string(expect) == "fail";
     }
     auto [pos, inserted] = file_of_name.emplace(e.name, e.file);
     if (!inserted) {

@@ -13,6 +13,7 @@ struct SuiteEntry {
   std::string file;       // path to open (the directory joined with the key)
   std::string name;       // the scenario's name attribute (the file stem when unreadable)
   double duration_s = 0;  // [s] its duration attribute (0 when unreadable)
+  bool expect_fail = false;  // expect="fail"
 };
 
 // Throws InputError when `dir` is not a readable directory or when two files declare the

@@ -65,6 +65,7 @@ std::vector<std::string> childArgv(const ScenarioJob& job, int plan_threads) {
   if (plan_threads > 0) argv.insert(argv.end(), {"--plan-threads", std::to_string(plan_threads)});
   if (!job.telemetry_path.empty()) argv.insert(argv.end(), {"--telemetry", job.telemetry_path});
   if (!job.video_path.empty()) argv.insert(argv.end(), {"--video", job.video_path});
+  if (job.no_nearest_fit) argv.push_back("--no-nearest-fit");
   argv.push_back(job.file);
   return argv;
 }

@@ -22,6 +22,11 @@ struct ScenarioJob {
   std::string telemetry_path;  // empty: none
   std::string video_path;      // empty: none
   double duration_s = 0;       // [s] simulated: longer runs start first (shorter wall time)
+  // A walk the plan check refuses is not searched for its nearest fit (`run --no-nearest-fit`):
+  // for the suite's walks expected to fail, the check that they fail, for their reason, is the
+  // point, and the search was most of their time (expected_fail/nc_stairs_down_forward_5cm:
+  // 35 s of planning on one thread, 27 of them the search).
+  bool no_nearest_fit = false;
 };
 
 enum class Outcome {

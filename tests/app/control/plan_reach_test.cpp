@@ -96,6 +96,16 @@ TEST_F(PlanReach, RunAndValidatePlanFailItWithTheFinding) {
   EXPECT_THAT(run.out, HasSubstr("the plan puts a foot out of reach before any physics: " +
                                  kFinding));
 
+  // without the nearest fit's search (the suite's walks expected to fail): the same finding,
+  // and where to find the fit
+  const testing::CliRun quick = testing::runCli({"run", "--no-nearest-fit", kSideStep}, scratch());
+  EXPECT_EQ(quick.code, 0) << quick.err;
+  EXPECT_THAT(quick.out, HasSubstr("the plan puts a foot out of reach before any physics: " +
+                                   kFinding));
+  EXPECT_THAT(quick.out, HasSubstr("the nearest change that fits was not searched"));
+  EXPECT_THAT(quick.out, ::testing::Not(HasSubstr("nearest change that fits: ")));
+  EXPECT_THAT(run.out, HasSubstr("nearest change that fits: "));
+
   const testing::CliRun plain = testing::runCli({"validate", kSideStep}, scratch());
   EXPECT_EQ(plain.code, 0) << plain.err;  // the file and its world are fine
 

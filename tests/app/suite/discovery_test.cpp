@@ -37,6 +37,18 @@ TEST(SuiteDiscovery, FindsScenariosRecursivelyAndSkipsOtherFiles) {
   EXPECT_EQ(junitClassName("scenarios", "b.xml"), "scenarios");
 }
 
+// A scenario expected to fail is marked (its child skips the nearest fit's search).
+TEST(SuiteDiscovery, ReadsWhichScenariosAreExpectedToFail) {
+  TempDir temp("rh1-discovery-");
+  const fs::path dir = temp.path();
+  writeFile(dir / "a.xml", standScenario("passes"));
+  writeFile(dir / "b.xml", standScenario("fails", 1.0, "max_torque_ratio=\"0.01\"", "fail"));
+  const auto entries = discoverScenarios(dir.string());
+  ASSERT_EQ(entries.size(), 2u);
+  EXPECT_FALSE(entries[0].expect_fail);
+  EXPECT_TRUE(entries[1].expect_fail);
+}
+
 TEST(SuiteDiscovery, DuplicateNamesAndMissingDirectoryAreBadInput) {
   TempDir temp("rh1-discovery-");
   const fs::path dir = temp.path();

@@ -140,6 +140,12 @@ TEST(SuiteRunner, ChildArgvIsTheRunCommandWithoutAShell) {
             (std::vector<std::string>{"rh1bench", "run", "--quiet", "--report", "out/k.json",
                                       "--plan-threads", "1", "--telemetry", "out/k.csv",
                                       "dir/k.xml"}));
+  // a walk expected to fail is not searched for its nearest fit
+  job.no_nearest_fit = true;
+  EXPECT_EQ(childArgv(job),
+            (std::vector<std::string>{"rh1bench", "run", "--quiet", "--report", "out/k.json",
+                                      "--telemetry", "out/k.csv", "--no-nearest-fit",
+                                      "dir/k.xml"}));
 }
 
 TEST(SuiteRunner, ChildrenPlanOnOneThreadWhereTwoEachWouldOutnumberTheCpus) {
