@@ -222,7 +222,10 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
   // board and off it, heel first everywhere, the trailing ankle went 2.7 deg past its range in
   // the double support after the step down. (Walks that only descend keep every landing toe
   // first, as they were measured.)
-  // On one level, the steps backwards land toe first (3: "backwards"), the others as before:
+  // On one level (ramps included), the steps backwards land toe first (3: "backwards"), the
+  // others as before (up stairs backwards a toe-first landing turns the toe down onto the
+  // nosing just crossed; 4 cm stairs climbed so step-to on 0.25 m treads put a foot out of
+  // reach either way):
   // walking backwards each foot lands behind the hip, the trailing foot of the forward gait in
   // reverse time (lag::ToeOff::reversed_only_backward). Untuned backward walks, flat and on
   // 5 deg ramps, kept wider ZMP margins so (18-27 -> 30-51 mm) and one backwards down the
@@ -231,7 +234,7 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
   const bool down_and_up = walk.max_descent_m > kLevelChange_m && !down_only;
   const double reversed = down_only || walk.descends_backwards ? 1.0
                           : down_and_up                        ? 2.0
-                          : walk.steps_backward                ? 3.0
+                          : walk.steps_backward && !stairs     ? 3.0
                                                                : 0.0;
   v.push_back(fixed("toe_off_reversed", reversed,
                     reversed == 1.0   ? "down a level: toe-first landing, the heel lowered after"

@@ -79,6 +79,9 @@ TEST(ShapingRulesTest, FacingDownAStairTheTrailingHeelRisesAndTheStanceZmpMovesT
   stairs_backwards.steps_backward = true;
   EXPECT_EQ(find(shapingRules(stairs_backwards, leg, in), "toe_off_reversed").value, 1.0);
   EXPECT_EQ(find(shapingRules(WalkGeometry{}, leg, in), "toe_off_reversed").value, 0.0);
+  WalkGeometry up_backwards = up;  // up stairs backwards: heel first, as up stairs forwards
+  up_backwards.steps_backward = true;
+  EXPECT_EQ(find(shapingRules(up_backwards, leg, in), "toe_off_reversed").value, 0.0);
   const ShapingVariable shift = find(rules, "zmp_shift_step_down");
   EXPECT_DOUBLE_EQ(shift.value, 0.10);
   // searched no further than 3.5 cm inside the toe edge from where the point starts
