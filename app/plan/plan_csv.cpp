@@ -60,9 +60,10 @@ void writePlanCsv(const std::string& path, const WalkPlan& plan, const RobotMode
     out << ',' << s.phase.step;
     for (const GaitValue& g : gait) put(g.value);
     if (!com_dips.empty()) {
-      const int n = lag::comDipStep(s.phase, single_support_s);
-      put(n >= 1 && n <= static_cast<int>(com_dips.size()) ? com_dips[static_cast<size_t>(n - 1)]
-                                                          : 0.0);
+      const int dip = lag::comDipStep(s.phase, single_support_s);
+      put(dip >= 1 && dip <= static_cast<int>(com_dips.size())
+              ? com_dips[static_cast<size_t>(dip - 1)]
+              : 0.0);
     }
     out << '\n';
   }

@@ -12,7 +12,7 @@ bool stepsDownAhead(const FootPose& stance, const FootPose& landing) {
 }
 
 bool stepsBehind(const FootPose& stance, const FootPose& landing) {
-  const Eigen::Vector3d d = stance.R_W().transpose() * (landing.p_W - stance.p_W);
+  const Eigen::Vector3d d = landing.R_W().transpose() * (landing.p_W - stance.p_W);
   return d.x() < -1e-3;
 }
 

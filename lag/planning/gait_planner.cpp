@@ -188,18 +188,26 @@ FootState GaitPlanner::swingFoot(int step, double t_s) {
 
 ToeOff GaitPlanner::toeOffOf(int step) const {
   ToeOff toe = params_.toe_off;
-  if (toe.reversed && (toe.reversed_only_down || toe.reversed_only_backward)) {
-    const std::vector<Footstep>& feet = queue_.footsteps();
-    const bool known = step >= 0 && static_cast<size_t>(step) + 1 < feet.size();
-    const FootPose* stance = known ? &feet[static_cast<size_t>(step)].pose : nullptr;
-    const FootPose* landing = known ? &feet[static_cast<size_t>(step) + 1].pose : nullptr;
-    const bool back = known && toe.reversed_only_backward && stepsBehind(*stance, *landing);
-    toe.reversed = known && ((toe.reversed_only_down && stepsDown(*stance, *landing)) || back);
-    // a step back whose foot lifts from behind the stance foot (the first after steps
-    // forwards) lifts with its heel rising too, as a step forwards does
-    if (back && step >= 1 && stepsBehind(*stance, feet[static_cast<size_t>(step) - 1].pose))
-      toe.stance_heel_rise = true;
+  if (!toe.reversed || !(toe.reversed_only_down || toe.reversed_only_backward)) return toe;
+  // A started step keeps the choice made while it flew: a landing moved mid-swing (a push
+  // caught, shiftSwingLanding) must not switch its profile, and the foot's pitch with it.
+  // Steps not started follow their footsteps, commands included.
+  const bool started = step >= 1 && step <= queue_.numStarted();
+  if (started) {
+    const auto kept = toe_off_of_started_.find(step);
+    if (kept != toe_off_of_started_.end()) return kept->second;
   }
+  const std::vector<Footstep>& feet = queue_.footsteps();
+  const bool known = step >= 0 && static_cast<size_t>(step) + 1 < feet.size();
+  const FootPose* stance = known ? &feet[static_cast<size_t>(step)].pose : nullptr;
+  const FootPose* landing = known ? &feet[static_cast<size_t>(step) + 1].pose : nullptr;
+  const bool back = known && toe.reversed_only_backward && stepsBehind(*stance, *landing);
+  toe.reversed = known && ((toe.reversed_only_down && stepsDown(*stance, *landing)) || back);
+  // a step back whose foot lifts from behind the stance foot (the first after steps
+  // forwards) lifts with its heel rising too, as a step forwards does
+  if (back && step >= 1 && stepsBehind(*stance, feet[static_cast<size_t>(step) - 1].pose))
+    toe.stance_heel_rise = true;
+  if (started) toe_off_of_started_.emplace(step, toe);
   return toe;
 }
 

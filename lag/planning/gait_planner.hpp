@@ -1,6 +1,7 @@
 // The LAG planner: footsteps, swing feet, ZMP reference and COG, one control tick at a time.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -230,6 +231,9 @@ class GaitPlanner {
     double delay(double t_s) const;  // [s] schedule time lost by walk time t_s
   };
   std::vector<Hold> holds_;
+  // toeOffOf of each started step, as first decided once it started (mutable: a record of
+  // what was given out, not of the planner's state)
+  mutable std::map<int, ToeOff> toe_off_of_started_;
 };
 
 // The whole plan (for `rh1bench plan`): step() until finished(), plus the final resting sample.

@@ -227,9 +227,9 @@ std::vector<ShapingVariable> shapingRules(const WalkGeometry& walk, const LegGeo
   // nosing just crossed; 4 cm stairs climbed so step-to on 0.25 m treads put a foot out of
   // reach either way):
   // walking backwards each foot lands behind the hip, the trailing foot of the forward gait in
-  // reverse time (lag::ToeOff::reversed_only_backward). Untuned backward walks, flat and on
-  // 5 deg ramps, kept wider ZMP margins so (18-27 -> 30-51 mm) and one backwards down the
-  // ramp that broke its landing ankle walks (docs/scenario-format.md).
+  // reverse time (lag::ToeOff::reversed_only_backward). The suite's six backward walks kept
+  // wider ZMP margins so (18.3-39.2 -> 24.2-55.2 mm), and an untuned one backwards down a 5 deg
+  // ramp, which broke its landing ankle heel first, walks (docs/scenario-format.md).
   const bool down_only = walk.max_descent_m > kLevelChange_m && walk.max_rise_m <= kLevelChange_m;
   const bool down_and_up = walk.max_descent_m > kLevelChange_m && !down_only;
   const double reversed = down_only || walk.descends_backwards ? 1.0

@@ -389,6 +389,23 @@ TEST(GaitShaperTest, StepsACommandTurnsBackwardsLandToeFirst) {
   EXPECT_TRUE(reversed.shaped.gait.toe_off_reversed_backward_only);
   EXPECT_TRUE(reversed.plan.violations.empty());
   EXPECT_FALSE(reversed.plan.unreachable.has_value());
+  // in the plan, each landing's pitch in its swing's last tick: flat before the command,
+  // toe down (a positive pitch) for the steps it turned backwards
+  int flat_before = 0, toe_first_after = 0;
+  const std::vector<lag::GaitSample>& samples = reversed.plan.samples;
+  for (size_t k = 1; k < samples.size(); ++k) {
+    const lag::GaitSample& last = samples[k - 1];
+    if (last.phase.kind != lag::PhaseKind::kSingle ||
+        samples[k].phase.kind != lag::PhaseKind::kDouble)
+      continue;
+    const lag::FootState& swing =
+        last.support == lag::SupportPhase::kLeft ? last.right : last.left;
+    const double pitch = swing.pose.rpy.y();
+    if (last.t_s < 3.0) flat_before += std::abs(pitch) < 1e-6;
+    if (last.t_s > 4.0) toe_first_after += pitch > 0.01;
+  }
+  EXPECT_GE(flat_before, 2);
+  EXPECT_GE(toe_first_after, 3);
 }
 
 // What the shaping chose is written out as attributes the parser reads back the same:

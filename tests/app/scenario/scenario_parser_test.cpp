@@ -174,21 +174,19 @@ TEST(ScenarioParser, ForwardDescentShapingAttributes) {
   EXPECT_TRUE(s.gait.given.count("stance_heel_rise"));  // kept exactly by the shaping
   EXPECT_TRUE(s.gait.toe_off_reversed);
   EXPECT_FALSE(s.gait.toe_off_reversed_down_only);
-  const Scenario descents = parseScenarioText(R"(<scenario name="a" duration="2" version="1">
-  <gait toe_off_reversed="descents"/>
-  <walk><step/></walk>
-</scenario>)",
-                                              "a.xml");
-  EXPECT_TRUE(descents.gait.toe_off_reversed);  // reversed on the steps down alone
+  // each of toe_off_reversed's step filters alone: on the steps down, on the steps backwards
+  auto withReversed = [](const std::string& value) {
+    return parseScenarioText("<scenario name=\"a\" duration=\"2\" version=\"1\"><gait "
+                             "toe_off_reversed=\"" + value + "\"/><walk><step/></walk></scenario>",
+                             "a.xml");
+  };
+  EXPECT_FALSE(plain.gait.toe_off_reversed_down_only);
+  const Scenario descents = withReversed("descents");
+  EXPECT_TRUE(descents.gait.toe_off_reversed);
   EXPECT_TRUE(descents.gait.toe_off_reversed_down_only);
   EXPECT_FALSE(descents.gait.toe_off_reversed_backward_only);
-  EXPECT_FALSE(plain.gait.toe_off_reversed_down_only);
-  const Scenario backwards = parseScenarioText(R"(<scenario name="a" duration="2" version="1">
-  <gait toe_off_reversed="backwards"/>
-  <walk><step/></walk>
-</scenario>)",
-                                               "a.xml");
-  EXPECT_TRUE(backwards.gait.toe_off_reversed);  // reversed on the steps backwards alone
+  const Scenario backwards = withReversed("backwards");
+  EXPECT_TRUE(backwards.gait.toe_off_reversed);
   EXPECT_TRUE(backwards.gait.toe_off_reversed_backward_only);
   EXPECT_FALSE(backwards.gait.toe_off_reversed_down_only);
 }

@@ -10,6 +10,8 @@
 #include <map>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "app/cli/suite_command.hpp"
 #include "tests/app/suite/suite_test_util.hpp"
 
@@ -146,6 +148,35 @@ TEST(SuiteRunner, ChildArgvIsTheRunCommandWithoutAShell) {
             (std::vector<std::string>{"rh1bench", "run", "--quiet", "--report", "out/k.json",
                                       "--telemetry", "out/k.csv", "--no-nearest-fit",
                                       "dir/k.xml"}));
+}
+
+// The real bench on two walks its plan check refuses (0.6 m steps): the one written
+// expect="fail" is not searched for its nearest fit, the one expected to pass is.
+TEST(SuiteRunner, OnlyAWalkExpectedToFailSkipsTheNearestFitsSearch) {
+  TempDir temp("rh1-nearest-fit-");
+  const fs::path dir = temp.path();
+  auto refused = [](const std::string& name, const std::string& expect) {
+    return "<scenario name=\"" + name + "\" duration=\"6\" version=\"1\" expect=\"" + expect +
+           "\"><gait step_time=\"0.8\" double_support=\"0.2\"/><walk><step lx=\"0.3\" "
+           "ly=\"0.18\"/><step lx=\"0.6\" ly=\"0.18\" repeat=\"2\"/><step lx=\"0\" "
+           "ly=\"0.18\"/></walk></scenario>";
+  };
+  writeFile(dir / "suite" / "expected.xml", refused("expected", "fail"));
+  writeFile(dir / "suite" / "unexpected.xml", refused("unexpected", "pass"));
+  SuiteArgs a;
+  a.dir = (dir / "suite").string();
+  a.jobs = 2;
+  a.out_dir = (dir / "out").string();
+  a.executable = RH1BENCH;
+  EXPECT_EQ(suiteCommand(a), 1);  // the walk expected to pass failed
+  auto detail = [&](const std::string& name) {
+    std::ifstream in(dir / "out" / (name + ".json"));
+    const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+    if (report.is_discarded() || report["failures"].empty()) return std::string("no report");
+    return report["failures"][0]["detail"].get<std::string>();
+  };
+  EXPECT_THAT(detail("expected"), HasSubstr("the nearest change that fits was not searched"));
+  EXPECT_THAT(detail("unexpected"), HasSubstr("nearest change that fits: "));
 }
 
 TEST(SuiteRunner, ChildrenPlanOnOneThreadWhereTwoEachWouldOutnumberTheCpus) {

@@ -536,7 +536,7 @@ TEST(GaitPlannerTest, ReversedOnlyBackwardLandsToeFirstBehindTheStanceFootAlone)
   params.toe_off.reversed_only_backward = true;
   struct Profile {
     std::map<int, double> landing_pitch;  // step -> the swing foot's pitch in its last tick
-    std::map<int, double> heel_before;    // step -> the lifting foot's most pitch before lift-off
+    std::map<int, double> heel_before;    // step -> the lifting foot's most |pitch| before lift-off
   };
   auto profile = [&](const std::vector<StepParams>& steps) {
     GaitPlanner planner(params, standingWalk(steps));
@@ -554,7 +554,7 @@ TEST(GaitPlannerTest, ReversedOnlyBackwardLandsToeFirstBehindTheStanceFootAlone)
       // in the double support after step n's landing, feet[n] lifts next, in step n + 1
       if (s.phase.kind == PhaseKind::kDouble && s.phase.step >= 1) {
         double& most = out.heel_before[s.phase.step + 1];
-        most = std::max(most, pitchOf(s, static_cast<size_t>(s.phase.step)));
+        most = std::max(most, std::abs(pitchOf(s, static_cast<size_t>(s.phase.step))));
       }
       last = s;
     }
@@ -574,6 +574,9 @@ TEST(GaitPlannerTest, ReversedOnlyBackwardLandsToeFirstBehindTheStanceFootAlone)
   EXPECT_NEAR(back.heel_before[3], 0.0, 1e-9) << "a step back lifts flat";
   EXPECT_GT(back.heel_before[5], 0.01) << "a step forward lifts its heel first";
   EXPECT_GT(back.heel_before[6], 0.01) << "a step forward lifts its heel first";
+  // the closing steps, beside the stance foot, lift as the forward profile has it
+  EXPECT_GT(back.heel_before[4], 0.01) << "the closing step after the steps back";
+  EXPECT_GT(back.heel_before[7], 0.01) << "the closing step after the steps forward";
 
   Profile turned = profile({{0.1, 0.18}, {0.1, 0.18}, {-0.1, 0.18}, {-0.1, 0.18}, {0.0, 0.18}});
   EXPECT_NEAR(turned.landing_pitch[2], 0.0, 1e-6) << "a step forward lands flat";
@@ -581,6 +584,53 @@ TEST(GaitPlannerTest, ReversedOnlyBackwardLandsToeFirstBehindTheStanceFootAlone)
   EXPECT_GT(turned.heel_before[3], 0.01) << "its foot, behind the stance foot, lifts heel first";
   EXPECT_GT(turned.landing_pitch[4], 0.01) << "the next step back lands toe first";
   EXPECT_NEAR(turned.heel_before[4], 0.0, 1e-9) << "and lifts flat, from ahead";
+
+  // turning on the spot (lx = 0, 12 deg a step) no step goes back, whichever foot lands:
+  // behind is along the heading a landing is placed with, not the stance foot's
+  StepParams turn{0.0, 0.18};
+  turn.yaw = 0.21;
+  Profile on_the_spot = profile({turn, turn, turn, turn, {0.0, 0.18}});
+  for (int step = 1; step <= 5; ++step)
+    EXPECT_NEAR(on_the_spot.landing_pitch[step], 0.0, 1e-6) << "step " << step << " lands flat";
+}
+
+// A step back whose landing is moved mid-swing to ahead of the stance foot (a push caught,
+// shiftSwingLanding) keeps the toe-first profile it lifted with: the foot's pitch moves by
+// no more than its own profile's rate from tick to tick (the forward profile, at 0.4 of the
+// swing, is 0.3 rad from the reversed one) and it still lands toe first.
+TEST(GaitPlannerTest, AStepBackMovedAheadMidSwingKeepsItsToeFirstLanding) {
+  GaitParams params;
+  params.toe_off.max_pitch_rad = 0.3;
+  params.toe_off.lead_s = 0.05;
+  params.toe_off.reversed = true;
+  params.toe_off.reversed_only_backward = true;
+  GaitPlanner planner(params, standingWalk({{-0.1, 0.18}, {-0.1, 0.18}, {-0.1, 0.18}, {0.0, 0.18}}));
+  const std::vector<Footstep> feet = planner.footsteps();
+  const bool left_swings = feet[3].side == Side::kLeft;  // step 2 lands feet[3]
+  bool moved = false;
+  double last_pitch = 0.0, largest_change = 0.0, landing_pitch = -1.0;
+  GaitSample last;
+  while (!planner.finished()) {
+    const GaitSample s = planner.step();
+    const bool in_step_2 = s.phase.kind == PhaseKind::kSingle && s.phase.step == 2;
+    if (in_step_2) {
+      const double pitch = (left_swings ? s.left : s.right).pose.rpy.y();
+      if (last.phase.kind == PhaseKind::kSingle && last.phase.step == 2)
+        largest_change = std::max(largest_change, std::abs(pitch - last_pitch));
+      last_pitch = pitch;
+      if (!moved && s.phase.t_s > 0.4 * s.phase.duration_s) {
+        planner.shiftSwingLanding(Eigen::Vector3d(0.2, 0.0, 0.0));  // 0.1 m ahead of the stance foot
+        moved = true;
+      }
+    }
+    if (last.phase.kind == PhaseKind::kSingle && last.phase.step == 2 &&
+        s.phase.kind == PhaseKind::kDouble)
+      landing_pitch = last_pitch;
+    last = s;
+  }
+  ASSERT_TRUE(moved);
+  EXPECT_GT(landing_pitch, 0.01) << "lands toe first";
+  EXPECT_LT(largest_change, 0.02) << "no jump in the foot's pitch [rad per tick]";
 }
 
 TEST(GaitPlannerTest, ZmpPointMovesToTheToeOnlyUnderAFootSteppingDownAhead) {
