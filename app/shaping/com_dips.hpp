@@ -13,6 +13,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <string>
 #include <vector>
 
 #include "app/scenario/scenario.hpp"
@@ -29,6 +30,10 @@ struct ComDipFit {
   double excess_before_m = 0.0, excess_after_m = 0.0;
   bool in_reach = true;  // with the dips, no planned ankle past its leg's full stretch
   bool kept = false;     // the walk's shaping uses them (it fits with them, not without)
+  // shaped with them and refused all the same: what bound that shaping's best, and its score
+  // (lag::bindingLimit, lag::shapingScore; empty: not shaped with them, or kept)
+  std::string refused_binding;
+  double refused_score = 0.0;
 };
 
 struct ComDipOptions {

@@ -530,6 +530,8 @@ ShapingReport shapeScenario(Scenario& s, const mjModel* m, const RobotModel& rob
         return second;
       }
       report.evaluations += second.plans();  // what the dips cost, counted all the same
+      dips.refused_binding = second.binding;
+      dips.refused_score = second.score;
     }
     report.com_dips = std::move(dips);
   }
@@ -588,6 +590,13 @@ std::string shapingSummary(const ShapingReport& r) {
       dipped += d > 0.0;
       deepest = std::max(deepest, d);
     }
+    std::string refused = "; shaped with them the walk is refused all the same";
+    if (!r.com_dips.refused_binding.empty()) {
+      char why[128];
+      std::snprintf(why, sizeof(why), " (%.2f, binding %s)", r.com_dips.refused_score,
+                    r.com_dips.refused_binding.c_str());
+      refused += why;
+    }
     char line[1024];  // the step list can be long
     std::snprintf(line, sizeof(line),
                   "  com dips:        %s %d of %zu steps (%s), the COM up to %.1f mm lower around "
@@ -601,7 +610,7 @@ std::string shapingSummary(const ShapingReport& r) {
                   r.com_dips.excess_after_m > 0 ? "past it" : "short of it", r.com_dips.plans,
                   r.com_dips.kept            ? "; the walk below is shaped with them"
                   : !r.com_dips.in_reach     ? "; still out of reach, not shaped with them"
-                                             : "; shaped with them the walk is refused all the same");
+                                             : refused.c_str());
     out += line;
   }
   for (const ShapedValue& v : r.values) {

@@ -428,6 +428,23 @@ TEST(GaitShaperTest, TheWrittenToeFirstLandingsReadBackTheSame) {
   }
 }
 
+// Dips that bring every leg into reach but leave the walk refused: the summary says what
+// bound the shaping with them, and how far.
+TEST(GaitShaperTest, TheSummaryNamesWhatBindsAWalkRefusedWithItsComDips) {
+  ShapingReport r;
+  r.applied = true;
+  r.com_dips.dips_m = {0.0, 0.012, 0.0};
+  r.com_dips.excess_before_m = 0.008;
+  r.com_dips.excess_after_m = -0.002;
+  r.com_dips.refused_binding = "range";
+  r.com_dips.refused_score = -1.81;
+  const std::string text = shapingSummary(r);
+  EXPECT_NE(text.find("tried at 1 of 3 steps (2)"), std::string::npos) << text;
+  EXPECT_NE(text.find("shaped with them the walk is refused all the same (-1.81, binding range)"),
+            std::string::npos)
+      << text;
+}
+
 // 7 cm stairs climbed step-to on 0.28 m treads at 1.3 s steps: each lead foot lands a tread
 // ahead of the other, and every search (first search, rescue, retry) leaves it refused.
 // Measured at the rules' values, COM dips at the three long steps (7, 9, 11) bring every leg
