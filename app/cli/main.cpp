@@ -21,6 +21,7 @@
 #include "app/world/mujoco_handles.hpp"
 #include "app/core/progress_bar.hpp"
 #include "app/shaping/plan_check.hpp"
+#include "app/plan/landings_text.hpp"
 #include "app/plan/reach_text.hpp"
 #include "app/output/report.hpp"
 #include "app/output/telemetry_writer.hpp"
@@ -279,6 +280,8 @@ void printPeakUsage(const WalkPlan& plan, const RobotModel& robot, const LagMode
     std::printf("  terrain follow:  %s (plan --csv gives the feet)\n",
                 terrainMovesText(plan.terrain_moves).c_str());
   }
+  const std::string toe_first = toeFirstLandingsText(plan);
+  if (!toe_first.empty()) std::printf("  landings:        %s\n", toe_first.c_str());
   std::cout << std::flush;
 }
 

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <utility>
 
+#include "app/plan/landings_text.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"
@@ -406,6 +407,35 @@ TEST(GaitShaperTest, StepsACommandTurnsBackwardsLandToeFirst) {
   }
   EXPECT_GE(flat_before, 2);
   EXPECT_GE(toe_first_after, 3);
+  // plan's "landings:" line says the same
+  EXPECT_EQ(toeFirstLandingsText(plain.plan), "");
+  EXPECT_EQ(toeFirstLandingsText(reversed.plan).rfind("toe first at steps ", 0), 0u)
+      << toeFirstLandingsText(reversed.plan);
+}
+
+// The landings line from a plan's samples: each swing's last tick toe down or level against
+// the same foot at the end of the double support after it (on a slope, step 5: toe up 5 deg
+// once down, toe up less in the swing's last tick).
+TEST(GaitShaperTest, TheLandingsLineListsTheToeFirstStepsAsRanges) {
+  WalkPlan plan;
+  const double at_landing[] = {0.0, 0.1, 0.1, 0.0, -0.04};
+  const double once_down[] = {0.0, 0.0, 0.0, 0.0, -0.087};
+  for (int step = 1; step <= 5; ++step) {
+    lag::GaitSample swing;
+    swing.phase.kind = lag::PhaseKind::kSingle;
+    swing.phase.step = step;
+    swing.support = step % 2 ? lag::SupportPhase::kLeft : lag::SupportPhase::kRight;
+    lag::FootState& foot = step % 2 ? swing.right : swing.left;
+    foot.pose.rpy.y() = at_landing[step - 1];
+    lag::GaitSample landed = swing, down = swing;
+    landed.phase.kind = down.phase.kind = lag::PhaseKind::kDouble;
+    (step % 2 ? down.right : down.left).pose.rpy.y() = once_down[step - 1];
+    plan.samples.push_back(swing);
+    plan.samples.push_back(landed);
+    plan.samples.push_back(down);
+  }
+  EXPECT_EQ(toeFirstLandingsText(plan),
+            "toe first at steps 2-3, 5 of the 5 landings, flat at the others");
 }
 
 // What the shaping chose is written out as attributes the parser reads back the same:
