@@ -521,6 +521,16 @@ TEST(GaitPlannerTest, ReversedOnlyDownLandsToeFirstOnTheStepDownAlone) {
   }
 }
 
+// A toe-off of 0.3 rad with a 0.05 s heel lead, reversed on the steps backwards only.
+GaitParams toeFirstBackwards() {
+  GaitParams params;
+  params.toe_off.max_pitch_rad = 0.3;
+  params.toe_off.lead_s = 0.05;
+  params.toe_off.reversed = true;
+  params.toe_off.reversed_only_backward = true;
+  return params;
+}
+
 // Reversed on the steps backwards only: three steps back, a closing step, two forward and a
 // closing step. Each step back lands toe first and lifts flat (no heel rise in the double
 // support before it); the steps forward and the closing steps land flat and lift with the
@@ -529,11 +539,7 @@ TEST(GaitPlannerTest, ReversedOnlyDownLandsToeFirstOnTheStepDownAlone) {
 // heel rises first, and it lands toe first. The footsteps, not the file, say which step goes
 // back, so that steps changed online take the same test.
 TEST(GaitPlannerTest, ReversedOnlyBackwardLandsToeFirstBehindTheStanceFootAlone) {
-  GaitParams params;
-  params.toe_off.max_pitch_rad = 0.3;
-  params.toe_off.lead_s = 0.05;
-  params.toe_off.reversed = true;
-  params.toe_off.reversed_only_backward = true;
+  const GaitParams params = toeFirstBackwards();
   struct Profile {
     std::map<int, double> landing_pitch;  // step -> the swing foot's pitch in its last tick
     std::map<int, double> heel_before;    // step -> the lifting foot's most |pitch| before lift-off
@@ -599,11 +605,7 @@ TEST(GaitPlannerTest, ReversedOnlyBackwardLandsToeFirstBehindTheStanceFootAlone)
 // no more than its own profile's rate from tick to tick (the forward profile, at 0.4 of the
 // swing, is 0.3 rad from the reversed one) and it still lands toe first.
 TEST(GaitPlannerTest, AStepBackMovedAheadMidSwingKeepsItsToeFirstLanding) {
-  GaitParams params;
-  params.toe_off.max_pitch_rad = 0.3;
-  params.toe_off.lead_s = 0.05;
-  params.toe_off.reversed = true;
-  params.toe_off.reversed_only_backward = true;
+  const GaitParams params = toeFirstBackwards();
   GaitPlanner planner(params, standingWalk({{-0.1, 0.18}, {-0.1, 0.18}, {-0.1, 0.18}, {0.0, 0.18}}));
   const std::vector<Footstep> feet = planner.footsteps();
   const bool left_swings = feet[3].side == Side::kLeft;  // step 2 lands feet[3]
