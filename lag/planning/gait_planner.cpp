@@ -198,14 +198,17 @@ ToeOff GaitPlanner::toeOffOf(int step) const {
     if (kept != toe_off_of_started_.end()) return kept->second;
   }
   const std::vector<Footstep>& feet = queue_.footsteps();
-  const bool known = step >= 0 && static_cast<size_t>(step) + 1 < feet.size();
-  const FootPose* stance = known ? &feet[static_cast<size_t>(step)].pose : nullptr;
-  const FootPose* landing = known ? &feet[static_cast<size_t>(step) + 1].pose : nullptr;
-  const bool back = known && toe.reversed_only_backward && stepsBehind(*stance, *landing);
-  toe.reversed = known && ((toe.reversed_only_down && stepsDown(*stance, *landing)) || back);
+  if (step < 0 || static_cast<size_t>(step) + 1 >= feet.size()) {
+    toe.reversed = false;  // no such landing
+    return toe;
+  }
+  const FootPose& stance = feet[static_cast<size_t>(step)].pose;
+  const FootPose& landing = feet[static_cast<size_t>(step) + 1].pose;
+  const bool back = toe.reversed_only_backward && stepsBehind(stance, landing);
+  toe.reversed = back || (toe.reversed_only_down && stepsDown(stance, landing));
   // a step back whose foot lifts from behind the stance foot (the first after steps
   // forwards) lifts with its heel rising too, as a step forwards does
-  if (back && step >= 1 && stepsBehind(*stance, feet[static_cast<size_t>(step) - 1].pose))
+  if (back && step >= 1 && stepsBehind(stance, feet[static_cast<size_t>(step) - 1].pose))
     toe.stance_heel_rise = true;
   if (started) toe_off_of_started_.emplace(step, toe);
   return toe;
