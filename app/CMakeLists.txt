@@ -6,7 +6,8 @@
 #   world       the MuJoCo world: MJCF composition, the robot's ids, terrain, lag's model
 #   judge       the pass/fail criteria sampled each tick
 #   walk        a scenario's walk as the planner's input: gait, footsteps, online step changes
-#   plan        the whole-body plan of a walk, its checks (on two threads), failures and CSV
+#   plan        the whole-body plan of a walk and its checks (on two threads)
+#   plan_report what a plan says: its failures, CSV and landings line
 #   shaping     gait shaping's search, the nearest change that fits, the plan check of a run
 #   control     the standing and walking controllers
 #   sim         one run: the loop of sensors, control, physics and judges
@@ -23,7 +24,8 @@ rh1_folder_library(rh1_world app/world
 rh1_folder_library(rh1_judge app/judge LINKS rh1_world)
 rh1_folder_library(rh1_walk app/walk LINKS rh1_judge lag)
 rh1_folder_library(rh1_plan app/plan LINKS rh1_walk Threads::Threads)
-rh1_folder_library(rh1_shaping app/shaping LINKS rh1_plan NLopt::nlopt)
+rh1_folder_library(rh1_plan_report app/plan_report LINKS rh1_plan)
+rh1_folder_library(rh1_shaping app/shaping LINKS rh1_plan_report NLopt::nlopt)
 rh1_folder_library(rh1_control app/control LINKS rh1_plan)
 rh1_folder_library(rh1_sim app/sim LINKS rh1_control rh1_shaping)
 rh1_folder_library(rh1_output app/output LINKS rh1_sim rh1_render nlohmann_json::nlohmann_json)

@@ -21,7 +21,7 @@
 #include "app/world/mujoco_handles.hpp"
 #include "app/core/progress_bar.hpp"
 #include "app/shaping/plan_check.hpp"
-#include "app/plan/landings_text.hpp"
+#include "app/plan_report/landings_text.hpp"
 #include "app/plan/reach_text.hpp"
 #include "app/output/report.hpp"
 #include "app/output/telemetry_writer.hpp"
@@ -33,7 +33,7 @@
 #include "app/plan/plan_threads.hpp"
 #include "app/plan/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
-#include "app/plan/plan_csv.hpp"
+#include "app/plan_report/plan_csv.hpp"
 #include "render/video_encoder.hpp"
 
 namespace {

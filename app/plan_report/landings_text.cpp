@@ -1,4 +1,4 @@
-#include "app/plan/landings_text.hpp"
+#include "app/plan_report/landings_text.hpp"
 
 #include <vector>
 

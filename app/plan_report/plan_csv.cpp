@@ -1,4 +1,4 @@
-#include "app/plan/plan_csv.hpp"
+#include "app/plan_report/plan_csv.hpp"
 
 #include <cstdio>
 

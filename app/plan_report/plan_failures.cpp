@@ -1,4 +1,4 @@
-#include "app/plan/plan_failures.hpp"
+#include "app/plan_report/plan_failures.hpp"
 
 #include "app/plan/reach_text.hpp"
 

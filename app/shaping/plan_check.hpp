@@ -15,7 +15,7 @@
 #include "app/world/robot_model.hpp"
 #include "app/scenario/scenario.hpp"
 #include "app/world/lag_model_adapter.hpp"
-#include "app/plan/plan_failures.hpp"
+#include "app/plan_report/plan_failures.hpp"
 
 namespace rh1 {
 

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <utility>
 
-#include "app/plan/landings_text.hpp"
+#include "app/plan_report/landings_text.hpp"
 #include "app/world/mujoco_handles.hpp"
 #include "app/scenario/scenario_parser.hpp"
 #include "app/sim/simulation.hpp"

@@ -17,7 +17,7 @@
 #include "app/control/walk_controller.hpp"
 #include "app/plan/walk_plan.hpp"
 #include "app/world/world_builder.hpp"
-#include "app/plan/plan_csv.hpp"
+#include "app/plan_report/plan_csv.hpp"
 #include "app/output/report.hpp"
 #include "app/walk/step_changes.hpp"
 
